@@ -1,0 +1,65 @@
+# raycost — predicts what a Radiance render will cost.
+#   make            build ./raycost
+#   make test       run the whole suite (prints "N passed, N failed")
+#   make check      the same suite under ASan+UBSan
+#   make bench      speed figures (never part of the tests)
+#   make install PREFIX=/usr/local
+
+CC      ?= cc
+PREFIX  ?= /usr/local
+OPT     ?= -O2
+CFLAGS  ?= $(OPT) -g
+XCFLAGS  = -std=c11 -D_GNU_SOURCE -Wall -Wextra -ffp-contract=off -pthread -I.
+LDLIBS   = -lm -pthread
+BUILD   ?= build
+
+# == nothing below this line needs changing ===================================
+MODULES  = rad octree estimate trace calibrate models
+LIBSRC   = $(foreach m,$(MODULES),$(wildcard $(m)/*.c))
+LIBOBJ   = $(LIBSRC:%.c=$(BUILD)/%.o)
+TESTSRC  = $(wildcard test/*.c)
+TESTOBJ  = $(TESTSRC:%.c=$(BUILD)/%.o)
+HDRS     = $(wildcard */*.h)
+
+all: raycost
+
+raycost: $(BUILD)/raycost
+	cp $< $@
+
+$(BUILD)/raycost: $(BUILD)/raycost.o $(LIBOBJ)
+	$(CC) $(CFLAGS) $(XCFLAGS) -o $@ $^ $(LDLIBS)
+
+$(BUILD)/%.o: %.c $(HDRS)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(XCFLAGS) -c -o $@ $<
+
+# The test registry: every TEST(name) in test/*.c, found by grep, so
+# adding a test never means editing a list.
+$(BUILD)/test/registry.h: $(TESTSRC)
+	@mkdir -p $(dir $@)
+	grep -ho '^TEST([a-z0-9_]*)' $(TESTSRC) | sed 's/^TEST(\(.*\))/T(\1)/' > $@
+
+$(BUILD)/test/main.o: $(BUILD)/test/registry.h
+$(BUILD)/test/%.o: XCFLAGS += -I$(BUILD)/test
+
+$(BUILD)/runtests: $(TESTOBJ) $(LIBOBJ)
+	$(CC) $(CFLAGS) $(XCFLAGS) -o $@ $^ $(LDLIBS)
+
+test: $(BUILD)/raycost $(BUILD)/runtests
+	RAYCOST=$(CURDIR)/$(BUILD)/raycost $(BUILD)/runtests $(T)
+
+check:
+	$(MAKE) BUILD=build-check OPT=-O1 \
+	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" test
+
+bench: $(BUILD)/raycost
+	test/bench.sh $(BUILD)/raycost
+
+install: raycost
+	install -d $(DESTDIR)$(PREFIX)/bin
+	install -m 755 raycost $(DESTDIR)$(PREFIX)/bin/raycost
+
+clean:
+	rm -rf build build-check raycost
+
+.PHONY: all test check bench install clean

@@ -1,0 +1,87 @@
+/*
+** octree.h — the octree oconv builds, and its .oct file (spec radiance.md
+** §2–§4).  Public face of the octree/ module.
+*/
+#ifndef OCTREE_H
+#define OCTREE_H
+
+#include <stdio.h>
+#include "rad/rad.h"
+
+/* A node is a 32-bit word: the kind in the top two bits, a reference in
+** the rest.  TREE: index of the first of 8 consecutive children in
+** OctTree.node.  FULL: offset in OctTree.set, where set[ref] is the count
+** and set[ref+1 ..] the ascending object indices. */
+typedef uint32_t OctNode;
+enum { OCT_EMPTY = 0, OCT_FULL = 1, OCT_TREE = 2 };
+#define OCT_KIND(n)   ((int)((n) >> 30))
+#define OCT_REF(n)    ((n) & 0x3fffffffu)
+#define OCT_MAKE(k,r) (((uint32_t)(k) << 30) | (uint32_t)(r))
+#define OCT_MAXSET    511       /* largest set oconv makes */
+#define OCT_MAXDEPTH  64        /* deeper than any real octree */
+
+typedef struct OctTree {
+    double    org[3], size;     /* cube; from the strings when read */
+    char      cubestr[4][40];   /* the %.12g strings as written/read */
+    OctNode  *node;             /* node[0] is the root */
+    size_t    nnode, capnode;
+    int32_t  *set;
+    size_t    nset, capset;
+    int32_t   nobj;             /* object count field of the file */
+    int       frozen;
+    char    **files;            /* scene file names (unfrozen) */
+    int       nfiles;
+    char     *header;           /* information header lines read, if any */
+    RadScene *scene;            /* objects; owned */
+    struct OctCache *cache;     /* instance octrees and meshes it refers to */
+} OctTree;
+
+typedef struct OctParams {
+    int    objlim;              /* -n, default 6 */
+    int    resolu;              /* -r, default 16384 */
+    int    have_cube;           /* -b given */
+    double bcube[4];            /* -b xmin ymin zmin size (raw, margin added inside) */
+    int    frozen;              /* -f */
+} OctParams;
+void oct_params_default(OctParams *p);
+
+/* Build the octree of every object of sc, as oconv does (§2).  Takes
+** ownership of sc (freed with the tree, also on failure). */
+int  oct_build(OctTree **out, RadScene *sc, const OctParams *p, RcErr *err);
+
+/* Write the .oct (header with `cmdline`, §3).  Frozen if t->frozen. */
+int  oct_write(const OctTree *t, FILE *fp, const char *cmdline, RcErr *err);
+
+/* Read a .oct.  load = 0: cube, names and count only (what oconv needs of
+** an instance); 1: tree too; 2: tree and objects (frozen objects, or the
+** scene files re-read, relative to the current directory). */
+int  oct_read(OctTree **out, const char *path, int load, const RadOptions *opt, RcErr *err);
+void oct_free(OctTree *t);
+
+/* Visit every leaf: its depth (root = 0), cube and set (n = 0 for EMPTY).
+** Stops early when fn returns non-zero (and returns that). */
+typedef int (*OctLeafFn)(void *ctx, int depth, const double org[3], double size,
+                         const int32_t *set, int n);
+int  oct_leaves(const OctTree *t, OctLeafFn fn, void *ctx);
+
+/* oconv's bounding box contribution of object i (§2.3): returns 0 if the
+** object contributes nothing.  Instances/meshes need `t` for the cache. */
+int  oct_object_bbox(OctTree *t, int32_t i, double lo[3], double hi[3], RcErr *err);
+
+/* Instances and meshes referenced by a tree's objects, loaded once per
+** name (spec §4.2). */
+typedef struct OctInstance {
+    RadXf    fwd, inv;          /* forward / inverse transform */
+    OctTree *oct;               /* instanced octree (NULL for a mesh) */
+    struct RtmMesh *mesh;       /* mesh (NULL for an instance) */
+    double   org[3], size;      /* the instanced cube */
+} OctInstance;
+/* The instance record of object i (instance or mesh), loading the file on
+** first use (load as in oct_read).  NULL with err on failure. */
+const OctInstance *oct_instance(OctTree *t, int32_t i, int load, RcErr *err);
+
+/* Locate a file as Radiance does: absolute, ./, ../, ~ as is; else along
+** RAYPATH.  Returns an rc_alloc'ed path or NULL. */
+char *oct_find_file(const char *name);
+
+#endif
