@@ -1,6 +1,6 @@
 /*
 ** tst.h — the test runner.  A test is `TEST(name) { ... }` in any
-** test/*.c file; the Makefile finds them with grep.  Checks record a
+** test/t_*.c file; the Makefile finds them with grep.  Checks record a
 ** failure and go on; tst_skip() marks a test skipped (with its reason).
 */
 #ifndef TST_H

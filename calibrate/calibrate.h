@@ -1,0 +1,56 @@
+/*
+** calibrate.h — the machine constants α and β of the paper's eq 8
+** (Cray = αCt + βm̄Ct), fitted by least squares from measured runs, and
+** the per-machine calibration file.  Public face of calibrate/.
+*/
+#ifndef CALIBRATE_H
+#define CALIBRATE_H
+
+#include "rad/rc.h"
+
+/* One measured run: the estimate's figures and what it cost. */
+typedef struct CalRun {
+    char   model[64];       /* model or octree name (leave-one-out groups) */
+    char   path[512];       /* octree or scene file the run rendered */
+    int    ab;              /* -ab of the render */
+    int    n;               /* -n of the octree */
+    double ct;              /* Ct, eq 7 */
+    double mct;             /* m̄Ct, tests per ray predicted */
+    double cells;           /* measured cells per ray (0 if unknown) */
+    double tests;           /* measured tests per ray (0 if unknown) */
+    double rays;            /* rays traced */
+    double seconds;         /* wall seconds of the run */
+    double spr;             /* seconds per ray = seconds / rays */
+    double pred_spr;        /* filled by cal_fit: α Ct + β m̄Ct */
+} CalRun;
+
+typedef struct CalFit {
+    double alpha, beta;     /* eq 8 constants (seconds) */
+    double r2;              /* coefficient of determination of the fit */
+    double loo_mape;        /* leave-one-model-out mean abs. % error of spr */
+    double a_cells, b_tests;/* the measured-counts form: spr = a·cells + b·tests */
+    double r2_counts;
+    int    nruns;
+} CalFit;
+
+/* Fit y = a·x1 + b·x2 (no intercept) by least squares over n points;
+** weights w (NULL = equal).  Returns 0, or -1 if the system is singular. */
+int cal_lsq2(const double *x1, const double *x2, const double *y, const double *w,
+             int n, double *a, double *b);
+
+/* Fit α, β (relative errors weighted equally) and fill pred_spr and the
+** leave-one-model-out error.  Returns 0 or -1 with err. */
+int cal_fit(CalRun *runs, int n, CalFit *fit, RcErr *err);
+
+/* The calibration file: a small JSON object.  Default path:
+** $RAYCOST_CALIB, else $XDG_CONFIG_HOME/raycost/calib.json, else
+** ~/.config/raycost/calib.json.  cal_load returns 1 if found, 0 if none,
+** -1 on a damaged file. */
+const char *cal_default_path(char *buf, size_t n);
+int cal_save(const char *path, const CalFit *fit, const char *machine, RcErr *err);
+int cal_load(const char *path, CalFit *fit, RcErr *err);
+
+/* Read runs.csv (docs/runs-example.csv describes the columns). */
+int cal_read_runs_csv(const char *path, CalRun **runs, int *nruns, RcErr *err);
+
+#endif

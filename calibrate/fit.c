@@ -1,0 +1,131 @@
+/*
+** fit.c — least squares for the paper's machine constants.
+**
+** Time per ray is modelled as spr = α·Ct + β·m̄Ct (eq 8).  Runs differ in
+** cost by orders of magnitude, so an unweighted fit would be decided by
+** the slowest scenes alone; we weight each run by 1/spr², which makes the
+** fit minimise relative error, the error a user reads off the report.
+*/
+#include "calibrate/calibrate.h"
+
+#include <math.h>
+#include <string.h>
+
+int cal_lsq2(const double *x1, const double *x2, const double *y, const double *w,
+             int n, double *a, double *b)
+{
+    double s11 = 0, s12 = 0, s22 = 0, s1y = 0, s2y = 0, det;
+    int i;
+    for (i = 0; i < n; i++) {
+        double wi = w ? w[i] : 1.0;
+        s11 += wi * x1[i] * x1[i];
+        s12 += wi * x1[i] * x2[i];
+        s22 += wi * x2[i] * x2[i];
+        s1y += wi * x1[i] * y[i];
+        s2y += wi * x2[i] * y[i];
+    }
+    det = s11 * s22 - s12 * s12;
+    if (!(fabs(det) > 1e-300 * (s11 * s22 + 1e-300)) || n < 2) {
+        /* Collinear columns: fall back to the one-parameter fit on x1+x2
+        ** shape, split so that a and b stay non-negative and meaningful. */
+        if (s11 + s22 <= 0)
+            return -1;
+        if (s11 >= s22) {
+            *a = s1y / s11;
+            *b = 0;
+        } else {
+            *a = 0;
+            *b = s2y / s22;
+        }
+        return 0;
+    }
+    *a = (s1y * s22 - s2y * s12) / det;
+    *b = (s2y * s11 - s1y * s12) / det;
+    return 0;
+}
+
+/* Weighted fit over the runs selected by `use` (NULL = all). */
+static int fit_subset(const CalRun *r, int n, const char *skip_model,
+                      double *alpha, double *beta, int counts_form)
+{
+    double x1[4096], x2[4096], y[4096], w[4096];
+    int i, m = 0;
+    for (i = 0; i < n && m < 4096; i++) {
+        if (skip_model && strcmp(r[i].model, skip_model) == 0)
+            continue;
+        if (!(r[i].spr > 0))
+            continue;
+        x1[m] = counts_form ? r[i].cells : r[i].ct;
+        x2[m] = counts_form ? r[i].tests : r[i].mct;
+        y[m] = r[i].spr;
+        w[m] = 1.0 / (r[i].spr * r[i].spr);
+        m++;
+    }
+    if (m < 1)
+        return -1;
+    return cal_lsq2(x1, x2, y, w, m, alpha, beta);
+}
+
+static double r_squared(const CalRun *r, int n, double a, double b, int counts_form)
+{
+    double mean = 0, ss_tot = 0, ss_res = 0;
+    int i, m = 0;
+    for (i = 0; i < n; i++)
+        if (r[i].spr > 0)
+            mean += r[i].spr, m++;
+    if (m == 0)
+        return 0;
+    mean /= m;
+    for (i = 0; i < n; i++) {
+        double p;
+        if (!(r[i].spr > 0))
+            continue;
+        p = counts_form ? a * r[i].cells + b * r[i].tests : a * r[i].ct + b * r[i].mct;
+        ss_res += (r[i].spr - p) * (r[i].spr - p);
+        ss_tot += (r[i].spr - mean) * (r[i].spr - mean);
+    }
+    return ss_tot > 0 ? 1.0 - ss_res / ss_tot : (ss_res == 0 ? 1.0 : 0.0);
+}
+
+/* Leave-one-model-out: fit without each model, predict its runs. */
+static double loo_mape(const CalRun *r, int n)
+{
+    double sum = 0;
+    int i, m = 0;
+    for (i = 0; i < n; i++) {
+        double a, b;
+        if (!(r[i].spr > 0))
+            continue;
+        if (fit_subset(r, n, r[i].model, &a, &b, 0) < 0)
+            continue;           /* only one model: no out-of-sample figure */
+        sum += fabs((a * r[i].ct + b * r[i].mct) - r[i].spr) / r[i].spr;
+        m++;
+    }
+    return m ? 100.0 * sum / m : NAN;
+}
+
+int cal_fit(CalRun *runs, int n, CalFit *fit, RcErr *err)
+{
+    int i, have_counts = 1;
+    memset(fit, 0, sizeof *fit);
+    if (n < 2)
+        return rc_fail(err, NULL, 0, "need at least 2 runs to fit alpha and beta (got %d)", n);
+    if (n > 4096)
+        return rc_fail(err, NULL, 0, "too many runs (limit is 4096)");
+    for (i = 0; i < n; i++) {
+        if (runs[i].rays > 0 && runs[i].seconds > 0)
+            runs[i].spr = runs[i].seconds / runs[i].rays;
+        if (runs[i].cells <= 0)
+            have_counts = 0;
+    }
+    if (fit_subset(runs, n, NULL, &fit->alpha, &fit->beta, 0) < 0)
+        return rc_fail(err, NULL, 0, "runs do not determine alpha and beta");
+    for (i = 0; i < n; i++)
+        runs[i].pred_spr = fit->alpha * runs[i].ct + fit->beta * runs[i].mct;
+    fit->r2 = r_squared(runs, n, fit->alpha, fit->beta, 0);
+    fit->loo_mape = loo_mape(runs, n);
+    if (have_counts && fit_subset(runs, n, NULL, &fit->a_cells, &fit->b_tests, 1) == 0)
+        fit->r2_counts = r_squared(runs, n, fit->a_cells, fit->b_tests, 1);
+    fit->nruns = n;
+    return 0;
+}

@@ -1,0 +1,87 @@
+/* t_calibrate.c — least squares and the calibration file. */
+#include "test/tst.h"
+#include "calibrate/calibrate.h"
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* Exact data y = 2·x1 + 3·x2 must give back a = 2, b = 3. */
+TEST(calibrate_lsq_exact)
+{
+    double x1[] = { 1, 2, 3, 4 }, x2[] = { 1, 0, 2, 5 }, y[4], a, b;
+    int i;
+    for (i = 0; i < 4; i++)
+        y[i] = 2 * x1[i] + 3 * x2[i];
+    CHECK(cal_lsq2(x1, x2, y, NULL, 4, &a, &b) == 0);
+    CHECK_NEAR(a, 2, 1e-12);
+    CHECK_NEAR(b, 3, 1e-12);
+}
+
+/* Runs made from known α = 1e-7, β = 4e-7 by four models: the fit recovers
+** them, R² is 1, and leaving a model out predicts it without error. */
+TEST(calibrate_fit_recovers_constants)
+{
+    CalRun r[8];
+    CalFit f;
+    RcErr e;
+    int i;
+    memset(r, 0, sizeof r);
+    for (i = 0; i < 8; i++) {
+        snprintf(r[i].model, sizeof r[i].model, "m%d", i / 2);
+        r[i].ct = 3 + i;
+        r[i].mct = 10.0 / (1 + i);
+        r[i].rays = 1000 * (i + 1);
+        r[i].seconds = r[i].rays * (1e-7 * r[i].ct + 4e-7 * r[i].mct);
+    }
+    CHECK(cal_fit(r, 8, &f, &e) == 0);
+    CHECK_NEAR(f.alpha, 1e-7, 1e-15);
+    CHECK_NEAR(f.beta, 4e-7, 1e-15);
+    CHECK_NEAR(f.r2, 1, 1e-9);
+    CHECK(f.loo_mape < 1e-6);
+}
+
+TEST(calibrate_file_roundtrip)
+{
+    char path[600];
+    CalFit f = { 0 }, g;
+    RcErr e;
+    FILE *fp;
+    f.alpha = 1.25e-7;
+    f.beta = 3.5e-8;
+    f.r2 = 0.9;
+    snprintf(path, sizeof path, "%s/sub/calib.json", tst_tmpdir());
+    CHECK(cal_save(path, &f, "test", &e) == 0);
+    CHECK(cal_load(path, &g, &e) == 1);
+    CHECK_NEAR(g.alpha, f.alpha, 1e-16);
+    CHECK_NEAR(g.beta, f.beta, 1e-16);
+    snprintf(path, sizeof path, "%s/none.json", tst_tmpdir());
+    CHECK(cal_load(path, &g, &e) == 0);
+    snprintf(path, sizeof path, "%s/bad.json", tst_tmpdir());
+    fp = fopen(path, "w");
+    fputs("{ \"alpha\": \"x\" }", fp);
+    fclose(fp);
+    CHECK(cal_load(path, &g, &e) == -1);
+}
+
+/* The fixtures' render-counts.txt is a runs file (space separated). */
+TEST(calibrate_reads_render_counts)
+{
+    const char *p = tst_fixture("render-counts.txt");
+    CalRun *runs = NULL;
+    int n = 0;
+    RcErr e;
+    if (!p) {
+        tst_skip(t, "render-counts.txt not found");
+        return;
+    }
+    if (cal_read_runs_csv(p, &runs, &n, &e) < 0) {
+        FAILF("%s:%d: %s", e.file, e.line, e.msg);
+        return;
+    }
+    CHECK(n > 10);
+    CHECK(strcmp(runs[0].path, "prims.n2.oct") == 0);
+    CHECK(strcmp(runs[0].model, "prims") == 0);
+    CHECK(runs[0].rays == 10341);
+    CHECK(runs[1].ab == 1);
+    rc_free(runs);
+}
