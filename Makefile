@@ -60,6 +60,20 @@ install: raycost
 	install -m 755 raycost $(DESTDIR)$(PREFIX)/bin/raycost
 
 clean:
-	rm -rf build build-check raycost
+	rm -rf build build-check build-fuzz raycost
 
 .PHONY: all test check bench install clean
+
+# == fuzzing (clang's libFuzzer): make fuzz FUZZ_TIME=60 =====================
+FUZZ_TIME ?= 60
+FUZZERS   = $(patsubst test/fuzz/fz_%.c,build-fuzz/fz_%,$(wildcard test/fuzz/fz_*.c))
+FUZZFLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -std=c11 -D_GNU_SOURCE -ffp-contract=off -pthread -I.
+
+build-fuzz/fz_%: test/fuzz/fz_%.c $(LIBSRC) $(HDRS)
+	@mkdir -p build-fuzz
+	clang $(FUZZFLAGS) -o $@ $< $(LIBSRC) -lm
+
+fuzz: $(FUZZERS)
+	test/fuzz/run.sh $(FUZZ_TIME) $(FUZZERS)
+
+.PHONY: fuzz
