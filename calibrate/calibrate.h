@@ -53,4 +53,21 @@ int cal_load(const char *path, CalFit *fit, RcErr *err);
 /* Read runs.csv (docs/runs-example.csv describes the columns). */
 int cal_read_runs_csv(const char *path, CalRun **runs, int *nruns, RcErr *err);
 
+/* ---- plots (svg.c) ------------------------------------------------------ */
+
+/* One series of a scatter plot (borrowed arrays). */
+typedef struct CalSeries {
+    const char   *name;
+    const double *x, *y;
+    int           n;
+} CalSeries;
+
+/* Scatter plot to an SVG file: a colour and a least-squares line per
+** series; with `diagonal` the axes share a range, y = x is drawn and the
+** legend gives R² and the mean absolute percentage error of x against y
+** (x = estimate, y = measured); otherwise R² and the slope. */
+int cal_svg_scatter(const char *path, const char *title, const char *xlabel,
+                    const char *ylabel, const CalSeries *s, int ns, int diagonal,
+                    RcErr *err);
+
 #endif

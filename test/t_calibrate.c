@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <stdlib.h>
 
 /* Exact data y = 2·x1 + 3·x2 must give back a = 2, b = 3. */
 TEST(calibrate_lsq_exact)
@@ -84,4 +85,34 @@ TEST(calibrate_reads_render_counts)
     CHECK(runs[0].rays == 10341);
     CHECK(runs[1].ab == 1);
     rc_free(runs);
+}
+
+static int count(const char *s, const char *pat)
+{
+    int n = 0;
+    for (s = strstr(s, pat); s; s = strstr(s + 1, pat))
+        n++;
+    return n;
+}
+
+/* A plot of two series has one dot per point plus one per legend entry,
+** a line per series, and the figures in the legend. */
+TEST(calibrate_svg_scatter)
+{
+    double x1[] = { 1, 2, 3 }, y1[] = { 1.1, 2.1, 2.9 }, x2[] = { 5, 6 }, y2[] = { 4, 7 };
+    CalSeries s[2] = { { "office", x1, y1, 3 }, { "balls", x2, y2, 2 } };
+    char path[600];
+    char *svg;
+    RcErr e;
+    snprintf(path, sizeof path, "%s/p.svg", tst_tmpdir());
+    CHECK(cal_svg_scatter(path, "Estimated vs actual", "estimate", "measured", s, 2, 1, &e) == 0);
+    svg = tst_slurp(path, NULL);
+    CHECK(svg != NULL);
+    if (!svg)
+        return;
+    CHECK(strncmp(svg, "<svg ", 5) == 0);
+    CHECK(strstr(svg, "</svg>") != NULL);
+    CHECK_EQ_INT(count(svg, "<circle"), 3 + 2 + 2);
+    CHECK(strstr(svg, "office") && strstr(svg, "MAPE="));
+    free(svg);
 }
