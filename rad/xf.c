@@ -1,0 +1,187 @@
+/*
+** xf.c — the transform grammar of xform, instance and mesh (spec §7.2).
+**
+** Options are read left to right while a word starts with '-'.  Each
+** ordinary option is multiplied into the current group; "-i n" closes
+** the group (applying it k times, k being the previous repeat count) and
+** opens a new one to be applied n times.  The inverse walk uses each
+** option's inverse and multiplies on the other side, so that
+** inverse = forward^-1 up to rounding.  Anything the grammar does not
+** know, or an option with missing or non-numeric arguments, ends the
+** list at that word (the caller decides whether that is an error).
+*/
+#include "rad/rad.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A repeat count beyond this ends the list: the group is multiplied in
+** one product at a time (bit-exactness), so a hostile count would hang. */
+#define RAD_XF_MAXREPS 1000000L
+
+typedef double Mat4[4][4];
+
+static void mat_ident(Mat4 m)
+{
+    int i, j;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++)
+            m[i][j] = i == j ? 1.0 : 0.0;
+}
+
+/* c = a x b, sums left to right; c may alias a or b. */
+static void mat_mul(Mat4 c, Mat4 a, Mat4 b)
+{
+    Mat4 t;
+    int i, j;
+    for (i = 0; i < 4; i++)
+        for (j = 0; j < 4; j++)
+            t[i][j] = ((a[i][0]*b[0][j] + a[i][1]*b[1][j]) + a[i][2]*b[2][j])
+                      + a[i][3]*b[3][j];
+    memcpy(c, t, sizeof t);
+}
+
+/* A number word as the transform grammar accepts it: leading white
+** space, the number (§1.4), then end of word or a space/tab/CR/LF
+** followed by anything. */
+static int num_word(const char *s, int want_int)
+{
+    char buf[512];
+    size_t n;
+    while (isspace((unsigned char)*s))
+        s++;
+    n = strcspn(s, " \t\r\n");
+    if (n >= sizeof buf)
+        return 0;
+    memcpy(buf, s, n);
+    buf[n] = '\0';
+    return want_int ? rc_is_int_word(buf) : rc_is_real_word(buf);
+}
+
+/* Does option argv[i] (exactly `name`) have `kinds` ('f' real, 'i'
+** integer) as its following words? */
+static int opt_ok(int argc, char *const *argv, int i, const char *name,
+                  const char *kinds)
+{
+    int k, n = (int)strlen(kinds);
+    if (strcmp(argv[i], name) != 0 || i + n >= argc)
+        return 0;
+    for (k = 0; k < n; k++)
+        if (!num_word(argv[i + 1 + k], kinds[k] == 'i'))
+            return 0;
+    return 1;
+}
+
+static int reps_ok(const char *s)
+{
+    long v = strtol(s, NULL, 10);
+    return v <= RAD_XF_MAXREPS && v >= -RAD_XF_MAXREPS;
+}
+
+/* One walk.  inverse=0: forward (G := G x op, M := M x G);
+** inverse=1: G := op^-1 x G, M := G x M. */
+static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
+{
+    Mat4 grp, op;
+    double gsca = 1.0, d;
+    long reps = 1;
+    int i;
+
+    mat_ident(ret->m);
+    ret->sca = 1.0;
+    mat_ident(grp);
+    for (i = 0; i < argc && argv[i][0] == '-'; i++) {
+        const char *w = argv[i];
+        mat_ident(op);
+        if (opt_ok(argc, argv, i, "-t", "fff")) {
+            op[3][0] = atof(argv[i + 1]);
+            op[3][1] = atof(argv[i + 2]);
+            op[3][2] = atof(argv[i + 3]);
+            if (inverse)
+                op[3][0] = -op[3][0], op[3][1] = -op[3][1], op[3][2] = -op[3][2];
+            i += 3;
+        } else if (w[1] == 'r' && (w[2] == 'x' || w[2] == 'y' || w[2] == 'z')
+                   && opt_ok(argc, argv, i, w, "f") && w[3] == '\0') {
+            /* the axis a -r option turns about; the other two are (p, q) */
+            int p = w[2] == 'x' ? 1 : w[2] == 'y' ? 2 : 0;
+            int q = w[2] == 'x' ? 2 : w[2] == 'y' ? 0 : 1;
+            d = (M_PI / 180.0) * atof(argv[++i]);
+            if (inverse)
+                d = -d;
+            op[p][p] = op[q][q] = cos(d);
+            op[p][q] = sin(d);
+            op[q][p] = -op[p][q];
+        } else if (opt_ok(argc, argv, i, "-s", "f")) {
+            d = atof(argv[i + 1]);
+            if (d == 0.0)
+                break;              /* "-s 0" ends the list, 0 not consumed */
+            i++;
+            if (inverse)
+                d = 1.0 / d;
+            gsca *= d;
+            op[0][0] = op[1][1] = op[2][2] = d;
+        } else if (w[1] == 'm' && (w[2] == 'x' || w[2] == 'y' || w[2] == 'z')
+                   && w[3] == '\0') {
+            int a = w[2] - 'x';
+            gsca *= -1.0;
+            op[a][a] = -1.0;
+        } else if (opt_ok(argc, argv, i, "-i", "i")
+                   && reps_ok(argv[i + 1])) {
+            while (reps-- > 0) {
+                if (inverse)
+                    mat_mul(ret->m, grp, ret->m);
+                else
+                    mat_mul(ret->m, ret->m, grp);
+                ret->sca *= gsca;
+            }
+            reps = strtol(argv[++i], NULL, 10);
+            mat_ident(grp);
+            gsca = 1.0;
+            continue;
+        } else {
+            break;
+        }
+        if (inverse)
+            mat_mul(grp, op, grp);
+        else
+            mat_mul(grp, grp, op);
+    }
+    while (reps-- > 0) {
+        if (inverse)
+            mat_mul(ret->m, grp, ret->m);
+        else
+            mat_mul(ret->m, ret->m, grp);
+        ret->sca *= gsca;
+    }
+    return i;
+}
+
+int rad_xf_parse(RadXf *fwd, RadXf *inv, int argc, char *const *argv)
+{
+    int n = 0;
+    RadXf scratch;
+    n = walk(fwd ? fwd : &scratch, argc, argv, 0);
+    if (inv)
+        n = walk(inv, argc, argv, 1);
+    return n;
+}
+
+void rad_xf_point(const RadXf *x, const double p[3], double out[3])
+{
+    double r[3];
+    int j;
+    for (j = 0; j < 3; j++)
+        r[j] = ((p[0]*x->m[0][j] + p[1]*x->m[1][j]) + p[2]*x->m[2][j]) + x->m[3][j];
+    memcpy(out, r, sizeof r);
+}
+
+void rad_xf_vector(const RadXf *x, const double v[3], double out[3])
+{
+    double r[3];
+    int j;
+    for (j = 0; j < 3; j++)
+        r[j] = (v[0]*x->m[0][j] + v[1]*x->m[1][j]) + v[2]*x->m[2][j];
+    memcpy(out, r, sizeof r);
+}
