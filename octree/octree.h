@@ -84,4 +84,35 @@ const OctInstance *oct_instance(OctTree *t, int32_t i, int load, RcErr *err);
 ** RAYPATH.  Returns an rc_alloc'ed path or NULL. */
 char *oct_find_file(const char *name);
 
+
+/* ==== meshes: .rtm files (mesh.md §3, §4) — octree/rtm.c, owner issue 12 ====
+** A loaded mesh: its octree of triangle IDs (cube parsed from the file's
+** strings), its embedded materials, its patches of vertices. */
+typedef struct RtmMesh RtmMesh;
+/* The cube part of an .rtm only (what oconv reads, mesh.md §4.2): header,
+** magic, cube strings (parsed with atof), uv reals; size <= FTINY fails.
+** cubestr may be NULL. */
+int  oct_mesh_read_cube(const char *path, double org[3], double *size,
+                        char cubestr[4][40], RcErr *err);
+RtmMesh *oct_mesh_read(const char *path, RcErr *err);      /* everything */
+void oct_mesh_free(RtmMesh *m);
+/* The mesh octree: org/size/cubestr, node[] and set[] as in OctTree, the
+** sets holding triangle IDs (scene and cache are unused). */
+const OctTree  *oct_mesh_octree(const RtmMesh *m);
+const RadScene *oct_mesh_materials(const RtmMesh *m);    /* embedded, 0-based */
+long oct_mesh_ntris(const RtmMesh *m);
+/* Triangle ID -> its three vertex IDs and material (-1 void; else an index
+** into oct_mesh_materials).  -1 if the ID names no triangle. */
+int  oct_mesh_tri(const RtmMesh *m, int32_t id, int32_t vid[3], int32_t *mat);
+/* Decoded position of a vertex ID returned by oct_mesh_tri (no checks). */
+const double *oct_mesh_pos(const RtmMesh *m, int32_t vid);
+/* Position, normal, uv of a vertex; returns flags 1 | 2 (normal) | 4 (uv)
+** or -1 for a bad ID.  Any output may be NULL. */
+int  oct_mesh_vertex(const RtmMesh *m, int32_t vid, double pos[3], double nrm[3],
+                     double uv[2]);
+/* Every triangle, patch by patch; stops when fn returns non-zero. */
+typedef int (*OctMeshTriFn)(void *ctx, int32_t id, const int32_t vid[3], int32_t mat);
+int  oct_mesh_triangles(const RtmMesh *m, OctMeshTriFn fn, void *ctx);
+/* ==== end of meshes ==== */
+
 #endif
