@@ -1,0 +1,193 @@
+/*
+** estimate.h — the paper's cost estimate (Reinhard, Kok & Jansen 1996,
+** section 2, eqs 4–8) computed from an octree alone.  Public face of the
+** estimate/ module.
+**
+** The core takes an OctTree and one bounding box per object; it does not
+** care whether the tree was built in memory, read from a .oct or put
+** together by hand in a test.  The pieces of each formula are exposed as
+** small accumulators so each can be checked on its own.
+*/
+#ifndef ESTIMATE_H
+#define ESTIMATE_H
+
+#include <stdio.h>
+#include "rad/rc.h"
+#include "octree/octree.h"
+
+/* ---- eq 4: weighted average depth D̄ = Σ h 4^-h / Σ 4^-h ------------- */
+typedef struct EstDepth {
+    double w;               /* Σ 4^-h, leaves in walk order */
+    double hw;              /* Σ h 4^-h */
+} EstDepth;
+void   est_depth_add(EstDepth *d, int h);
+double est_depth_avg(const EstDepth *d);    /* 0 if no leaves */
+
+/* ---- eq 6: weighted mean blocking factor p̄ ----------------------------
+** The formula weighs by 8^-h (cell volume); the text says "surface",
+** which would be 4^-h.  Both are kept. */
+typedef struct EstMean {
+    double w8, pw8;         /* Σ 8^-h, Σ p 8^-h */
+    double w4, pw4;         /* Σ 4^-h, Σ p 4^-h */
+} EstMean;
+void   est_mean_add(EstMean *m, int h, double p);
+double est_mean_avg8(const EstMean *m);     /* eq 6 as written */
+double est_mean_avg4(const EstMean *m);     /* 4^-h reading */
+
+/* ---- eq 7: traversal cost Ct ------------------------------------------
+** With N = 2^D̄ (not an integer in general) and F = floor(N):
+**   Ct = Σ_{i=1..F} i p (1-p)^(i-1)  +  N (N - F) p (1-p)^(N-F)  +  N (1-p)^N
+** exactly as printed, middle term included. */
+typedef struct EstCt {
+    double n;               /* N = 2^D̄ */
+    double sum, mid, tail;  /* the three terms */
+    double ct;              /* their sum, left to right */
+} EstCt;
+#define EST_CT_MAXN 1e8     /* floor(N) beyond this: refused unless the terms underflow */
+int est_ct(double dbar, double p, EstCt *out, RcErr *err);
+
+/* ---- eq 5: blocking factor of one leaf ---------------------------------
+** An axis-aligned box; lo > hi on any axis means "no box". */
+typedef struct EstBox {
+    double lo[3], hi[3];
+} EstBox;
+void est_box_empty(EstBox *b);
+int  est_box_is_empty(const EstBox *b);
+
+/* A 2-d rectangle on one cell face. */
+typedef struct EstRect {
+    double x0, y0, x1, y1;
+} EstRect;
+
+/* Scratch memory reused from leaf to leaf (the sweep's arrays). */
+typedef struct EstScratch {
+    void  *mem;
+    size_t cap;
+    EstRect *rect;          /* per-leaf projections */
+    size_t caprect;
+    EstBox  *box;           /* per-leaf clipped boxes */
+    size_t capbox;
+    EstRect *proj;          /* their projections on one face */
+    size_t capproj;
+} EstScratch;
+void est_scratch_free(EstScratch *s);
+
+/* Exact area of the union of n rectangles: a sweep over x with a
+** segment tree over the compressed y coordinates, O(n log n).
+** Returns -1 only when out of memory. */
+int est_union_area(const EstRect *r, int n, EstScratch *s, double *area, RcErr *err);
+
+/* The paper's algorithm: a list of boxes and signed overlaps,
+** inclusion–exclusion.  Exact too, but the list can grow as 2^n with
+** overlapping boxes, so it refuses more than maxn rectangles or a list
+** longer than maxlist entries (-1 with err). */
+#define EST_PAPER_MAXN     64
+#define EST_PAPER_MAXLIST  (1L << 20)
+int est_union_area_paper(const EstRect *r, int n, long maxlist, double *area, RcErr *err);
+
+/* p_i of eq 5 for a cell (org, size) holding the given boxes: each box
+** clipped to the cell, projected on the three faces, p = (Ax+Ay+Az)/(3 s²).
+** paper > 0 uses the paper's list algorithm for the union areas, with
+** that many list entries at most; 0 uses the sweep. */
+int est_block_boxes(const EstBox *boxes, int n, const double org[3], double size,
+                    long paper, EstScratch *s, double *p, RcErr *err);
+
+/* ---- object boxes and surfaces (bbox.c, surface.c) -------------------- */
+
+/* The bounding box of object i per the issue's rules: polygon vertices;
+** sphere/bubble centre ± r; cone family the exact box of the end disks;
+** ring its outer disk; instance/mesh the instanced cube's 8 corners through
+** the transform.  Other or rejected objects: an empty box.  Returns 0 or
+** -1 (err) when an instance file cannot be loaded. */
+int est_object_box(OctTree *t, int32_t i, EstBox *b, RcErr *err);
+/* Boxes of all t->scene objects (rc_alloc'ed array of t->scene->nobj). */
+int est_object_boxes(OctTree *t, EstBox **out, RcErr *err);
+
+/* The surface reading (--blocking=area): the contribution of object i to
+** a cell's p: c·A/(6 s²), A the area of the object's surface inside the
+** cell, c = 2 for flat surfaces (both sides), 1 for curved ones (a line
+** crosses them twice); instance/mesh: the clipped box's surface.  So a
+** box gives the same p as eq 5.  See surface.c. */
+double est_object_surface_p(OctTree *t, int32_t i, const EstBox *box,
+                            const double org[3], double size);
+
+/* ---- the machine constants of eq 8 ------------------------------------ */
+typedef struct EstMachine {
+    double alpha, beta;     /* seconds per cell, seconds per test */
+    int    have;            /* 1 if from a calibration file */
+    char   source[512];     /* its path, or "none" */
+} EstMachine;
+/* Read α and β from a calibration file (path NULL: the default place,
+** $RAYCOST_CALIB, $XDG_CONFIG_HOME/raycost/calib.json or
+** ~/.config/raycost/calib.json, the file calibrate/ writes).  Returns 1
+** if loaded, 0 if there is none (have = 0, "none"), -1 if damaged. */
+int est_load_calibration(const char *path, EstMachine *m, RcErr *err);
+
+/* ---- the whole estimate ------------------------------------------------ */
+enum { EST_BLOCK_BOX, EST_BLOCK_AREA, EST_BLOCK_PAPER };
+enum { EST_M_BOX, EST_M_SURFACE, EST_M_PAPER, EST_NMETH };
+
+typedef struct EstOptions {
+    int  blocking;          /* EST_BLOCK_*: which p drives Ct */
+    int  surface;           /* also compute the surface reading (default 1) */
+    long paper_maxlist;     /* guard of the paper algorithm */
+} EstOptions;
+void est_options_default(EstOptions *o);
+
+/* Room for a ray-count model (issue 7): rays a render spawns. */
+typedef struct EstRays {
+    int    have;
+    double rays;            /* predicted rays of the render */
+    char   what[256];       /* how they were predicted */
+} EstRays;
+
+typedef struct EstVariant {
+    int    have;
+    double p8, p4;          /* p̄ with 8^-h and 4^-h weights */
+    EstCt  ct8, ct4;        /* Ct with either p̄ */
+} EstVariant;
+
+typedef struct EstResult {
+    int32_t objects;        /* objects in the scene (or the file's count) */
+    int32_t in_tree;        /* objects found in at least one leaf */
+    long    leaves, full, empty;
+    long    hist[OCT_MAXDEPTH + 1];
+    int     maxdepth;
+    double  sum_n;          /* Σ n_i over leaves */
+    EstDepth depth;
+    double  dbar;           /* eq 4 */
+    EstVariant var[EST_NMETH];
+    int     method;         /* EST_M_* used for the headline figures */
+    double  p8, p4;         /* headline p̄ (eq 6 as written) and 4^-h */
+    EstCt   ct;             /* headline Ct, eq 7 */
+    double  m_all;          /* m̄ over all leaves */
+    double  m_full;         /* m̄ over full leaves */
+    double  mct;            /* m̄Ct: tests per ray */
+    EstMachine machine;
+    double  cray;           /* αCt + βm̄Ct (α = β = 1 when uncalibrated) */
+    EstRays rays;
+    double  seconds;        /* wall time of the estimate itself */
+    double  read_seconds;   /* reading/building the tree (set by the caller) */
+    double  cube_org[3], cube_size;
+    char    source[512];    /* what was estimated */
+    const char *model;      /* --model NAME, or NULL */
+} EstResult;
+
+/* Estimate tree t using boxes[0..nbox-1] (one per object index).  If
+** t->scene is set, the surface reading is computed as well (when asked).
+** Validates the tree (references in range, no shared nodes). */
+int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
+                  const EstOptions *o, EstResult *r, RcErr *err);
+/* Estimate tree t whose objects are in t->scene (boxes computed here). */
+int est_run(OctTree *t, const EstOptions *o, EstResult *r, RcErr *err);
+/* Fill machine-dependent figures (Cray) once r->machine is set. */
+void est_apply_machine(EstResult *r);
+
+/* ---- reports ------------------------------------------------------------ */
+void est_report_text(FILE *fp, const EstResult *r);
+/* One JSON object (keys listed in docs and issue 5) and a newline. */
+void est_report_json(RcBuf *b, const EstResult *r);
+
+int cmd_estimate_main(int argc, char **argv);
+
+#endif

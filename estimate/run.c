@@ -1,0 +1,276 @@
+/*
+** run.c — the whole estimate: one walk over the leaves feeds every
+** accumulator (eq 4 depth, eq 5/6 blocking, the object counts), then
+** eqs 7 and 8 turn the means into costs.
+**
+** The walk is our own rather than oct_leaves so that the estimator
+** checks what it is given: a tree read from a damaged file, or put
+** together by hand, must give an error, not a crash or a loop.
+*/
+#include <math.h>
+#include <string.h>
+
+#include "estimate/estimate.h"
+
+typedef int (*LeafFn)(void *ctx, int h, const double org[3], double size,
+                      const int32_t *set, int n, RcErr *err);
+
+typedef struct Pending {
+    uint32_t node;
+    int      h;
+    double   org[3], size;
+} Pending;
+
+/* Visit the leaves of t in order (children 0..7, bit 0 = x, 1 = y,
+** 2 = z), checking every reference.  Children always come after their
+** parent in oconv's node array and every node is visited at most once. */
+static int walk(const OctTree *t, int32_t nobj, LeafFn fn, void *ctx, RcErr *err)
+{
+    Pending st[8 * (OCT_MAXDEPTH + 1)];
+    size_t visited = 0;
+    int sp = 0;
+
+    if (t->node == NULL || t->nnode == 0)
+        return rc_fail(err, NULL, 0, "octree has no root node");
+    st[sp++] = (Pending){ 0, 0, { t->org[0], t->org[1], t->org[2] }, t->size };
+    while (sp > 0) {
+        Pending c = st[--sp];
+        OctNode nd = t->node[c.node];
+        uint32_t ref = OCT_REF(nd);
+        if (++visited > t->nnode)
+            return rc_fail(err, NULL, 0, "malformed octree: nodes shared or cyclic");
+        switch (OCT_KIND(nd)) {
+        case OCT_EMPTY:
+            if (fn(ctx, c.h, c.org, c.size, NULL, 0, err) < 0)
+                return -1;
+            break;
+        case OCT_FULL: {
+            int32_t n;
+            if ((size_t)ref >= t->nset || (n = t->set[ref]) < 0
+                || (size_t)n > t->nset - ref - 1)
+                return rc_fail(err, NULL, 0, "malformed octree: set %lu out of range",
+                               (unsigned long)ref);
+            for (int32_t j = 1; j <= n; j++)
+                if (t->set[ref + j] < 0 || t->set[ref + j] >= nobj)
+                    return rc_fail(err, NULL, 0, "malformed octree: object %ld in a set "
+                                   "of a tree of %ld objects",
+                                   (long)t->set[ref + j], (long)nobj);
+            if (fn(ctx, c.h, c.org, c.size, t->set + ref + 1, n, err) < 0)
+                return -1;
+            break;
+        }
+        case OCT_TREE: {
+            double half = c.size * 0.5;
+            if (ref <= c.node || (size_t)ref + 8 > t->nnode)
+                return rc_fail(err, NULL, 0, "malformed octree: node %lu has children "
+                               "at %lu", (unsigned long)c.node, (unsigned long)ref);
+            if (c.h >= OCT_MAXDEPTH)
+                return rc_fail(err, NULL, 0, "octree deeper than %d levels", OCT_MAXDEPTH);
+            for (int k = 7; k >= 0; k--) {
+                Pending ch = { ref + (uint32_t)k, c.h + 1, { 0, 0, 0 }, half };
+                for (int a = 0; a < 3; a++)
+                    ch.org[a] = c.org[a] + ((k >> a & 1) ? half : 0.0);
+                st[sp++] = ch;
+            }
+            break;
+        }
+        default:
+            return rc_fail(err, NULL, 0, "malformed octree: node kind 3");
+        }
+    }
+    return 0;
+}
+
+/* ---- the per-leaf work -------------------------------------------------- */
+
+typedef struct Acc {
+    OctTree       *t;
+    const EstBox  *boxes;
+    const EstOptions *o;
+    EstResult     *r;
+    EstMean        mean[EST_NMETH];
+    EstScratch     scr;
+    EstBox        *leafbox;
+    size_t         capleafbox;
+    unsigned char *seen;        /* objects met in some leaf */
+    int            surface;
+} Acc;
+
+static int on_leaf(void *ctx, int h, const double org[3], double size,
+                   const int32_t *set, int n, RcErr *err)
+{
+    Acc *a = ctx;
+    EstResult *r = a->r;
+    double p = 0.0, ps = 0.0, pp = 0.0;
+
+    r->leaves++;
+    r->hist[h]++;
+    if (h > r->maxdepth)
+        r->maxdepth = h;
+    est_depth_add(&r->depth, h);
+    r->sum_n += n;
+    if (n > 0) {
+        r->full++;
+        if ((size_t)n > a->capleafbox
+            && rc_grow((void **)&a->leafbox, &a->capleafbox, (size_t)n, sizeof *a->leafbox) < 0)
+            return rc_fail(err, NULL, 0, "memory limit reached (blocking factor)");
+        for (int j = 0; j < n; j++) {
+            a->leafbox[j] = a->boxes[set[j]];
+            if (!a->seen[set[j]]) {
+                a->seen[set[j]] = 1;
+                r->in_tree++;
+            }
+        }
+        if (est_block_boxes(a->leafbox, n, org, size, 0, &a->scr, &p, err) < 0)
+            return -1;
+        if (a->o->blocking == EST_BLOCK_PAPER
+            && est_block_boxes(a->leafbox, n, org, size, a->o->paper_maxlist,
+                               &a->scr, &pp, err) < 0)
+            return -1;
+        if (a->surface) {
+            for (int j = 0; j < n; j++)
+                ps += est_object_surface_p(a->t, set[j], &a->leafbox[j], org, size);
+            if (ps > 1.0)
+                ps = 1.0;
+        }
+    } else
+        r->empty++;
+    est_mean_add(&a->mean[EST_M_BOX], h, p);
+    est_mean_add(&a->mean[EST_M_SURFACE], h, ps);
+    est_mean_add(&a->mean[EST_M_PAPER], h, pp);
+    return 0;
+}
+
+static int finish(Acc *a, RcErr *err)
+{
+    EstResult *r = a->r;
+    r->dbar = est_depth_avg(&r->depth);
+    r->var[EST_M_BOX].have = 1;
+    r->var[EST_M_SURFACE].have = a->surface;
+    r->var[EST_M_PAPER].have = a->o->blocking == EST_BLOCK_PAPER;
+    for (int m = 0; m < EST_NMETH; m++) {
+        EstVariant *v = &r->var[m];
+        if (!v->have)
+            continue;
+        v->p8 = est_mean_avg8(&a->mean[m]);
+        v->p4 = est_mean_avg4(&a->mean[m]);
+        if (est_ct(r->dbar, v->p8, &v->ct8, err) < 0
+            || est_ct(r->dbar, v->p4, &v->ct4, err) < 0)
+            return -1;
+    }
+    r->method = a->o->blocking == EST_BLOCK_AREA ? EST_M_SURFACE
+              : a->o->blocking == EST_BLOCK_PAPER ? EST_M_PAPER : EST_M_BOX;
+    r->p8 = r->var[r->method].p8;
+    r->p4 = r->var[r->method].p4;
+    r->ct = r->var[r->method].ct8;
+    r->m_all = r->leaves > 0 ? r->sum_n / r->leaves : 0.0;
+    r->m_full = r->full > 0 ? r->sum_n / r->full : 0.0;
+    r->mct = r->m_all * r->ct.ct;
+    est_apply_machine(r);
+    return 0;
+}
+
+void est_options_default(EstOptions *o)
+{
+    memset(o, 0, sizeof *o);
+    o->blocking = EST_BLOCK_BOX;
+    o->surface = 1;
+    o->paper_maxlist = EST_PAPER_MAXLIST;
+}
+
+static void result_init(EstResult *r, const OctTree *t, int32_t nbox)
+{
+    EstMachine keep = r->machine;
+    EstRays rays = r->rays;
+    char src[sizeof r->source];
+    const char *model = r->model;
+    double rs = r->read_seconds;
+    memcpy(src, r->source, sizeof src);
+    memset(r, 0, sizeof *r);
+    r->machine = keep;
+    r->rays = rays;
+    r->model = model;
+    r->read_seconds = rs;
+    memcpy(r->source, src, sizeof src);
+    r->objects = t->scene ? t->scene->nobj : (t->nobj > nbox ? t->nobj : nbox);
+    memcpy(r->cube_org, t->org, sizeof r->cube_org);
+    r->cube_size = t->size;
+}
+
+int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
+                  const EstOptions *o, EstResult *r, RcErr *err)
+{
+    EstOptions def;
+    Acc a;
+    double t0 = rc_now();
+    int rc;
+
+    if (o == NULL) {
+        est_options_default(&def);
+        o = &def;
+    }
+    result_init(r, t, nbox);
+    memset(&a, 0, sizeof a);
+    a.t = t;
+    a.boxes = boxes;
+    a.o = o;
+    a.r = r;
+    a.surface = (o->surface || o->blocking == EST_BLOCK_AREA) && t->scene != NULL;
+    if (o->blocking == EST_BLOCK_AREA && t->scene == NULL)
+        return rc_fail(err, NULL, 0, "--blocking=area needs the objects (a frozen "
+                       "octree or the scene files)");
+    a.seen = rc_calloc((size_t)(nbox > 0 ? nbox : 1), 1);
+    if (a.seen == NULL)
+        return rc_fail(err, NULL, 0, "memory limit reached");
+    rc = walk(t, nbox, on_leaf, &a, err);
+    if (rc == 0)
+        rc = finish(&a, err);
+    est_scratch_free(&a.scr);
+    rc_free(a.leafbox);
+    rc_free(a.seen);
+    r->seconds = rc_now() - t0;
+    return rc;
+}
+
+/* ---- boxes only for the objects that are in the tree -------------------- */
+
+static int mark(void *ctx, int h, const double org[3], double size,
+                const int32_t *set, int n, RcErr *err)
+{
+    unsigned char *need = ctx;
+    (void)h; (void)org; (void)size; (void)err;
+    for (int j = 0; j < n; j++)
+        need[set[j]] = 1;
+    return 0;
+}
+
+int est_run(OctTree *t, const EstOptions *o, EstResult *r, RcErr *err)
+{
+    int32_t n = t->scene ? t->scene->nobj : 0;
+    double t0 = rc_now();
+    unsigned char *need;
+    EstBox *boxes;
+    int rc = -1;
+
+    if (t->scene == NULL)
+        return rc_fail(err, NULL, 0, "the octree's objects are not loaded");
+    need = rc_calloc((size_t)(n > 0 ? n : 1), 1);
+    boxes = rc_alloc((size_t)(n > 0 ? n : 1) * sizeof *boxes);
+    if (need == NULL || boxes == NULL) {
+        rc_fail(err, NULL, 0, "memory limit reached (%ld object boxes)", (long)n);
+        goto done;
+    }
+    if (walk(t, n, mark, need, err) < 0)
+        goto done;
+    for (int32_t i = 0; i < n; i++) {
+        est_box_empty(&boxes[i]);
+        if (need[i] && est_object_box(t, i, &boxes[i], err) < 0)
+            goto done;
+    }
+    rc = est_run_boxes(t, boxes, n, o, r, err);
+    r->seconds = rc_now() - t0;
+done:
+    rc_free(need);
+    rc_free(boxes);
+    return rc;
+}

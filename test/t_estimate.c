@@ -1,0 +1,366 @@
+/*
+** t_estimate.c — the paper's cost estimate (estimate/): each formula on
+** octrees built by hand, with the expected figures worked out in the
+** comments; the sweep against the paper's list algorithm; the CLI on the
+** fixtures.
+*/
+#include "test/tst.h"
+#include "estimate/estimate.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- hand-built trees --------------------------------------------------- */
+
+typedef struct Hand {
+    OctTree t;
+    OctNode node[64];
+    int32_t set[64];
+} Hand;
+
+static void hand_init(Hand *h)
+{
+    memset(h, 0, sizeof *h);
+    h->t.size = 1.0;                    /* the unit cube at the origin */
+    h->t.node = h->node;
+    h->t.set = h->set;
+    h->t.nnode = 1;                     /* root EMPTY until set */
+}
+
+/* A FULL leaf holding objects objs[0..n-1]; returns the node word. */
+static OctNode hand_set(Hand *h, const int32_t *objs, int n)
+{
+    size_t at = h->t.nset;
+    h->set[at] = n;
+    memcpy(h->set + at + 1, objs, (size_t)n * sizeof *objs);
+    h->t.nset += (size_t)n + 1;
+    return OCT_MAKE(OCT_FULL, at);
+}
+
+/* Make node k a TREE of 8 new EMPTY children; returns the first child. */
+static uint32_t hand_split(Hand *h, uint32_t k)
+{
+    uint32_t c = (uint32_t)h->t.nnode;
+    for (int i = 0; i < 8; i++)
+        h->node[c + i] = OCT_MAKE(OCT_EMPTY, 0);
+    h->t.nnode += 8;
+    h->node[k] = OCT_MAKE(OCT_TREE, c);
+    return c;
+}
+
+static EstBox box(double x0, double y0, double z0, double x1, double y1, double z1)
+{
+    EstBox b = { { x0, y0, z0 }, { x1, y1, z1 } };
+    return b;
+}
+
+static int run(Tst *t, Hand *h, const EstBox *b, int nb, EstResult *r)
+{
+    RcErr err;
+    EstOptions o;
+    est_options_default(&o);
+    memset(r, 0, sizeof *r);
+    if (est_run_boxes(&h->t, b, nb, &o, r, &err) < 0) {
+        char m[1200];
+        FAILF("est_run_boxes: %s", rc_err_text(&err, m, sizeof m));
+        return -1;
+    }
+    return 0;
+}
+
+/* One full cell, the root, with a box [.25,.75]^3 in the unit cube.
+**   k = 1 leaf at h = 0: D = 0 (eq 4), N = 2^0 = 1.
+**   Each projection is a .5 x .5 square: Ax = Ay = Az = .25,
+**   p = (.25+.25+.25)/(3·1) = .25 (eq 5), p̄ = .25 with either weight.
+**   Eq 7 with N = F = 1: sum = 1·p·(1-p)^0 = .25, mid = 1·0·… = 0,
+**   tail = 1·(1-p)^1 = .75, Ct = 1 (one cell, whatever p).
+**   m̄ = 1 over all and full leaves, m̄Ct = 1; Cray (α = β = 1) = 2. */
+TEST(estimate_single_full_cell)
+{
+    Hand h;
+    EstResult r;
+    int32_t o0[] = { 0 };
+    EstBox b[] = { box(.25, .25, .25, .75, .75, .75) };
+    hand_init(&h);
+    h.node[0] = hand_set(&h, o0, 1);
+    if (run(t, &h, b, 1, &r) < 0)
+        return;
+    CHECK_EQ_INT(r.leaves, 1);
+    CHECK_EQ_INT(r.full, 1);
+    CHECK_EQ_INT(r.empty, 0);
+    CHECK(r.dbar == 0.0);
+    CHECK_NEAR(r.p8, 0.25, 1e-15);
+    CHECK_NEAR(r.p4, 0.25, 1e-15);
+    CHECK(r.ct.n == 1.0);
+    CHECK_NEAR(r.ct.sum, 0.25, 1e-15);
+    CHECK(r.ct.mid == 0.0);
+    CHECK_NEAR(r.ct.tail, 0.75, 1e-15);
+    CHECK_NEAR(r.ct.ct, 1.0, 1e-15);
+    CHECK(r.m_all == 1.0 && r.m_full == 1.0);
+    CHECK_NEAR(r.mct, 1.0, 1e-15);
+    CHECK_NEAR(r.cray, 2.0, 1e-15);
+    CHECK_EQ_INT(r.in_tree, 1);
+}
+
+/* A balanced tree: the root split once, children 0..3 each hold one
+** object whose box covers the child (p = 1), children 4..7 are empty.
+**   All 8 leaves at h = 1: D = (8·1·¼)/(8·¼) = 1, N = 2, F = 2.
+**   p̄ = (4·1·⅛)/(8·⅛) = .5 (eq 6), and .5 with 4^-h weights too.
+**   Eq 7: sum = 1·.5·1 + 2·.5·.5 = 1, mid = 2·(2-2)·… = 0,
+**   tail = 2·.5² = .5, Ct = 1.5.
+**   m̄ = 4/8 = .5 (1 per full leaf), m̄Ct = .75. */
+TEST(estimate_balanced_tree)
+{
+    Hand h;
+    EstResult r;
+    EstBox b[4];
+    uint32_t c;
+    hand_init(&h);
+    c = hand_split(&h, 0);
+    for (int k = 0; k < 4; k++) {
+        int32_t o = k;
+        double x = (k & 1) * .5, y = (k >> 1 & 1) * .5;
+        h.node[c + k] = hand_set(&h, &o, 1);
+        b[k] = box(x, y, 0, x + .5, y + .5, .5);
+    }
+    if (run(t, &h, b, 4, &r) < 0)
+        return;
+    CHECK_EQ_INT(r.leaves, 8);
+    CHECK_EQ_INT(r.full, 4);
+    CHECK_EQ_INT(r.hist[1], 8);
+    CHECK(r.dbar == 1.0);
+    CHECK(r.p8 == 0.5 && r.p4 == 0.5);
+    CHECK(r.ct.n == 2.0);
+    CHECK_NEAR(r.ct.sum, 1.0, 1e-15);
+    CHECK(r.ct.mid == 0.0);
+    CHECK_NEAR(r.ct.tail, 0.5, 1e-15);
+    CHECK_NEAR(r.ct.ct, 1.5, 1e-15);
+    CHECK(r.m_all == 0.5 && r.m_full == 1.0);
+    CHECK_NEAR(r.mct, 0.75, 1e-15);
+}
+
+/* An unbalanced tree: root split, its child 0 split again.  Leaves:
+** 7 at h = 1 and 8 at h = 2; one object fills leaf (h = 2, child 0).
+**   Σ4^-h = 7/4 + 8/16 = 2.25, Σh4^-h = 7/4 + 16/16 = 2.75,
+**   D = 2.75/2.25 = 11/9, N = 2^(11/9) ≈ 2.333, F = 2.
+**   Σ8^-h = 7/8 + 8/64 = 1 (the volumes), so p̄ = 1·(1/64)/1 = 1/64;
+**   with 4^-h weights p̄ = (1/16)/2.25 = 1/36.
+**   Eq 7, p = 1/64: sum = p + 2p(1-p), mid = N(N-2)p(1-p)^(N-2),
+**   tail = N(1-p)^N.  m̄ = 1/15, 1 per full leaf. */
+TEST(estimate_unbalanced_depth)
+{
+    Hand h;
+    EstResult r;
+    int32_t o0[] = { 0 };
+    EstBox b[] = { box(0, 0, 0, .25, .25, .25) };
+    uint32_t c, g;
+    double p = 1.0 / 64, n = pow(2.0, 11.0 / 9);
+    hand_init(&h);
+    c = hand_split(&h, 0);
+    g = hand_split(&h, c);
+    h.node[g] = hand_set(&h, o0, 1);
+    if (run(t, &h, b, 1, &r) < 0)
+        return;
+    CHECK_EQ_INT(r.leaves, 15);
+    CHECK_EQ_INT(r.hist[1], 7);
+    CHECK_EQ_INT(r.hist[2], 8);
+    CHECK_EQ_INT(r.maxdepth, 2);
+    CHECK_NEAR(r.dbar, 11.0 / 9, 1e-15);
+    CHECK_NEAR(r.p8, 1.0 / 64, 1e-17);
+    CHECK_NEAR(r.p4, 1.0 / 36, 1e-17);
+    CHECK_NEAR(r.ct.n, n, 1e-14);
+    CHECK_NEAR(r.ct.sum, p + 2 * p * (1 - p), 1e-15);
+    CHECK_NEAR(r.ct.mid, n * (n - 2) * p * pow(1 - p, n - 2), 1e-15);
+    CHECK_NEAR(r.ct.tail, n * pow(1 - p, n), 1e-14);
+    CHECK_NEAR(r.m_all, 1.0 / 15, 1e-16);
+    CHECK(r.m_full == 1.0);
+}
+
+/* Two overlapping boxes in the unit cell, A = [0,.5]^3, B = [.25,.75]^3.
+**   On every face: A .25 + B .25 - overlap [.25,.5]² .0625 = .4375,
+**   so p = 3·.4375/3 = .4375.  The paper's list algorithm agrees. */
+TEST(estimate_two_overlapping_boxes)
+{
+    EstBox b[] = { box(0, 0, 0, .5, .5, .5), box(.25, .25, .25, .75, .75, .75) };
+    double org[3] = { 0, 0, 0 }, p = -1, pp = -1;
+    EstScratch s = { 0 };
+    RcErr err;
+    CHECK(est_block_boxes(b, 2, org, 1.0, 0, &s, &p, &err) == 0);
+    CHECK(est_block_boxes(b, 2, org, 1.0, EST_PAPER_MAXLIST, &s, &pp, &err) == 0);
+    CHECK_NEAR(p, 0.4375, 1e-15);
+    CHECK_NEAR(pp, 0.4375, 1e-15);
+    est_scratch_free(&s);
+}
+
+/* A box covering the cell: [-5,5]^3 clipped to the unit cell is the cell,
+** each face fully covered, p = 1.  A single root leaf: N = 1 and
+** Ct = 1·1·1 + 0 + 1·0^1 = 1.  A box sticking out on one side,
+** [-1,.5]x[.25,.75]x[0,1], clips to [0,.5]x[.25,.75]x[0,1]:
+** yz face .5·1, zx face 1·.5, xy face .5·.5 -> p = 1.25/3. */
+TEST(estimate_box_covering_cell)
+{
+    Hand h;
+    EstResult r;
+    int32_t o0[] = { 0 };
+    EstBox b[] = { box(-5, -5, -5, 5, 5, 5) }, c = box(-1, .25, 0, .5, .75, 1);
+    double org[3] = { 0, 0, 0 }, p;
+    EstScratch s = { 0 };
+    RcErr err;
+    hand_init(&h);
+    h.node[0] = hand_set(&h, o0, 1);
+    if (run(t, &h, b, 1, &r) < 0)
+        return;
+    CHECK(r.p8 == 1.0);
+    CHECK(r.ct.sum == 1.0 && r.ct.mid == 0.0 && r.ct.tail == 0.0);
+    CHECK(r.ct.ct == 1.0);
+    CHECK(est_block_boxes(&c, 1, org, 1.0, 0, &s, &p, &err) == 0);
+    CHECK_NEAR(p, 1.25 / 3, 1e-15);
+    /* a box that misses the cell, or no box at all, blocks nothing */
+    c = box(2, 2, 2, 3, 3, 3);
+    CHECK(est_block_boxes(&c, 1, org, 1.0, 0, &s, &p, &err) == 0 && p == 0.0);
+    est_box_empty(&c);
+    CHECK(est_block_boxes(&c, 1, org, 1.0, 0, &s, &p, &err) == 0 && p == 0.0);
+    est_scratch_free(&s);
+}
+
+/* Eq 7 by itself.  p = 0: nothing blocks, Ct = N (all tail): D = 2 gives 4.
+** p = 1: the first cell blocks, Ct = 1.  D = 1.5, p = .5: N = 2√2, F = 2,
+** sum = .5 + 2·.5·.5 = 1, mid = N(N-2)·.5·.5^(N-2), tail = N·.5^N. */
+TEST(estimate_ct_formula)
+{
+    EstCt c;
+    RcErr err;
+    double n = 2 * sqrt(2.0);
+    CHECK(est_ct(2.0, 0.0, &c, &err) == 0 && c.ct == 4.0 && c.sum == 0 && c.mid == 0);
+    CHECK(est_ct(3.0, 1.0, &c, &err) == 0 && c.ct == 1.0);
+    CHECK(est_ct(1.5, 0.5, &c, &err) == 0);
+    CHECK_NEAR(c.n, n, 1e-15);
+    CHECK_NEAR(c.sum, 1.0, 1e-15);
+    CHECK_NEAR(c.mid, n * (n - 2) * 0.5 * pow(0.5, n - 2), 1e-15);
+    CHECK_NEAR(c.tail, n * pow(0.5, n), 1e-15);
+    CHECK_NEAR(c.ct, (c.sum + c.mid) + c.tail, 0);
+    CHECK(est_ct(-1, 0.5, &c, &err) < 0);
+    CHECK(est_ct(1, 1.5, &c, &err) < 0);
+    /* deep trees: 2^40 cells are summed until (1-p)^i underflows */
+    CHECK(est_ct(40, 0.5, &c, &err) == 0);
+    CHECK_NEAR(c.sum, 2.0, 1e-12);      /* Σ i p q^(i-1) -> 1/p */
+    CHECK(est_ct(60, 1e-12, &c, &err) < 0);     /* too many to sum: refused */
+}
+
+/* Eqs 4 and 6 accumulators alone. */
+TEST(estimate_depth_and_mean)
+{
+    EstDepth d = { 0, 0 };
+    EstMean m = { 0, 0, 0, 0 };
+    CHECK(est_depth_avg(&d) == 0.0 && est_mean_avg8(&m) == 0.0);
+    est_depth_add(&d, 0);               /* w 1,   hw 0   */
+    est_depth_add(&d, 2);               /* w 1/16, hw 1/8 */
+    CHECK_NEAR(est_depth_avg(&d), (1.0 / 8) / (17.0 / 16), 1e-16);
+    est_mean_add(&m, 0, 0.5);           /* 8^0: 1,  4^0: 1 */
+    est_mean_add(&m, 1, 1.0);           /* 8^-1: 1/8, 4^-1: 1/4 */
+    CHECK_NEAR(est_mean_avg8(&m), (0.5 + 0.125) / 1.125, 1e-16);
+    CHECK_NEAR(est_mean_avg4(&m), (0.5 + 0.25) / 1.25, 1e-16);
+}
+
+/* ---- sweep vs the paper's algorithm -------------------------------------- */
+
+static unsigned rng_state = 12345;
+static double rnd(void)
+{
+    rng_state = rng_state * 1103515245u + 12345u;
+    return (rng_state >> 8) / 16777216.0;
+}
+
+/* Coordinates on a 1/16 grid half the time, so edges coincide often. */
+static double coord(void)
+{
+    double x = rnd();
+    return rnd() < 0.5 ? floor(x * 16) / 16 : x;
+}
+
+TEST(estimate_sweep_vs_paper)
+{
+    EstScratch s = { 0 };
+    RcErr err;
+    int trials = 0;
+    for (int trial = 0; trial < 2000; trial++) {
+        EstRect r[14];
+        int n = 1 + (int)(rnd() * 14);
+        double a, b;
+        for (int i = 0; i < n; i++) {
+            double x0 = coord(), x1 = coord(), y0 = coord(), y1 = coord();
+            r[i] = (EstRect){ fmin(x0, x1), fmin(y0, y1), fmax(x0, x1), fmax(y0, y1) };
+        }
+        if (est_union_area(r, n, &s, &a, &err) < 0) {
+            FAILF("sweep failed");
+            break;
+        }
+        if (est_union_area_paper(r, n, EST_PAPER_MAXLIST, &b, &err) < 0)
+            continue;           /* too many overlaps for the paper's list */
+        trials++;
+        if (!(fabs(a - b) <= 1e-12 * (1 + fabs(a)))) {
+            FAILF("trial %d, %d rects: sweep %.17g paper %.17g", trial, n, a, b);
+            break;
+        }
+        if (!(a >= 0 && a <= 1 + 1e-12))
+            FAILF("union area %g outside [0,1]", a);
+    }
+    CHECK(trials > 1500);
+    /* identical squares: union = one square; the paper's list doubles */
+    {
+        EstRect q[40];
+        double a;
+        for (int i = 0; i < 40; i++)
+            q[i] = (EstRect){ .1, .2, .6, .4 };
+        CHECK(est_union_area(q, 40, &s, &a, &err) == 0);
+        CHECK_NEAR(a, .5 * .2, 1e-15);
+        CHECK(est_union_area_paper(q, 10, EST_PAPER_MAXLIST, &a, &err) == 0);
+        CHECK_NEAR(a, .5 * .2, 1e-12);
+        CHECK(est_union_area_paper(q, 40, EST_PAPER_MAXLIST, &a, &err) < 0);
+        CHECK(strstr(err.msg, "--blocking=box") != NULL);
+    }
+    est_scratch_free(&s);
+}
+
+/* Many boxes in one cell: the sweep stays exact (a checkerboard of
+** disjoint squares and a copy shifted onto itself). */
+TEST(estimate_sweep_many)
+{
+    EstScratch s = { 0 };
+    EstRect r[512];
+    RcErr err;
+    double a;
+    int n = 0;
+    for (int i = 0; i < 16; i++)
+        for (int j = 0; j < 16; j++)
+            if ((i + j) % 2 == 0)
+                r[n++] = (EstRect){ i / 16.0, j / 16.0, (i + 1) / 16.0, (j + 1) / 16.0 };
+    memcpy(r + n, r, (size_t)n * sizeof *r);
+    CHECK(est_union_area(r, 2 * n, &s, &a, &err) == 0);
+    CHECK_NEAR(a, 0.5, 1e-15);
+    est_scratch_free(&s);
+}
+
+/* Damaged trees give errors, not crashes or loops. */
+TEST(estimate_malformed_trees)
+{
+    Hand h;
+    EstResult r;
+    EstBox b[] = { box(0, 0, 0, 1, 1, 1) };
+    RcErr err;
+    int32_t o5[] = { 5 };
+    hand_init(&h);
+    h.node[0] = OCT_MAKE(OCT_TREE, 0);          /* its own child */
+    h.t.nnode = 9;
+    CHECK(est_run_boxes(&h.t, b, 1, NULL, &r, &err) < 0);
+    hand_init(&h);
+    h.node[0] = hand_set(&h, o5, 1);            /* object 5 of 1 */
+    CHECK(est_run_boxes(&h.t, b, 1, NULL, &r, &err) < 0);
+    hand_init(&h);
+    h.node[0] = OCT_MAKE(OCT_FULL, 40);         /* set past the end */
+    CHECK(est_run_boxes(&h.t, b, 1, NULL, &r, &err) < 0);
+    hand_init(&h);
+    h.node[0] = OCT_MAKE(3, 0);
+    CHECK(est_run_boxes(&h.t, b, 1, NULL, &r, &err) < 0);
+}
