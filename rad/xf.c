@@ -31,15 +31,19 @@ static void mat_ident(Mat4 m)
             m[i][j] = i == j ? 1.0 : 0.0;
 }
 
-/* c = a x b, sums left to right; c may alias a or b. */
+/* c = a x b; c may alias a or b.  Each element is formed the way the
+** stock (FMA-contracted) binaries form it (mesh.md §7):
+** fma(a3,b3, fma(a2,b2, fma(a0,b0, a1*b1))).  This is what makes the
+** confirmed example of spec §7.2 come out exactly; the strict sum
+** reproduces the fixtures as well, but not that example. */
 static void mat_mul(Mat4 c, Mat4 a, Mat4 b)
 {
     Mat4 t;
     int i, j;
     for (i = 0; i < 4; i++)
         for (j = 0; j < 4; j++)
-            t[i][j] = ((a[i][0]*b[0][j] + a[i][1]*b[1][j]) + a[i][2]*b[2][j])
-                      + a[i][3]*b[3][j];
+            t[i][j] = fma(a[i][3], b[3][j], fma(a[i][2], b[2][j],
+                          fma(a[i][0], b[0][j], a[i][1]*b[1][j])));
     memcpy(c, t, sizeof t);
 }
 
@@ -168,12 +172,15 @@ int rad_xf_parse(RadXf *fwd, RadXf *inv, int argc, char *const *argv)
     return n;
 }
 
+/* Points and vectors: out_j = fma(p2, M2j, fma(p0, M0j, p1*M1j)) (+ M3j
+** for points, a separate addition), again the stock form (mesh.md §7). */
 void rad_xf_point(const RadXf *x, const double p[3], double out[3])
 {
     double r[3];
     int j;
     for (j = 0; j < 3; j++)
-        r[j] = ((p[0]*x->m[0][j] + p[1]*x->m[1][j]) + p[2]*x->m[2][j]) + x->m[3][j];
+        r[j] = fma(p[2], x->m[2][j], fma(p[0], x->m[0][j], p[1]*x->m[1][j]))
+               + x->m[3][j];
     memcpy(out, r, sizeof r);
 }
 
@@ -182,6 +189,6 @@ void rad_xf_vector(const RadXf *x, const double v[3], double out[3])
     double r[3];
     int j;
     for (j = 0; j < 3; j++)
-        r[j] = (v[0]*x->m[0][j] + v[1]*x->m[1][j]) + v[2]*x->m[2][j];
+        r[j] = fma(v[2], x->m[2][j], fma(v[0], x->m[0][j], v[1]*x->m[1][j]));
     memcpy(out, r, sizeof r);
 }

@@ -370,7 +370,7 @@ static int do_command(XfRun *r, const char *name, int line, const char *dir,
         rc = rc_fail(err, name, line, "memory limit reached");
     if (rc == 0)
         rc = xf_text(r, cmd, dir, sub.s ? sub.s : "", sub.len, depth + 1, err);
-    if (rc < 0)
+    if (rc < 0 && strncmp(err->msg, "in '", 4) != 0)    /* the innermost context only */
         rc_err_wrap(err, name, line, "in '%.200s'", cmd);
     rc_buf_free(&sub);
     return rc;
