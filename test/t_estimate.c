@@ -364,3 +364,102 @@ TEST(estimate_malformed_trees)
     h.node[0] = OCT_MAKE(3, 0);
     CHECK(est_run_boxes(&h.t, b, 1, NULL, &r, &err) < 0);
 }
+
+/* ---- objects: boxes and the surface reading ----------------------------- */
+
+static int32_t add(RadScene *sc, int type, int nf, const double *f)
+{
+    RcErr err;
+    int32_t i = rad_add_object(sc, type, RAD_VOID, "o", 0, NULL, nf, f, &err);
+    return i;
+}
+
+/* Each object alone in the unit cell: p by boxes (eq 5) and by surface.
+**   square [.25,.75]² at z = .5: box flat, only the xy face, .25/3 = 1/12;
+**     surface 2·.25/6 = 1/12 — the two agree for a face-parallel polygon.
+**   the same square shifted to x in [-.5,.5]: clipped to [0,.5]x[.25,.75],
+**     area .25 either way: 1/12 and 1/12.
+**   sphere at the centre, r = .25: box .25; surface 4π·.0625/6 = π/24.
+**   cylinder (.5,.5,.25)-(.5,.5,.75), r = .1: box .2·.5 + .5·.2 + .2·.2
+**     = .24, /3 = .08; surface 2π·.1·.5/6 = π/60.
+**   ring at the centre, normal z, radii .1 and .2: box .4·.4/3 = .16/3;
+**     surface 2·π(.04 - .01)/6 = π/100.
+**   sphere r = .25 centred on the face x = 0: its box clips to
+**     [0,.25]x[.25,.75]², faces .5·.5 + .5·.25 + .25·.5 = .5, p = 1/6;
+**     half its surface is inside: π/48 up to the 512-point sampling. */
+TEST(estimate_surface_reading)
+{
+    static const double sq[] = { .25, .25, .5, .75, .25, .5, .75, .75, .5, .25, .75, .5 };
+    static const double sq2[] = { -.5, .25, .5, .5, .25, .5, .5, .75, .5, -.5, .75, .5 };
+    static const double sph[] = { .5, .5, .5, .25 };
+    static const double cyl[] = { .5, .5, .25, .5, .5, .75, .1 };
+    static const double ring[] = { .5, .5, .5, 0, 0, 1, .1, .2 };
+    static const double half[] = { 0, .5, .5, .25 };
+    struct { int type, nf; const double *f; double pbox, psurf, tol; } c[] = {
+        { RAD_POLYGON, 12, sq, 1.0 / 12, 1.0 / 12, 1e-15 },
+        { RAD_POLYGON, 12, sq2, 1.0 / 12, 1.0 / 12, 1e-15 },
+        { RAD_SPHERE, 4, sph, .25, M_PI / 24, 1e-15 },
+        { RAD_CYLINDER, 7, cyl, .08, M_PI / 60, 1e-15 },
+        { RAD_RING, 8, ring, .16 / 3, M_PI / 100, 1e-15 },
+        { RAD_SPHERE, 4, half, 1.0 / 6, M_PI / 48, 0.03 * M_PI / 48 },
+    };
+    for (size_t k = 0; k < sizeof c / sizeof c[0]; k++) {
+        Hand h;
+        EstResult r;
+        EstBox b;
+        RcErr err;
+        int32_t o;
+        hand_init(&h);
+        h.t.scene = rad_scene_new(NULL);
+        o = add(h.t.scene, c[k].type, c[k].nf, c[k].f);
+        CHECK(o == 0);
+        h.node[0] = hand_set(&h, &o, 1);
+        CHECK(est_object_box(&h.t, 0, &b, &err) == 0);
+        if (run(t, &h, &b, 1, &r) == 0) {
+            if (!(fabs(r.p8 - c[k].pbox) <= 1e-15))
+                FAILF("case %zu: box p %.17g, expected %.17g", k, r.p8, c[k].pbox);
+            if (!(fabs(r.var[EST_M_SURFACE].p8 - c[k].psurf) <= c[k].tol))
+                FAILF("case %zu: surface p %.17g, expected %.17g", k,
+                      r.var[EST_M_SURFACE].p8, c[k].psurf);
+        }
+        rad_scene_free(h.t.scene);
+    }
+}
+
+/* The bounding boxes of the issue's rules.
+**   cone (0,0,0)-(1,0,0), radii .5, .25: axis x, so x in [0,1] exactly
+**     and y, z within ±.5 (the larger end disk).
+**   cylinder (0,0,0)-(1,1,0), r = 1: unit axis (1,1,0)/√2, the disks reach
+**     1·sqrt(1 - ½) = √½ along x and y, 1 along z.
+**   ring at (1,2,3), normal z, radii 1, 2: the outer disk, ±2 in x, y, 0 in z.
+**   sphere (1,1,1) r = -2 (flipped to a bubble): ±2. */
+TEST(estimate_object_boxes)
+{
+    static const double cone[] = { 0, 0, 0, 1, 0, 0, .5, .25 };
+    static const double cyl[] = { 0, 0, 0, 1, 1, 0, 1 };
+    static const double ring[] = { 1, 2, 3, 0, 0, 1, 1, 2 };
+    static const double sph[] = { 1, 1, 1, -2 };
+    double s = sqrt(0.5);
+    struct { int type, nf; const double *f; double lo[3], hi[3]; } c[] = {
+        { RAD_CONE, 8, cone, { 0, -.5, -.5 }, { 1, .5, .5 } },
+        { RAD_CYLINDER, 7, cyl, { -s, -s, -1 }, { 1 + s, 1 + s, 1 } },
+        { RAD_RING, 8, ring, { -1, 0, 3 }, { 3, 4, 3 } },
+        { RAD_SPHERE, 4, sph, { -1, -1, -1 }, { 3, 3, 3 } },
+    };
+    OctTree tr;
+    memset(&tr, 0, sizeof tr);
+    tr.scene = rad_scene_new(NULL);
+    rc_set_warnings(0);
+    for (size_t k = 0; k < sizeof c / sizeof c[0]; k++) {
+        EstBox b;
+        RcErr err;
+        int32_t o = add(tr.scene, c[k].type, c[k].nf, c[k].f);
+        CHECK(est_object_box(&tr, o, &b, &err) == 0);
+        for (int a = 0; a < 3; a++)
+            if (!(fabs(b.lo[a] - c[k].lo[a]) <= 1e-12 && fabs(b.hi[a] - c[k].hi[a]) <= 1e-12))
+                FAILF("case %zu axis %d: [%g, %g], expected [%g, %g]", k, a,
+                      b.lo[a], b.hi[a], c[k].lo[a], c[k].hi[a]);
+    }
+    rc_set_warnings(1);
+    rad_scene_free(tr.scene);
+}
