@@ -1,0 +1,286 @@
+/*
+** cell.c — oconv's cube tests (spec §2.6): does object i touch the cube
+** (org, size)?  Strict double arithmetic in the spec's order; the answers
+** decide the tree, so every comparison and every sum is as written there.
+*/
+#include <math.h>
+#include <string.h>
+
+#include "octree/octint.h"
+
+#define FTINY RC_FTINY
+#define ROOT3 1.732050808
+
+int oct_loc(const double p[3], const double lo[3], const double hi[3])
+{
+    int code = 0;
+    for (int i = 0; i < 3; i++) {
+        if (p[i] < lo[i] - FTINY)
+            code |= 1 << (2 * i);
+        else if (p[i] > hi[i] + FTINY)
+            code |= 2 << (2 * i);
+    }
+    return code;
+}
+
+int oct_clip(const double a0[3], const double b0[3], const double lo[3], const double hi[3])
+{
+    double pa[3], pb[3], *a = pa, *b = pb, *tp;
+    int la, lb, tl, chops = 0;
+    memcpy(pa, a0, sizeof pa);
+    memcpy(pb, b0, sizeof pb);
+    la = oct_loc(a, lo, hi);
+    lb = oct_loc(b, lo, hi);
+    for (;;) {
+        int i;
+        double plane, d;
+        if (la == 0 && lb == 0)
+            return 1;
+        if ((la & lb) || chops >= 6)
+            return 0;
+        if (la == 0) {
+            tp = a; a = b; b = tp;
+            tl = la; la = lb; lb = tl;
+        }
+        for (i = 0; i < 3; i++)
+            if (la & (3 << (2 * i)))
+                break;
+        plane = (la & (1 << (2 * i))) ? lo[i] : hi[i];
+        d = (plane - a[i]) / (b[i] - a[i]);
+        a[i] = plane;
+        for (int j = 0; j < 3; j++)
+            if (j != i)
+                a[j] = a[j] + (b[j] - a[j]) * d;
+        la = oct_loc(a, lo, hi);
+        chops++;
+    }
+}
+
+static double dist2(const double u[3], const double v[3])
+{
+    double d[3] = { v[0] - u[0], v[1] - u[1], v[2] - u[2] };
+    return rc_dot(d, d);
+}
+
+double oct_dist2lseg(const double p[3], const double a[3], const double b[3])
+{
+    double d = dist2(a, b), d1 = dist2(a, p), d2 = dist2(b, p), e;
+    if (d2 > d1) {
+        if (d2 - d1 > d)
+            return d1;
+    } else if (d1 - d2 > d)
+        return d2;
+    e = d + d1 - d2;
+    return d1 - 0.25 * e * e / d;
+}
+
+/* ---- polygon -------------------------------------------------------------- */
+
+int oct_cube_face(const RadFace *f, const double org[3], double size)
+{
+    double lo[3], hi[3], A[3], B[3], P[3], d1, d2;
+    int all = ~0, i, j;
+
+    if (f->area == 0.0)
+        return OCT_MISS;
+    for (j = 0; j < 3; j++) {
+        lo[j] = org[j] - FTINY;
+        hi[j] = (lo[j] + size) + 2.0 * FTINY;
+    }
+    for (i = 0; i < f->nv; i++) {
+        int c = oct_loc(f->v + 3 * i, lo, hi);
+        if (c == 0)
+            return OCT_HIT;
+        all &= c;
+    }
+    if (all)
+        return OCT_MISS;
+    for (i = 0; i < f->nv; i++) {
+        const double *a = f->v + 3 * i;
+        const double *b = f->v + 3 * (i + 1 < f->nv ? i + 1 : 0);
+        if (oct_clip(a, b, lo, hi))
+            return OCT_HIT;
+    }
+    for (j = 0; j < 3; j++) {
+        if (f->norm[j] > 0.0) {
+            A[j] = lo[j]; B[j] = hi[j];
+        } else {
+            A[j] = hi[j]; B[j] = lo[j];
+        }
+    }
+    d1 = rc_dot(A, f->norm) - f->offset;
+    if (d1 > FTINY)
+        return OCT_MISS;
+    d2 = rc_dot(B, f->norm) - f->offset;
+    if (d2 < -FTINY)
+        return OCT_MISS;
+    for (j = 0; j < 3; j++)
+        P[j] = (A[j] * d2 - B[j] * d1) / (d2 - d1);
+    return rad_inside_face(f, P) ? OCT_HIT : OCT_MISS;
+}
+
+/* ---- sphere ----------------------------------------------------------------- */
+
+int oct_cube_sphere(const double c[3], double r, const double org[3], double size)
+{
+    double h = (ROOT3 / 2) * size, v[3], w[3], D, x;
+    if (r <= FTINY && r >= -FTINY)
+        return OCT_MISS;
+    for (int i = 0; i < 3; i++)
+        v[i] = (org[i] + size * 0.5) - c[i];
+    D = rc_dot(v, v);
+    x = r + h + FTINY;
+    if (D > x * x)
+        return OCT_MISS;
+    if (h < r) {
+        x = r - h - FTINY;
+        if (D < x * x)
+            return OCT_MISS;
+        x = r + FTINY;
+        if (D < x * x)
+            return OCT_HIT;
+    }
+    for (int i = 0; i < 3; i++) {
+        if (c[i] < org[i])
+            w[i] = org[i] - c[i];
+        else if (c[i] > org[i] + size)
+            w[i] = c[i] - (org[i] + size);
+        else
+            w[i] = 0.0;
+    }
+    x = r + FTINY;
+    return rc_dot(w, w) <= x * x ? OCT_HIT : OCT_MISS;
+}
+
+/* ---- cone family -------------------------------------------------------------- */
+
+static int cone_rec(const RadCone *c, const double org[3], double size, double mincusize,
+                    int depth)
+{
+    double half = size * 0.5, p[3], u[3], t, rb = half * ROOT3;
+    int i;
+    for (i = 0; i < 3; i++)
+        p[i] = org[i] + half;
+    for (i = 0; i < 3; i++)
+        u[i] = p[i] - c->p0[i];
+    t = rc_dot(u, c->ad);
+    for (i = 0; i < 3; i++)
+        u[i] = u[i] - t * c->ad[i];
+    if (rc_normalize(u) != 0.0) {
+        double e0[3], e1[3], hi[3], x = rb + FTINY;
+        for (i = 0; i < 3; i++) {
+            e0[i] = c->r0 * u[i] + c->p0[i];
+            e1[i] = c->r1 * u[i] + c->p1[i];
+        }
+        if (oct_dist2lseg(p, e0, e1) > x * x)
+            return OCT_MISS;
+        for (i = 0; i < 3; i++)
+            hi[i] = org[i] + size;
+        if (oct_clip(e0, e1, org, hi))
+            return OCT_HIT;
+    }
+    /* Bounded depth only matters when mincusize <= 0 (oconv recurses on). */
+    if (half < mincusize || depth >= 4 * OCT_MAXDEPTH)
+        return OCT_HIT;
+    for (int k = 0; k < 8; k++) {
+        double co[3];
+        oct_child_org(org, size, k, co);
+        if (cone_rec(c, co, half, mincusize, depth + 1) != OCT_MISS)
+            return OCT_HIT;
+    }
+    return OCT_MISS;
+}
+
+int oct_cube_cone(const RadCone *c, const double org[3], double size, double mincusize)
+{
+    return cone_rec(c, org, size, mincusize, 0);
+}
+
+/* ---- instance / mesh --------------------------------------------------------- */
+
+static void xf_pt(const double m[4][4], const double p[3], double o[3])
+{
+    for (int j = 0; j < 3; j++)
+        o[j] = ((p[0] * m[0][j] + p[1] * m[1][j]) + p[2] * m[2][j]) + m[3][j];
+}
+
+static void corner(const double org[3], double s, int k, double out[3])
+{
+    out[0] = (k & 1) ? org[0] + s : org[0];
+    out[1] = (k & 2) ? org[1] + s : org[1];
+    out[2] = (k & 4) ? org[2] + s : org[2];
+}
+
+int oct_cube_instance(const OctInstance *in, const double org[3], double size)
+{
+    double ihi[3], hi[3], p[3], q[3], fc[8][3];
+    int k, nout = 0, all = ~0, code;
+    static const int start[4] = { 0, 3, 5, 6 };
+
+    for (k = 0; k < 3; k++) {
+        ihi[k] = in->org[k] + in->size;
+        hi[k] = org[k] + size;
+    }
+    for (k = 0; k < 8; k++) {
+        corner(org, size, k, p);
+        xf_pt(in->inv.m, p, q);
+        code = oct_loc(q, in->org, ihi);
+        if (code) {
+            nout++;
+            all &= code;
+        }
+    }
+    if (nout == 0)
+        return OCT_IN;
+    if (nout < 8)
+        return OCT_HIT;
+    if (all)
+        return OCT_MISS;
+    all = ~0;
+    for (k = 0; k < 8; k++) {
+        corner(in->org, in->size, k, p);
+        xf_pt(in->fwd.m, p, fc[k]);
+        code = oct_loc(fc[k], org, hi);
+        if (code == 0)
+            return OCT_HIT;
+        all &= code;
+    }
+    if (all)
+        return OCT_MISS;
+    for (int v = 0; v < 4; v++)
+        for (int j = 1; j <= 4; j <<= 1)
+            if (oct_clip(fc[start[v]], fc[start[v] ^ j], org, hi))
+                return OCT_HIT;
+    return OCT_MISS;
+}
+
+/* ---- dispatch -------------------------------------------------------------- */
+
+int oct_cube_test(OctCtx *ctx, int32_t i, const double org[3], double size)
+{
+    RadScene *sc = ctx->t->scene;
+    RadObj *o = &sc->obj[i];
+    int r;
+
+    switch (o->type) {
+    case RAD_POLYGON:
+        if ((r = rad_prepare(sc, i, ctx->err)) <= 0)
+            return r;
+        return oct_cube_face(rad_face(sc, i), org, size);
+    case RAD_SPHERE: case RAD_BUBBLE:
+        if ((r = rad_prepare(sc, i, ctx->err)) <= 0)
+            return r;
+        return oct_cube_sphere(o->fargs, o->fargs[3], org, size);
+    case RAD_CONE: case RAD_CUP: case RAD_CYLINDER: case RAD_TUBE: case RAD_RING:
+        if ((r = rad_prepare(sc, i, ctx->err)) <= 0)
+            return r;
+        return oct_cube_cone(rad_cone(sc, i), org, size, ctx->mincusize);
+    case RAD_INSTANCE: case RAD_MESH: {
+        const OctInstance *in = oct_instance(ctx->t, i, 0, ctx->err);
+        if (in == NULL)
+            return -1;
+        return oct_cube_instance(in, org, size);
+    }
+    }
+    return OCT_MISS;
+}
