@@ -58,12 +58,13 @@ static void header_cmdline(RcBuf *b, int argc, char **argv, int last)
 }
 
 /* Everything after the OBJ is read: cube, output, octree, patches. */
-static int make_mesh(MeshBuild *mb, const char *outname, const char *cmdline,
-                     int stats, RcErr *err, int *status)
+static int make_mesh(MeshBuild *mb, const char *inname, const char *outname,
+                     const char *cmdline, int stats, RcErr *err, int *status)
 {
     FILE *fp = stdout;
     int rc = -1;
     *status = 1;
+    if (mb->ntri == 0) return rc_fail(err, inname, 0, "no polygons in mesh");
     if (mesh_bounds(mb, err)) return -1;
     if (outname && !(fp = fopen(outname, "wb"))) {
         *status = 2;
@@ -137,7 +138,7 @@ int cmd_obj2mesh_main(int argc, char **argv)
     rc_buf_free(&text);
     if (rc) goto fail;
     if (cmd.oom) { rc_fail(&err, NULL, 0, "memory limit reached"); goto fail; }
-    if (make_mesh(&mb, out, cmd.s, stats, &err, &status)) goto fail;
+    if (make_mesh(&mb, in ? in : "<stdin>", out, cmd.s, stats, &err, &status)) goto fail;
     rc_buf_free(&cmd);
     mesh_build_free(&mb);
     return 0;
