@@ -200,7 +200,7 @@ static int count(Reader *r, const RadObj *o, const char *what, long *n)
     if (got < 0)
         return -1;
     if (got == 0)
-        return rc_fail(r->err, r->src->name, r->lx.line,
+        return rc_fail(r->err, r->src->name, r->lx.word_line,
                        "bad arguments for %s '%s': end of input before the %s count",
                        rad_type_name(o->type), o->id, what);
     if (!rc_is_int_word(r->w))
@@ -226,7 +226,7 @@ static int count(Reader *r, const RadObj *o, const char *what, long *n)
 
 static int premature_end(Reader *r, const RadObj *o, const char *what, long k, long n)
 {
-    return rc_fail(r->err, r->src->name, r->lx.line,
+    return rc_fail(r->err, r->src->name, r->lx.word_line,
                    "bad arguments for %s '%s': end of input after %ld of %ld %s",
                    rad_type_name(o->type), o->id, k, n, what);
 }
@@ -303,7 +303,7 @@ static int read_alias(Reader *r, RadObj *o, const char *modword, int32_t mod)
     int32_t ref;
     int got = word(r);
     if (got <= 0)
-        return got < 0 ? -1 : rc_fail(r->err, r->src->name, r->lx.line,
+        return got < 0 ? -1 : rc_fail(r->err, r->src->name, r->lx.word_line,
                                       "alias '%s': end of input before the aliased name", o->id);
     ref = rad_lookup(sc, r->w);
     if (ref == RAD_VOID)
@@ -342,14 +342,14 @@ static int read_object(Reader *r)
     if ((got = word(r)) < 0)
         return -1;
     if (got == 0)
-        return rc_fail(r->err, r->src->name, r->lx.line,
+        return rc_fail(r->err, r->src->name, r->lx.word_line,
                        "end of input after modifier '%s' (object type missing)", modword);
     if ((o.type = rad_type_index(r->w)) < 0)
         return rc_fail(r->err, r->src->name, r->lx.word_line, "unknown type '%s'", r->w);
     if ((got = word(r)) < 0 || no_tab(r, "identifier") < 0)
         return -1;
     if (got == 0)
-        return rc_fail(r->err, r->src->name, r->lx.line,
+        return rc_fail(r->err, r->src->name, r->lx.word_line,
                        "end of input in %s record (identifier missing)",
                        rad_type_name(o.type));
     if (rad_is_modifier(o.type) && (!strcmp(r->w, "void") || !strcmp(r->w, "inherit")))
@@ -382,6 +382,11 @@ static void wrap_command_error(RcErr *err, const Src *src, int line, const char 
 {
     char inner[sizeof err->msg + sizeof err->file + 32], msg[sizeof err->msg];
     const char *tail;
+    if (!err->file[0] && strncmp(err->msg, "command '", 9) == 0) {
+        snprintf(msg, sizeof msg, "%s", err->msg);     /* names the command itself */
+        rc_fail(err, src->name, line, "%s", msg);
+        return;
+    }
     if (inner_name && strcmp(err->file, inner_name) == 0 && err->line > 0)
         snprintf(inner, sizeof inner, "line %d of its output: %s", err->line, err->msg);
     else
