@@ -306,7 +306,8 @@ static void check_aux_files(RadCheck *ck, const RadObj *o)
         }
         OBJ_WARN(o, "%s '%s': file '%s' not found along RAYPATH (needed to render%s)",
                  rad_type_name(o->type), o->id, o->sargs[i],
-                 strstr(o->sargs[i], "/") ? "" : "; a Radiance library file?");
+                 strchr(o->sargs[i], '/') || !strstr(o->sargs[i], ".cal")
+                 ? "" : "; a Radiance library file?");
     }
 }
 

@@ -667,3 +667,187 @@ TEST(rad_scene_chairpart)
     if (chdir(old) != 0)
         FAILF("cannot return to %s", old);
 }
+
+/* ---- raycost check ------------------------------------------------------- */
+
+static void write_file(const char *dir, const char *name, const char *text)
+{
+    char path[1024];
+    FILE *fp;
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    fp = fopen(path, "w");
+    if (fp) {
+        fputs(text, fp);
+        fclose(fp);
+    }
+}
+
+/* Run `raycost check [opts] name` in dir; return status, stderr in *err. */
+static int run_check(const char *dir, const char *opts, const char *name, char **out,
+                     char **err)
+{
+    char cmd[9000];
+    snprintf(cmd, sizeof cmd, "cd '%s' && timeout 60 '%s' check %s %s", dir, tst_raycost(),
+             opts, name);
+    return tst_run(cmd, out, NULL, err);
+}
+
+/* The file must make check fail, with stderr holding `where` (file:line:)
+** followed somewhere by `what`. */
+static void bad_scene(Tst *t, const char *name, const char *text, const char *opts,
+                      const char *where, const char *what)
+{
+    const char *dir = tst_tmpdir();
+    char *out = NULL, *err = NULL;
+    int st;
+    if (text)
+        write_file(dir, name, text);
+    st = run_check(dir, opts, name, &out, &err);
+    if (st == 0 || st == -1 || st >= 124)
+        FAILF("%s: exit status %d (want 1)", name, st);
+    if (!err || !strstr(err, where) || !strstr(strstr(err, where), what))
+        FAILF("%s: stderr '%s' lacks '%s ... %s'", name, err ? err : "", where, what);
+    free(out);
+    free(err);
+}
+
+TEST(rad_check_bad_inputs)
+{
+    bad_scene(t, "quote.rad", "void plastic red\n0\n0\n5 .5 .5 .5 0 0\n\n"
+              "red sphere \"s1 0 0 4 0 0 0 1\n", "", "quote.rad:6:", "unterminated quote");
+    bad_scene(t, "few.rad", "void plastic red\n0\n0\n5 .5 .5 .5\n0\n", "",
+              "few.rad:5:", "end of input after 4 of 5 reals");
+    bad_scene(t, "nonnum.rad", "void plastic red\n0\n0\n5 .5 .5 x5 0 0\n", "",
+              "nonnum.rad:4:", "'x5' is not a number");
+    bad_scene(t, "unkmod.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+              "blue sphere s 0 0 4 0 0 0 1\n", "", "unkmod.rad:2:", "undefined modifier 'blue'");
+    bad_scene(t, "unktype.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+              "red sphear s 0 0 4 0 0 0 1\n", "", "unktype.rad:2:", "unknown type 'sphear'");
+    bad_scene(t, "missing.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n\n!xform nothere.rad\n",
+              "", "missing.rad:3:", "nothere.rad");
+    bad_scene(t, "nothere.rad", NULL, "", "nothere.rad", "cannot open");
+    bad_scene(t, "self.rad", "# includes itself\n!xform -t 1 0 0 self.rad\n", "",
+              "self.rad:2:", "nested deeper than 32");
+    bad_scene(t, "hostile.rad", "void plastic red 0 0 9999999999 1 2 3\n", "",
+              "hostile.rad:1:", "too large");
+    bad_scene(t, "hostile2.rad", "void polygon p 0 0 2000000 1 2 3\n", "",
+              "hostile2.rad:1:", "left");
+    bad_scene(t, "hostile3.rad", "void plastic red 99999999999999999999999 a\n", "",
+              "hostile3.rad:1:", "too large");
+    bad_scene(t, "gensurf.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+              "!gensurf red s '0' '0' 't' 4 4\n", "", "gensurf.rad:2: command 'gensurf red",
+              "not run; pass --allow-commands to run shell commands from scene files");
+    bad_scene(t, "degen.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+              "red polygon p 0 0 6 0 0 0 1 0 0\n", "", "degen.rad:2:", "3 or more vertices");
+    bad_scene(t, "noinst.rad", "void instance i 1 nothere.oct 0 0\n", "",
+              "noinst.rad:1:", "cannot find octree 'nothere.oct'");
+    write_file(tst_tmpdir(), "part.rad", "# a part\n\nred sphear s 0 0 4 0 0 0 1\n");
+    bad_scene(t, "nested.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+              "!xform -a 2 -t 1 0 0 part.rad\n", "", "nested.rad:2: in '!xform -a 2 -t 1 0 0 "
+              "part.rad': part.rad:3:", "sphear");
+}
+
+/* Each fixture scene: check exits 0 and lists as many objects as the
+** frozen octree holds. */
+TEST(rad_check_fixture_scenes)
+{
+    static const char *names[] = { "prims", "chair", "inst", "cmds", "office", "balls",
+                                   "terrain" };
+    size_t k;
+    for (k = 0; k < sizeof names / sizeof names[0]; k++) {
+        char rad[64], oct[64], dir[4096], want[64], *slash, *out = NULL, *err = NULL;
+        OctCounts oc;
+        const char *p;
+        int st;
+        snprintf(oct, sizeof oct, "octrees/%s.oct", names[k]);
+        snprintf(rad, sizeof rad, "scenes/%s.rad", names[k]);
+        if ((p = tst_fixture(oct)) == NULL || oct_counts(p, &oc) < 0) {
+            tst_note(t, "%s: octree missing, skipped", names[k]);
+            continue;
+        }
+        free(oc.mod);
+        free(oc.nsargs);
+        if ((p = tst_fixture(rad)) == NULL) {
+            tst_note(t, "%s: scene missing, skipped", names[k]);
+            continue;
+        }
+        snprintf(dir, sizeof dir, "%s", p);
+        slash = strrchr(dir, '/');
+        *slash = '\0';
+        snprintf(rad, sizeof rad, "%s.rad", names[k]);
+        st = run_check(dir, "", rad, &out, &err);
+        snprintf(want, sizeof want, "objects: %ld\n", oc.nobj);
+        if (st != 0 || !out || !strstr(out, want) || !strstr(out, ": usable"))
+            FAILF("%s: status %d, stdout '%.300s', stderr '%.300s'", names[k], st,
+                  out ? out : "", err ? err : "");
+        free(out);
+        free(out = err = NULL);
+        st = run_check(dir, "--json", rad, &out, &err);
+        snprintf(want, sizeof want, "\"objects\": %ld,", oc.nobj);
+        if (st != 0 || !out || !strstr(out, want) || !strstr(out, "\"usable\": true"))
+            FAILF("%s --json: status %d, stdout '%.300s'", names[k], st, out ? out : "");
+        free(out);
+        free(err);
+    }
+}
+
+/* What Radiance accepts gives warnings and exit 0. */
+TEST(rad_check_warnings)
+{
+    const char *dir = tst_tmpdir();
+    char *out = NULL, *err = NULL;
+    int st;
+    write_file(dir, "warn.rad",
+               "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+               "void plastic spare 0 0 5 .5 .5 .5 0 0\n"
+               "red polygon flat 0 0 9 0 0 0 1 0 0 2 0 0\n"                   /* 3 */
+               "red polygon bent 0 0 12 0 0 0 1 0 0 1 1 0 0 1 .5\n"           /* 4 */
+               "red sphere zero 0 0 4 0 0 0 0\n"                              /* 5 */
+               "red sphere neg 0 0 4 0 0 0 -1\n"                              /* 6 */
+               "red cone c 0 0 8 1 1 1 1 1 1 1 .5\n"                          /* 7 */
+               "red cylinder cy 0 0 7 0 0 0 0 0 1 0\n"                        /* 8 */
+               "void sphere nomat 0 0 4 0 0 0 1\n"                            /* 9 */
+               "void colorpict pic 7 r g b nothere.hdr picture.cal u v 0 0\n");
+    st = run_check(dir, "", "warn.rad", &out, &err);
+    CHECK_EQ_INT(st, 0);
+    CHECK(err && strstr(err, "warn.rad:3: warning: polygon 'flat' has zero area"));
+    CHECK(err && strstr(err, "warn.rad:4: warning: polygon 'bent' is badly non-planar"));
+    CHECK(err && strstr(err, "warn.rad:5: warning: sphere 'zero' has zero radius"));
+    CHECK(err && strstr(err, "warn.rad:6: warning: sphere 'neg' has negative radius"));
+    CHECK(err && strstr(err, "warn.rad:7: warning: cone 'c' has a zero-length axis"));
+    CHECK(err && strstr(err, "warn.rad:8: warning: cylinder 'cy'"));
+    CHECK(err && strstr(err, "warn.rad:9: warning: sphere 'nomat' has modifier void"));
+    CHECK(err && strstr(err, "warn.rad:10: warning: colorpict 'pic': file 'nothere.hdr'"));
+    CHECK(out && strstr(out, "materials unused: 1\n  spare"));
+    CHECK(out && strstr(out, "9 warnings: usable"));
+    free(out);
+    free(err);
+    st = run_check(dir, "--json", "warn.rad", &out, &err);
+    CHECK_EQ_INT(st, 0);
+    CHECK(out && strstr(out, "\"usable\": true") && strstr(out, "\"sphere\": 3")
+          && strstr(out, "{\"file\": \"warn.rad\", \"line\": 3, \"message\": \"polygon 'flat'"));
+    free(out);
+    free(err);
+}
+
+/* With --allow-commands other commands run through sh, in place. */
+TEST(rad_check_shell_commands)
+{
+    const char *dir = tst_tmpdir();
+    char *out = NULL, *err = NULL;
+    int st;
+    write_file(dir, "sh.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+               "!echo red sphere s1 0 0 4 1 2 3 \\\n  4\n"
+               "!printf 'red sphere s2 0 0 4 1 2 3 4\\n' | cat\n"
+               "red sphere s3 0 0 4 0 0 0 1\n");
+    st = run_check(dir, "--allow-commands", "sh.rad", &out, &err);
+    CHECK_EQ_INT(st, 0);
+    CHECK(out && strstr(out, "objects: 4\n") && strstr(out, "sphere              3"));
+    free(out);
+    free(err);
+    write_file(dir, "shbad.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+               "!echo red sphere s1 0 0 4 1 2 3 q\n");
+    bad_scene(t, "shbad.rad", NULL, "--allow-commands", "shbad.rad:2: in '!echo red sphere",
+              "line 1 of its output: bad arguments for sphere 's1'");
+    bad_scene(t, "shbad.rad", NULL, "", "shbad.rad:2: command 'echo red sphere", "not run");
+}
