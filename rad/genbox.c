@@ -6,10 +6,12 @@
 ** "pulled in by the bevel", bit i says "at the far side".  The same code
 ** names the vertex in the primitive's identifier, so the names are part
 ** of the output contract and follow from the face tables below.
-** The tessellated variants (-o, or rounding finer than one segment) go
-** through a converter the spec does not describe; they are refused.
+** The tessellated variants (-o, or rounding finer than one segment) are
+** not in the spec; rounding level 2 (-n 3, -n 4) is done as the fixture
+** shows (genround.c), the rest is refused rather than guessed.
 */
 #include "rad/rad.h"
+#include "rad/genround.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -136,7 +138,7 @@ int rad_genbox_main(int argc, char **argv, RcBuf *out, RcErr *err)
 {
     const char *prog = argc > 0 ? argv[0] : "genbox";
     Box b;
-    int i, round = 0, obj = 0, nseg = 1, level;
+    int i, round = 0, obj = 0, smooth = 0, nseg = 1, level;
 
     if (argc < 6)
         return usage(err, prog);
@@ -155,7 +157,7 @@ int rad_genbox_main(int argc, char **argv, RcBuf *out, RcErr *err)
         } else if (!strcmp(a, "-o")) {
             obj = 1;
         } else if (!strcmp(a, "-s")) {
-            /* smoothing: only the tessellated output uses it */
+            smooth = 1;     /* only the tessellated output uses it */
         } else if ((!strcmp(a, "-b") || !strcmp(a, "-r")) && i + 1 < argc) {
             if ((b.bevel = atof(argv[i + 1])) <= 0.0)
                 return usage(err, prog);
@@ -179,10 +181,14 @@ int rad_genbox_main(int argc, char **argv, RcBuf *out, RcErr *err)
         while ((m >>= 1) != 0)
             level++;
     }
-    if (obj || level > 1)
-        return rc_fail(err, NULL, 0, "genbox: -r with -n >= 3 / -i / -o not supported");
+    if (obj || (level > 1 && (b.rev || smooth || level != 2)))
+        return rc_fail(err, NULL, 0, "genbox: tessellated output (-o, or -r with -i, -s or "
+                       "-n > 4) not supported; -r with -n 3 or 4 is");
     header(out, argc, argv);
-    write_box(out, &b, round);
+    if (level > 1)
+        genbox_round(out, b.mat, b.name, b.size, b.bevel, level);
+    else
+        write_box(out, &b, round);
     if (out->oom)
         return rc_fail(err, NULL, 0, "genbox: memory limit reached");
     return 0;
