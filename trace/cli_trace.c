@@ -1,0 +1,328 @@
+/*
+** cli_trace.c — `raycost trace`: render a scene at low resolution with the
+** mini tracer, every ray through the Radiance-exact walk, and report the
+** cells, full cells and tests per ray, by ray kind and overall.
+*/
+#include "trace/mini.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char usage_text[] =
+"usage: raycost trace [view options] [-x X -y Y] [-ab N] [-ad N] [-lr N] [-lw W]\n"
+"                     [-s seed] [-t threads] [-q] [-w] [--json] scene.oct|scene.rad\n"
+"                     [-o out.hdr|out.ppm]\n"
+"\n"
+"Renders one ray per pixel (pixel centres) with a small ray tracer whose every\n"
+"ray -- primary, shadow, diffuse, specular, transmitted -- goes through the\n"
+"Radiance-exact octree walk, and reports cells, full cells and tests per ray.\n"
+"\n"
+"view:  -vtv (perspective, default) | -vtl (parallel), -vp x y z, -vd x y z,\n"
+"       -vu x y z, -vh deg, -vv deg, -vs s, -vl l, -vo fore, -va aft, -vf file\n"
+"       (a view file: VIEW= line or rpict/rview command line)\n"
+"-x -y  maximum resolution (default 512 512); one axis shrinks so pixels are\n"
+"       square, as rpict does with -pa 1\n"
+"-ab N  diffuse bounces (default 0)      -ad N  rays per diffuse hit (default 512)\n"
+"-lr N  ray depth limit (default 7; 0 = none, capped at 64)\n"
+"-lw W  do not spawn rays of weight below W (default 0.002)\n"
+"-s N   random seed (default 1): the same seed gives the same image and\n"
+"       counts for any thread count\n"
+"-t N   threads (default: all cores)     -q  no progress line\n"
+"-w     no warnings                      --json  report as one JSON object\n"
+"-o F   write the image: .hdr/.pic (Radiance RGBE, run-length), .unf (flat\n"
+"       RGBE), .ppm (tone-mapped P6)\n"
+"A .rad input is built in memory as oconv would (default -n 6 -r 16384).\n"
+"Patterns and textures are ignored; see docs/trace.md for what is shaded how.\n";
+
+typedef struct Opts {
+    TrcView view;
+    int    xres, yres, ab, ad, lr, nthreads, quiet, json;
+    double lw;
+    uint64_t seed;
+    const char *scene, *out;
+} Opts;
+
+static int int_arg(int argc, char **argv, int i, int lo, int hi, int *v, RcErr *err)
+{
+    char *end;
+    long x;
+    if (i + 1 >= argc)
+        return rc_fail(err, NULL, 0, "trace: %s needs a number", argv[i]);
+    x = strtol(argv[i + 1], &end, 10);
+    if (*end || end == argv[i + 1] || x < lo || x > hi)
+        return rc_fail(err, NULL, 0, "trace: %s %s: want an integer in %d..%d",
+                       argv[i], argv[i + 1], lo, hi);
+    *v = (int)x;
+    return 0;
+}
+
+static int parse(Opts *o, int argc, char **argv, RcErr *err)
+{
+    int i, k, t;
+    memset(o, 0, sizeof *o);
+    trc_view_default(&o->view);
+    o->xres = o->yres = 512;
+    o->ad = 512;
+    o->lr = 7;
+    o->lw = 2e-3;
+    o->seed = 1;
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (a[0] != '-' || !a[1]) {
+            if (o->scene)
+                return rc_fail(err, NULL, 0, "trace: more than one scene ('%s', '%s')",
+                               o->scene, a);
+            o->scene = a;
+            continue;
+        }
+        if ((k = trc_view_option(&o->view, argc - i, argv + i, err)) < 0)
+            return -1;
+        if (k > 0) {
+            i += k - 1;
+            continue;
+        }
+        if (!strcmp(a, "-x") || !strcmp(a, "-y")) {
+            if (int_arg(argc, argv, i, 1, 16384, a[1] == 'x' ? &o->xres : &o->yres, err) < 0)
+                return -1;
+            i++;
+        } else if (!strcmp(a, "-ab")) {
+            if (int_arg(argc, argv, i, 0, 16, &o->ab, err) < 0)
+                return -1;
+            i++;
+        } else if (!strcmp(a, "-ad")) {
+            if (int_arg(argc, argv, i, 1, 1 << 20, &o->ad, err) < 0)
+                return -1;
+            i++;
+        } else if (!strcmp(a, "-lr")) {
+            if (int_arg(argc, argv, i, 0, 64, &o->lr, err) < 0)
+                return -1;
+            i++;
+        } else if (!strcmp(a, "-t")) {
+            if (int_arg(argc, argv, i, 1, 256, &o->nthreads, err) < 0)
+                return -1;
+            i++;
+        } else if (!strcmp(a, "-s")) {
+            if (int_arg(argc, argv, i, 0, 2147483647, &t, err) < 0)
+                return -1;
+            o->seed = (uint64_t)t;
+            i++;
+        } else if (!strcmp(a, "-lw")) {
+            char *end;
+            if (i + 1 >= argc)
+                return rc_fail(err, NULL, 0, "trace: -lw needs a number");
+            o->lw = strtod(argv[++i], &end);
+            if (*end || !(o->lw >= 0 && o->lw < 1))
+                return rc_fail(err, NULL, 0, "trace: -lw %s: want a number in [0, 1)", argv[i]);
+        } else if (!strcmp(a, "-o")) {
+            if (i + 1 >= argc)
+                return rc_fail(err, NULL, 0, "trace: -o needs a file name");
+            o->out = argv[++i];
+        } else if (!strcmp(a, "-q")) {
+            o->quiet = 1;
+        } else if (!strcmp(a, "-w")) {
+            rc_set_warnings(0);
+        } else if (!strcmp(a, "--json")) {
+            o->json = 1;
+        } else {
+            return rc_fail(err, NULL, 0, "trace: unknown option %s (try -h)", a);
+        }
+    }
+    if (!o->scene)
+        return rc_fail(err, NULL, 0, "trace: no scene given (try -h)");
+    return 0;
+}
+
+static int ends_with(const char *s, const char *e)
+{
+    size_t n = strlen(s), k = strlen(e);
+    return n >= k && !strcmp(s + n - k, e);
+}
+
+/* The octree of the scene: read a .oct, or build one from scene text. */
+static OctTree *load(const char *path, RcErr *err)
+{
+    OctTree *t = NULL;
+    if (!ends_with(path, ".oct")) {
+        OctParams p;
+        RadScene *sc = rad_scene_new(NULL);
+        if (!sc) {
+            rc_fail(err, NULL, 0, "memory limit reached");
+            return NULL;
+        }
+        if (rad_read_input(sc, path, err) < 0) {
+            rad_scene_free(sc);
+            return NULL;
+        }
+        oct_params_default(&p);
+        if (oct_build(&t, sc, &p, err) < 0)
+            return NULL;
+        return t;
+    }
+    if (oct_read(&t, path, 2, NULL, err) < 0)
+        return NULL;
+    return t;
+}
+
+static void json_str(FILE *fp, const char *s)
+{
+    putc('"', fp);
+    for (; *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            fprintf(fp, "\\%c", c);
+        else if (c < 0x20)
+            fprintf(fp, "\\u%04x", c);
+        else
+            putc(c, fp);
+    }
+    putc('"', fp);
+}
+
+static double per(int64_t a, int64_t n)
+{
+    return n ? (double)a / (double)n : 0.0;
+}
+
+static void json_kind(FILE *fp, const TrcKindCount *k)
+{
+    fprintf(fp, "{\"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, \"tests\": %lld, "
+            "\"cells_per_ray\": %.6f, \"fullcells_per_ray\": %.6f, \"tests_per_ray\": %.6f}",
+            (long long)k->rays, (long long)k->cells, (long long)k->fullcells,
+            (long long)k->tests, per(k->cells, k->rays), per(k->fullcells, k->rays),
+            per(k->tests, k->rays));
+}
+
+static void total(const TrcCounts *c, TrcKindCount *all)
+{
+    memset(all, 0, sizeof *all);
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        all->rays += c->k[k].rays;
+        all->cells += c->k[k].cells;
+        all->fullcells += c->k[k].fullcells;
+        all->tests += c->k[k].tests;
+    }
+}
+
+static void report_json(FILE *fp, const Opts *o, const TrcRenderParams *rp,
+                        const TrcRenderResult *res, int nsrc)
+{
+    TrcKindCount all;
+    total(&res->cnt, &all);
+    fprintf(fp, "{\"scene\": ");
+    json_str(fp, o->scene);
+    fprintf(fp, ", \"xres\": %d, \"yres\": %d, \"ab\": %d, \"ad\": %d, \"lr\": %d, "
+            "\"seed\": %llu, \"threads\": %d, \"sources\": %d,\n",
+            rp->xres, rp->yres, o->ab, o->ad, o->lr, (unsigned long long)o->seed,
+            res->nthreads, nsrc);
+    fprintf(fp, " \"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, \"tests\": %lld,\n"
+            " \"cells_per_ray\": %.6f, \"fullcells_per_ray\": %.6f, \"tests_per_ray\": %.6f,\n"
+            " \"seconds\": %.6f, \"cpu_seconds\": %.6f, \"rays_per_second\": %.1f,\n"
+            " \"by_kind\": {",
+            (long long)all.rays, (long long)all.cells, (long long)all.fullcells,
+            (long long)all.tests, per(all.cells, all.rays), per(all.fullcells, all.rays),
+            per(all.tests, all.rays), res->wall, res->cpu,
+            res->wall > 0 ? all.rays / res->wall : 0.0);
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        fprintf(fp, "%s\n  \"%s\": ", k ? "," : "", trc_kind_name[k]);
+        json_kind(fp, &res->cnt.k[k]);
+    }
+    fprintf(fp, "}}\n");
+}
+
+static void text_row(FILE *fp, const char *name, const TrcKindCount *k)
+{
+    fprintf(fp, "  %-12s %12lld %10.4f %14.4f %10.4f\n", name, (long long)k->rays,
+            per(k->cells, k->rays), per(k->fullcells, k->rays), per(k->tests, k->rays));
+}
+
+static void report_text(FILE *fp, const Opts *o, const TrcRenderParams *rp,
+                        const TrcRenderResult *res, int nsrc)
+{
+    TrcKindCount all;
+    total(&res->cnt, &all);
+    fprintf(fp, "raycost trace: %s, %d x %d pixels, -ab %d -ad %d -lr %d -s %llu, "
+            "%d light source%s, %d thread%s\n", o->scene, rp->xres, rp->yres, o->ab, o->ad,
+            o->lr, (unsigned long long)o->seed, nsrc, nsrc == 1 ? "" : "s",
+            res->nthreads, res->nthreads == 1 ? "" : "s");
+    fprintf(fp, "  %-12s %12s %10s %14s %10s\n", "rays", "count", "cells/ray",
+            "fullcells/ray", "tests/ray");
+    for (int k = 0; k < TRC_NKINDS; k++)
+        text_row(fp, trc_kind_name[k], &res->cnt.k[k]);
+    text_row(fp, "all", &all);
+    fprintf(fp, "  %.3f s wall, %.3f s cpu, %.0f rays/s\n", res->wall, res->cpu,
+            res->wall > 0 ? all.rays / res->wall : 0.0);
+}
+
+static void command_line(RcBuf *b, int argc, char **argv)
+{
+    rc_buf_puts(b, "raycost");
+    for (int i = 0; i < argc; i++) {
+        rc_buf_putc(b, ' ');
+        rad_quote_word(b, argv[i]);
+    }
+}
+
+static int run(const Opts *o, int argc, char **argv, RcErr *err)
+{
+    TrcShadeParams sp = { o->ab, o->ad, o->lr, o->lw };
+    TrcRenderParams rp;
+    TrcRenderResult res;
+    TrcImage img = { 0, 0, NULL };
+    TrcScene *ts = NULL;
+    TrcStage *st = NULL;
+    OctTree *t;
+    int rc = -1;
+    memset(&rp, 0, sizeof rp);
+    rp.view = o->view;
+    if (trc_view_setup(&rp.view, err) < 0)
+        return -1;
+    rp.xres = o->xres;
+    rp.yres = o->yres;
+    trc_view_resolution(&rp.view, &rp.xres, &rp.yres);
+    rp.seed = o->seed;
+    rp.nthreads = o->nthreads;
+    rp.quiet = o->quiet;
+    if (!(t = load(o->scene, err)))
+        return -1;
+    if (!(ts = trc_scene_new(t, err)) || !(st = trc_stage_new(ts, &sp, err)))
+        goto done;
+    if (trc_render(st, &rp, &img, &res, err) < 0)
+        goto done;
+    if (o->out) {
+        RcBuf cmd = { 0 };
+        command_line(&cmd, argc, argv);
+        rc = trc_image_write(&img, o->out, &rp.view, cmd.s, 0, err);
+        rc_buf_free(&cmd);
+        if (rc < 0)
+            goto done;
+    }
+    if (o->json)
+        report_json(stdout, o, &rp, &res, trc_stage_nsources(st));
+    else
+        report_text(stdout, o, &rp, &res, trc_stage_nsources(st));
+    rc = 0;
+done:
+    trc_image_free(&img);
+    trc_stage_free(st);
+    trc_scene_free(ts);
+    oct_free(t);
+    return rc;
+}
+
+int cmd_trace_main(int argc, char **argv)
+{
+    Opts o;
+    RcErr err = { 0 };
+    char buf[2048];
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
+            fputs(usage_text, stdout);
+            return 0;
+        }
+    if (parse(&o, argc, argv, &err) < 0 || run(&o, argc, argv, &err) < 0) {
+        fprintf(stderr, "raycost: %s\n", rc_err_text(&err, buf, sizeof buf));
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,199 @@
+/*
+** render.c — the render loop of `raycost trace`: rows handed out to
+** threads through one atomic counter, a random stream per pixel (so the
+** image and the counts do not depend on the thread count), counters kept
+** per thread and added up after the join, a progress line on stderr.
+*/
+#include "trace/mini.h"
+
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define MAXTHREADS 256
+
+/* ---- random numbers: xoshiro256**, seeded by splitmix64 ------------------ */
+
+static uint64_t splitmix(uint64_t *x)
+{
+    uint64_t z = (*x += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+
+void trc_rng_seed(TrcRng *r, uint64_t seed, uint64_t stream)
+{
+    uint64_t x = seed ^ (stream * 0xd1b54a32d192ed03ull);
+    for (int i = 0; i < 4; i++)
+        r->s[i] = splitmix(&x);
+}
+
+static uint64_t rotl(uint64_t x, int k)
+{
+    return (x << k) | (x >> (64 - k));
+}
+
+double trc_rng_uniform(TrcRng *r)
+{
+    uint64_t *s = r->s, res = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 45);
+    return (double)(res >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* ---- the loop ------------------------------------------------------------ */
+
+typedef struct Job {
+    const TrcStage        *st;
+    const TrcRenderParams *p;
+    TrcImage              *img;
+    atomic_int             next_row;
+    atomic_int             rows_done;
+    atomic_llong           rays_done;
+} Job;
+
+typedef struct Worker {
+    Job      *job;
+    TrcShader sh;
+    pthread_t tid;
+} Worker;
+
+static int64_t total_rays(const TrcCounts *c)
+{
+    int64_t n = 0;
+    for (int k = 0; k < TRC_NKINDS; k++)
+        n += c->k[k].rays;
+    return n;
+}
+
+static void render_row(Worker *w, int y)
+{
+    const TrcRenderParams *p = w->job->p;
+    TrcImage *img = w->job->img;
+    for (int x = 0; x < img->xres; x++) {
+        double org[3], dir[3], col[3] = { 0, 0, 0 };
+        float *px = img->pix + 3 * ((size_t)y * img->xres + x);
+        trc_rng_seed(&w->sh.rng, p->seed, (uint64_t)y * img->xres + x + 1);
+        if (trc_view_pixel_ray(&p->view, img->xres, img->yres, x, y, org, dir))
+            trc_shade_primary(&w->sh, org, dir, col);
+        px[0] = (float)col[0];
+        px[1] = (float)col[1];
+        px[2] = (float)col[2];
+    }
+}
+
+static void *work(void *arg)
+{
+    Worker *w = arg;
+    Job *job = w->job;
+    int y;
+    int64_t before = 0;
+    while ((y = atomic_fetch_add(&job->next_row, 1)) < job->img->yres) {
+        render_row(w, y);
+        int64_t now = total_rays(&w->sh.cnt);
+        atomic_fetch_add(&job->rays_done, (long long)(now - before));
+        before = now;
+        atomic_fetch_add(&job->rows_done, 1);
+    }
+    return NULL;
+}
+
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static void progress(Job *job, double t0, int final)
+{
+    int done = atomic_load(&job->rows_done), n = job->img->yres;
+    double el = rc_now() - t0, rays = (double)atomic_load(&job->rays_done);
+    double eta = done > 0 ? el * (n - done) / done : 0;
+    fprintf(stderr, "\rtrace: %d/%d rows, %.3g rays/s, %s %.0f s   ", done, n,
+            el > 0 ? rays / el : 0.0, final ? "took" : "ETA", final ? el : eta);
+    if (final)
+        fputc('\n', stderr);
+    fflush(stderr);
+}
+
+static int thread_count(int asked)
+{
+    long n = asked > 0 ? asked : sysconf(_SC_NPROCESSORS_ONLN);
+    if (n < 1)
+        n = 1;
+    if (n > MAXTHREADS)
+        n = MAXTHREADS;
+    return (int)n;
+}
+
+int trc_render(const TrcStage *st, const TrcRenderParams *p, TrcImage *img,
+               TrcRenderResult *res, RcErr *err)
+{
+    Job job;
+    Worker *w;
+    int nt = thread_count(p->nthreads), started = 0, shown = 0;
+    double t0 = rc_now(), c0 = cpu_now();
+    memset(res, 0, sizeof *res);
+    if (p->xres < 1 || p->yres < 1 || (size_t)p->xres * p->yres > ((size_t)1 << 28))
+        return rc_fail(err, NULL, 0, "image size %d x %d out of range", p->xres, p->yres);
+    img->xres = p->xres;
+    img->yres = p->yres;
+    img->pix = rc_calloc((size_t)p->xres * p->yres * 3, sizeof(float));
+    w = rc_calloc((size_t)nt, sizeof *w);
+    if (!img->pix || !w) {
+        rc_free(w);
+        trc_image_free(img);
+        return rc_fail(err, NULL, 0, "memory limit reached (image)");
+    }
+    if (nt > p->yres)
+        nt = p->yres;
+    job.st = st;
+    job.p = p;
+    job.img = img;
+    atomic_init(&job.next_row, 0);
+    atomic_init(&job.rows_done, 0);
+    atomic_init(&job.rays_done, 0);
+    for (int i = 0; i < nt; i++) {
+        w[i].job = &job;
+        w[i].sh.st = st;
+        if (pthread_create(&w[i].tid, NULL, work, &w[i]) != 0)
+            break;
+        started++;
+    }
+    if (started == 0)
+        work(&w[0]);        /* no threads to be had: do it here */
+    while (started > 0 && atomic_load(&job.rows_done) < img->yres) {
+        struct timespec ts = { 0, 100 * 1000 * 1000 };
+        nanosleep(&ts, NULL);
+        if (!p->quiet && rc_now() - t0 > 1.0) {
+            progress(&job, t0, 0);
+            shown = 1;
+        }
+    }
+    for (int i = 0; i < started; i++)
+        pthread_join(w[i].tid, NULL);
+    for (int i = 0; i < (started ? started : 1); i++)
+        trc_counts_add(&res->cnt, &w[i].sh.cnt);
+    res->wall = rc_now() - t0;
+    res->cpu = cpu_now() - c0;
+    res->nthreads = started ? started : 1;
+    if (shown)
+        progress(&job, t0, 1);
+    rc_free(w);
+    return 0;
+}
+
+void trc_image_free(TrcImage *img)
+{
+    rc_free(img->pix);
+    img->pix = NULL;
+}
