@@ -388,3 +388,143 @@ done:
 
 TEST(mesh_rays_random) { rays_file(t, "random"); }
 TEST(mesh_rays_view)   { rays_file(t, "view"); }
+
+/* ---- triangulation and materials (mesh.md §1.4, §1.5 worked examples) -- */
+
+/* Run obj2mesh on text (extra options before the file); returns the exit
+** status, the mesh read back in *m (NULL on failure). */
+static int obj2mesh_text(Tst *t, const char *name, const char *opts, const char *text,
+                         RtmMesh **m, char **errout)
+{
+    char path[PATH_MAX], out[PATH_MAX], cmd[3 * PATH_MAX + 256];
+    RcErr e;
+    int st;
+    snprintf(path, sizeof path, "%s/%s.obj", tst_tmpdir(), name);
+    snprintf(out, sizeof out, "%s/%s.rtm", tst_tmpdir(), name);
+    if (write_text(path, text)) { FAILF("cannot write %s", path); return -1; }
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' obj2mesh %s %s.obj %s.rtm", tst_tmpdir(),
+             tst_raycost(), opts, name, name);
+    st = tst_run(cmd, NULL, NULL, errout);
+    if (m) *m = st == 0 ? oct_mesh_read(out, &e) : NULL;
+    return st;
+}
+
+/* Position index (1-based, into pts) of a decoded vertex, by nearest point. */
+static int which_point(const double (*pts)[3], int n, const double p[3])
+{
+    int i, best = 0;
+    double bd = 1e300;
+    for (i = 0; i < n; i++) {
+        double d = fabs(pts[i][0] - p[0]) + fabs(pts[i][1] - p[1]) + fabs(pts[i][2] - p[2]);
+        if (d < bd) { bd = d; best = i + 1; }
+    }
+    return best;
+}
+
+typedef struct TriList { const RtmMesh *m; const double (*pts)[3]; int n; int got[16][3]; int ng; } TriList;
+
+static int collect(void *ctx, int32_t id, const int32_t vid[3], int32_t mat)
+{
+    TriList *l = ctx;
+    int k;
+    (void)id; (void)mat;
+    if (l->ng >= 16) return 1;
+    for (k = 0; k < 3; k++) l->got[l->ng][k] = which_point(l->pts, l->n, oct_mesh_pos(l->m, vid[k]));
+    l->ng++;
+    return 0;
+}
+
+/* Is (a b c) among the triangles, as a cyclic rotation? */
+static int has_tri(const TriList *l, int a, int b, int c)
+{
+    int i, r;
+    for (i = 0; i < l->ng; i++)
+        for (r = 0; r < 3; r++)
+            if (l->got[i][r] == a && l->got[i][(r + 1) % 3] == b && l->got[i][(r + 2) % 3] == c)
+                return 1;
+    return 0;
+}
+
+static void check_faces(Tst *t, const char *name, const char *text, const double (*pts)[3],
+                        int npts, const int (*want)[3], int nwant)
+{
+    RtmMesh *m = NULL;
+    TriList l;
+    char *err = NULL;
+    int i;
+    if (obj2mesh_text(t, name, "", text, &m, &err) != 0 || !m) {
+        FAILF("%s: %.200s", name, err ? err : "cannot read back");
+        free(err);
+        return;
+    }
+    memset(&l, 0, sizeof l);
+    l.m = m; l.pts = pts; l.n = npts;
+    oct_mesh_triangles(m, collect, &l);
+    CHECK_EQ_INT(l.ng, nwant);
+    for (i = 0; i < nwant; i++)
+        if (!has_tri(&l, want[i][0], want[i][1], want[i][2]))
+            FAILF("%s: triangle (%d %d %d) missing", name, want[i][0], want[i][1], want[i][2]);
+    oct_mesh_free(m);
+    free(err);
+}
+
+TEST(mesh_obj_triangulation)
+{
+    static const double quad[4][3] = { {0,0,0}, {1,0,0}, {1,1,0}, {0,1,0} };
+    static const int ccw[2][3] = { {4,1,2}, {2,3,4} }, cw[2][3] = { {3,2,1}, {1,4,3} };
+    static const double pent[5][3] = { {0,0,0}, {1,0,0}, {2,0,0}, {2,1,0}, {0,1,0} };
+    static const int pw[3][3] = { {5,1,2}, {2,3,4}, {4,5,2} };
+    check_faces(t, "ccw", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", quad, 4, ccw, 2);
+    /* clockwise in the projection: (c,d,a), (a,b,c) of f a b c d = f 4 3 2 1 */
+    check_faces(t, "cw", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 4 3 2\n", quad, 4, cw, 2);
+    check_faces(t, "pent", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3 4 5\n",
+                pent, 5, pw, 3);
+    /* a fully colinear polygon yields nothing: no polygons in mesh */
+    CHECK(obj2mesh_text(t, "colin", "", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3 4\n",
+                        NULL, NULL) != 0);
+}
+
+TEST(mesh_obj_materials)
+{
+    static const char verts[] = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+    char mats[PATH_MAX], text[512], *err = NULL;
+    RtmMesh *m = NULL;
+    int32_t vid[3], mat;
+    snprintf(mats, sizeof mats, "%s/mats.rad", tst_tmpdir());
+    write_text(mats, "void plastic red 0 0 5 1 0 0 0 0\nvoid plastic blue 0 0 5 0 0 1 0 0\n");
+    snprintf(text, sizeof text, "%susemtl blue\nf 1 2 3\nusemtl red\nf 1 3 4\n", verts);
+    CHECK_EQ_INT(obj2mesh_text(t, "mat2", "-a mats.rad", text, &m, &err), 0);
+    if (m) {
+        const RadScene *ms = oct_mesh_materials(m);
+        int seen = 0;
+        CHECK_EQ_INT(ms->nobj, 2);            /* objects 0..highest used */
+        for (int32_t id = 0; id < 2; id++)
+            if (oct_mesh_tri(m, id, vid, &mat) == 0) seen |= 1 << mat;
+        CHECK_EQ_INT(seen, 3);
+        oct_mesh_free(m);
+    }
+    free(err); err = NULL;
+    /* without -a, usemtl has no effect: all void, no materials */
+    CHECK_EQ_INT(obj2mesh_text(t, "mat0", "", text, &m, &err), 0);
+    if (m) { CHECK_EQ_INT(oct_mesh_materials(m)->nobj, 0); oct_mesh_free(m); }
+    free(err); err = NULL;
+    /* an undefined name is fatal */
+    snprintf(text, sizeof text, "%susemtl green\nf 1 2 3\n", verts);
+    CHECK(obj2mesh_text(t, "matu", "-a mats.rad", text, NULL, &err) != 0);
+    CHECK(err && strstr(err, "undefined modifier"));
+    free(err); err = NULL;
+    /* void and non-void triangles mixed: fails at write time, header only */
+    snprintf(text, sizeof text, "%susemtl red\nf 1 2 3\nusemtl void\nf 1 3 4\n", verts);
+    CHECK(obj2mesh_text(t, "matv", "-a mats.rad", text, NULL, &err) != 0);
+    CHECK(err && strstr(err, "bad local triangle material"));
+    free(err); err = NULL;
+    {
+        char out[PATH_MAX];
+        size_t n = 0;
+        char *s;
+        snprintf(out, sizeof out, "%s/matv.rtm", tst_tmpdir());
+        s = tst_slurp(out, &n);
+        CHECK(s && after_header(s, n) == n);
+        free(s);
+    }
+}
