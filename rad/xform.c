@@ -65,7 +65,18 @@ static int find_file(const char *dir, const char *name, char **path,
 {
     const char *rp = getenv("RAYPATH"), *e;
     *path = *shown = NULL;
-    if (name[0] == '/' || name[0] == '~' || name[0] == '.') {
+    if (name[0] == '~') {               /* used as is: ~/ is the home directory */
+        const char *home = getenv("HOME");
+        RcBuf b = {0};
+        if (name[1] == '/' && home && *home)
+            rc_buf_printf(&b, "%s%s", home, name + 1);
+        else
+            rc_buf_puts(&b, name);
+        *path = b.oom ? (rc_buf_free(&b), NULL) : b.s;
+        *shown = rc_strdup(name);
+        goto done;
+    }
+    if (name[0] == '/' || name[0] == '.') {
         *path = join(dir, name);
         *shown = rc_strdup(strncmp(name, "./", 2) ? name : name + 2);
         goto done;

@@ -473,3 +473,21 @@ TEST(xform_genbox_spec)
     free(out);
     free(err);
 }
+
+TEST(xform_shell_commands)
+{
+    char cmd[4096], *out = NULL, *err = NULL;
+    const char *d = tst_tmpdir();
+    snprintf(cmd, sizeof cmd, "%s/xsh.rad", d);
+    write_file(cmd, "!echo void plastic m 0 0 0\n");
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' xform --allow-commands -n p xsh.rad", d, tst_raycost());
+    CHECK_EQ_INT(run(cmd, &out, NULL), 0);
+    CHECK(out && !strcmp(out, "# xform -n p\n\nvoid plastic m\n0\n0\n0\n"));
+    free(out);
+    out = NULL;
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' xform xsh.rad", d, tst_raycost());
+    CHECK(run(cmd, &out, &err) != 0);
+    CHECK(err && strstr(err, "--allow-commands"));
+    free(out);
+    free(err);
+}
