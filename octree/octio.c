@@ -606,8 +606,12 @@ static int read_body(In *in, OctTree *t, int load, const RadOptions *opt)
     if (rc_grow((void **)&t->node, &t->capnode, 1, sizeof *t->node) < 0)
         return rc_fail(in->err, in->path, 0, "memory limit reached");
     t->nnode = 1;
-    if (in_node(in, t, 0, &t->node[0]) < 0)
-        return -1;
+    {   /* not &t->node[0]: reading the children may move t->node */
+        OctNode root;
+        if (in_node(in, t, 0, &root) < 0)
+            return -1;
+        t->node[0] = root;
+    }
     if (load < 2)
         return 0;
     if ((t->scene = rad_scene_new(opt)) == NULL)
