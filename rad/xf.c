@@ -17,8 +17,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* A repeat count beyond this ends the list: the group is multiplied in
-** one product at a time (bit-exactness), so a hostile count would hang. */
+/* Repeat counts adding up to more than this end the list: a group is
+** multiplied in one product at a time (bit-exactness), so hostile counts
+** would hang. */
 #define RAD_XF_MAXREPS 1000000L
 
 typedef double Mat4[4][4];
@@ -78,10 +79,15 @@ static int opt_ok(int argc, char *const *argv, int i, const char *name,
     return 1;
 }
 
-static int reps_ok(const char *s)
+/* Is a repeat count acceptable, given the products already promised? */
+static int reps_ok(const char *s, long *total)
 {
     long v = strtol(s, NULL, 10);
-    return v <= RAD_XF_MAXREPS && v >= -RAD_XF_MAXREPS;
+    if (v > RAD_XF_MAXREPS || v < -RAD_XF_MAXREPS
+        || *total + (v > 0 ? v : 0) > RAD_XF_MAXREPS)
+        return 0;
+    *total += v > 0 ? v : 0;
+    return 1;
 }
 
 /* One walk.  inverse=0: forward (G := G x op, M := M x G);
@@ -90,7 +96,7 @@ static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
 {
     Mat4 grp, op;
     double gsca = 1.0, d;
-    long reps = 1;
+    long reps = 1, total = 1;
     int i;
 
     mat_ident(ret->m);
@@ -132,7 +138,7 @@ static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
             gsca *= -1.0;
             op[a][a] = -1.0;
         } else if (opt_ok(argc, argv, i, "-i", "i")
-                   && reps_ok(argv[i + 1])) {
+                   && reps_ok(argv[i + 1], &total)) {
             while (reps-- > 0) {
                 if (inverse)
                     mat_mul(ret->m, grp, ret->m);

@@ -334,7 +334,9 @@ static int do_object(XfRun *r, RadLex *lx, const char *name, XfObj *o, RcErr *er
         if (!lex_word(lx, old))
             return rc_fail(err, name, o->line, "bad %s \"%s\"", o->type, o->id);
         put_head(r, o);
-        rc_buf_printf(r->out, "\t%s\n", old);
+        rc_buf_putc(r->out, '\t');
+        rad_quote_word(r->out, old);
+        rc_buf_putc(r->out, '\n');
         return 0;
     }
     rc = read_args(lx, o);

@@ -310,8 +310,15 @@ static int run_array(const RadOptions *opt, const char *dir, int argc, char **ar
     int k, rc = 0;
     if (n <= 0)
         return rc_fail(err, NULL, 0, "missing count for -a option");
-    if (n > XF_MAXCOPIES)
-        return rc_fail(err, NULL, 0, "-a %ld: more than %ld copies", n, XF_MAXCOPIES);
+    {
+        /* all the arrays still to unfold multiply: bound their product */
+        double copies = 1.0;
+        for (k = ai; k + 1 < argc; k++)
+            if (!strcmp(argv[k], "-a"))
+                copies *= fmax(1.0, (double)strtol(argv[k + 1], NULL, 10));
+        if (copies > XF_MAXCOPIES)
+            return rc_fail(err, NULL, 0, "-a: more than %ld copies in all", XF_MAXCOPIES);
+    }
     for (i = 0; rc == 0 && i < n; i++) {
         Args a = {0};
         char *iv = args_fmt(&a, "%s%ld", "", i);

@@ -428,7 +428,10 @@ TEST(xform_errors)
     expect_error(t, "-i 99999999999 -rz 1 bad.rad", "", "command line error at '-i'");
     expect_error(t, "-a bad.rad", "", "xform: missing count for -a option");
     expect_error(t, "-a 0 -t 1 0 0 bad.rad", "", "missing count for -a option");
+    expect_error(t, "-a 100000 -t 1 0 0 -a 100000 -rz 1 bad.rad", "", "copies");
+    expect_error(t, "-i 600000 -rz 1 -i 600000 -rz 2 bad.rad", "", "command line error at '-i'");
     expect_error(t, "nosuch.rad", "", "nosuch.rad");
+    expect_error(t, "bad.rad", "m polygon 'unterminated 0 0 9 0 0 0 1 0 0 0 1 0\n", "bad polygon");
     /* a file that xforms itself ends cleanly at the depth limit */
     expect_error(t, "bad.rad", "!xform bad.rad\n", "deeper than");
 }
