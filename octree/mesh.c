@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "octree/meshint.h"
+#include "octree/octint.h"
 
 #define MESH_OMARGIN   (10*RC_FTINY)
 #define MESH_MAXNODES  (1L << 27)     /* our limit on mesh octree nodes */
@@ -74,103 +75,11 @@ static void tri_face(const MeshTri *t, RadFace *f)
     f->ax = t->ax;
 }
 
-/* ---- the polygon cube test (R§2.6) --------------------------------------
-** A static copy of oconv's test so that obj2mesh does not depend on the
-** octree builder; it is the same arithmetic, strict. */
-
-static int loc(const double p[3], const double lo[3], const double hi[3])
-{
-    int i, code = 0;
-    for (i = 0; i < 3; i++) {
-        if (p[i] < lo[i] - RC_FTINY) code |= 1 << (2*i);
-        else if (p[i] > hi[i] + RC_FTINY) code |= 1 << (2*i + 1);
-    }
-    return code;
-}
-
-static int clip(const double a0[3], const double b0[3], const double lo[3],
-                const double hi[3])
-{
-    double a[3], b[3], t[3], plane, d;
-    int la, lb, lt, chops = 0, i, j;
-    memcpy(a, a0, sizeof a);
-    memcpy(b, b0, sizeof b);
-    for (;;) {
-        la = loc(a, lo, hi);
-        lb = loc(b, lo, hi);
-        if (!la && !lb) return 1;
-        if (la & lb) return 0;
-        if (chops++ >= 6) return 0;
-        if (!la) {
-            memcpy(t, a, sizeof t); memcpy(a, b, sizeof a); memcpy(b, t, sizeof b);
-            lt = la; la = lb; lb = lt;
-        }
-        for (i = 0; i < 3; i++)
-            if (la & (3 << (2*i))) break;
-        plane = (la & (1 << (2*i))) ? lo[i] : hi[i];
-        d = (plane - a[i]) / (b[i] - a[i]);
-        a[i] = plane;
-        for (j = 0; j < 3; j++)
-            if (j != i) a[j] = a[j] + (b[j] - a[j])*d;
-    }
-}
-
-static int near_eq(double u, double v) { return fabs(u - v) <= RC_FTINY; }
-
-/* Radiance's inside-polygon test on the face's projection (R§6.2). */
-static int inside_face(const RadFace *f, const double p[3])
-{
-    int xi = (f->ax + 1) % 3, yi = (xi + 1) % 3, i, c = 0;
-    double x = p[xi], y = p[yi];
-    for (i = 0; i < f->nv; i++) {
-        const double *A = f->v + 3*((i + f->nv - 1) % f->nv), *B = f->v + 3*i;
-        double Ax = A[xi], Ay = A[yi], Bx = B[xi], By = B[yi];
-        int ax = Ax > x, bx = Bx > x;
-        if (near_eq(Ay, y) && near_eq(By, y) && ax != bx)
-            return 1;
-        if ((Ay > y) != (By > y)) {
-            if (ax && bx) {
-                c++;
-            } else if (ax != bx) {
-                double al = (Ay - y)*(Bx - x), be = (Ax - x)*(By - y);
-                if (near_eq(al, be)) return 1;
-                c += (By > Ay) ^ (al > be);
-            } else if (near_eq(Ax, x) && near_eq(Bx, x)) {
-                return 1;
-            }
-        }
-    }
-    return c & 1;
-}
-
+/* The polygon cube test of R§2.6 is oconv's (cell.c): the mesh octree
+** uses it unchanged on the triangles' face records (mesh.md §2.4). */
 int mesh_face_cube(const RadFace *f, const double org[3], double size)
 {
-    double lo[3], hi[3], A[3], Bc[3], P[3], d1, d2;
-    int i, code, all = ~0;
-    if (f->area == 0.0) return 0;
-    for (i = 0; i < 3; i++) {
-        lo[i] = org[i] - RC_FTINY;
-        hi[i] = (lo[i] + size) + 2*RC_FTINY;
-    }
-    for (i = 0; i < f->nv; i++) {
-        code = loc(f->v + 3*i, lo, hi);
-        if (!code) return 1;
-        all &= code;
-    }
-    if (all) return 0;
-    for (i = 0; i < f->nv; i++)
-        if (clip(f->v + 3*i, f->v + 3*((i + 1) % f->nv), lo, hi)) return 1;
-    for (i = 0; i < 3; i++) {
-        A[i] = f->norm[i] > 0.0 ? lo[i] : hi[i];
-        Bc[i] = f->norm[i] > 0.0 ? hi[i] : lo[i];
-    }
-    d1 = rc_dot(A, f->norm) - f->offset;
-    if (d1 > RC_FTINY) return 0;
-    d2 = rc_dot(Bc, f->norm) - f->offset;
-    if (d2 < -RC_FTINY) return 0;
-    for (i = 0; i < 3; i++)
-        P[i] = (A[i]*d2 - Bc[i]*d1) / (d2 - d1);
-    return inside_face(f, P);
+    return oct_cube_face(f, org, size) != OCT_MISS;
 }
 
 /* ---- bounds, cube, uv limits (§2.3) ------------------------------------- */
