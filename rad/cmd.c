@@ -27,6 +27,7 @@ typedef struct Pipeline {
     Stage *st;
     size_t n, cap;
     int needs_shell;        /* shell syntax we do not interpret in-process */
+    int open_quote;         /* a quote is not closed */
     RcArena *arena;
 } Pipeline;
 
@@ -100,7 +101,7 @@ static int split(Pipeline *pl, const char *s)
         } else if (c == '\'') {
             const char *e = strchr(s + 1, '\'');
             if (e == NULL) {
-                pl->needs_shell = 1;                /* let sh say what is wrong */
+                pl->open_quote = '\'';
                 e = s + strlen(s);
             }
             rc_buf_add(&w, s + 1, (size_t)(e - s - 1));
@@ -120,7 +121,7 @@ static int split(Pipeline *pl, const char *s)
                 rc_buf_putc(&w, *s);
             }
             if (*s == '\0') {
-                pl->needs_shell = 1;
+                pl->open_quote = '"';
                 s--;
             }
             rc_buf_add(&w, "", 0);
@@ -312,6 +313,11 @@ int rad_run_command(const RadOptions *opt, const char *dir, const char *cmdline,
     if ((pl.arena = rc_arena_new()) == NULL || split(&pl, cmdline) < 0) {
         free_pipeline(&pl);
         return rc_fail(err, NULL, 0, "memory limit reached");
+    }
+    if (pl.open_quote) {
+        free_pipeline(&pl);
+        return rc_fail(err, NULL, 0, "command '%.200s' has an unterminated quote (%c)",
+                       cmdline, pl.open_quote);
     }
     for (i = 0; i < pl.n; i++) {
         if (pl.st[i].argc == 0 && (pl.n > 1 || !pl.needs_shell)) {

@@ -737,6 +737,8 @@ TEST(rad_check_bad_inputs)
     bad_scene(t, "gensurf.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
               "!gensurf red s '0' '0' 't' 4 4\n", "", "gensurf.rad:2: command 'gensurf red",
               "not run; pass --allow-commands to run shell commands from scene files");
+    bad_scene(t, "cmdquote.rad", "!xform -n \"abc chair.rad\n", "",
+              "cmdquote.rad:1: command 'xform -n \"abc", "unterminated quote");
     bad_scene(t, "degen.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
               "red polygon p 0 0 6 0 0 0 1 0 0\n", "", "degen.rad:2:", "3 or more vertices");
     bad_scene(t, "noinst.rad", "void instance i 1 nothere.oct 0 0\n", "",
@@ -781,7 +783,8 @@ TEST(rad_check_fixture_scenes)
             FAILF("%s: status %d, stdout '%.300s', stderr '%.300s'", names[k], st,
                   out ? out : "", err ? err : "");
         free(out);
-        free(out = err = NULL);
+        free(err);
+        out = err = NULL;
         st = run_check(dir, "--json", rad, &out, &err);
         snprintf(want, sizeof want, "\"objects\": %ld,", oc.nobj);
         if (st != 0 || !out || !strstr(out, want) || !strstr(out, "\"usable\": true"))
