@@ -119,4 +119,21 @@ int trc_mesh_hit(const TrcOct *o, int32_t idx, const OctInstance *inst,
 /* Non-zero once a real mesh intersection is linked in. */
 int trc_mesh_supported(void);
 
+/* What shading needs of a mesh hit (mesh.md §4.3), for r after a
+** top-level hit on a mesh object (r->surf): the triangle, its embedded
+** material (NULL = void: the mesh object's own modifier then applies, if
+** any), the normal interpolated from the vertex normals (world, unit;
+** r->ron when the vertices have none) and uv.  Re-walks the mesh
+** uncounted.  Returns 1, or 0 (out->normal = r->ron) if r->surf is not a
+** mesh of the root octree.  Written in trace/mesh.c. */
+typedef struct TrcMeshSurf {
+    int32_t         tri;        /* triangle ID, -1 if none */
+    const RadScene *matscene;   /* the mesh's embedded materials */
+    const RadObj   *mat;        /* the triangle's material, NULL if void */
+    double          normal[3];
+    double          uv[2];
+    int             has_uv;
+} TrcMeshSurf;
+int trc_mesh_surface(const TrcScene *s, const TrcRay *r, TrcMeshSurf *out);
+
 #endif
