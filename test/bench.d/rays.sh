@@ -27,10 +27,11 @@ for name in prims chair cmds inst balls office terrain; do
     for t in 1 "$NCPU"; do
         # the summary line: "... N rays, C cells/ray, ..., R rays/s ..."
         sum=$(cd "$SCENES" && "$RAYCOST" rays -t "$t" "$oct" < "$in" 2>&1 >/dev/null | tail -n 1)
+        case $sum in *rays/s*) ;; *) echo "$name: $sum"; continue ;; esac
         echo "$sum" | awk -v n="$name" -v t="$t" '{
             for (i = 1; i <= NF; i++) {
                 if ($(i+1) == "rays,") rays = $i
-                if ($(i+1) == "cells/ray,") cpr = $i
+                if ($(i+1) == "cells/ray," && $i != "full") cpr = $i
                 if ($(i+1) == "rays/s") rps = $i
             }
             printf "%-10s %7s %8s %12.0f %14.0f\n", n, t, rays, rps, rps * cpr
