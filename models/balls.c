@@ -87,7 +87,7 @@ int mdl_gen_balls(MdlOut *o)
 
     mdl_comment(o, "materials");
     mdl_mirror(o, "chrome", 0.8, 0.8, 0.8);
-    mdl_metal(o, "gold", 0.8, 0.6, 0.3, 0.9, 0.02);
+    mdl_metal(o, "gold", 0.8, 0.6, 0.3, 0.5, 0.08);
     mdl_plastic(o, "ivory", 0.8, 0.75, 0.6, 0.04, 0.05);
     mdl_plastic(o, "ground", 0.4, 0.4, 0.38, 0, 0);
     mdl_light(o, "bulb", 1000, 1000, 900);
@@ -112,7 +112,7 @@ int mdl_gen_balls(MdlOut *o)
     }
     rc_free(b);
     {
-        double vp[3] = { 5.5, -4.4, 3.4 }, at[3] = { 0, 0, -zmin };
+        double vp[3] = { 4.8, -3.8, 2.3 }, at[3] = { 0, 0, -zmin };
         mdl_set_view(o, vp, at, 50, 40);
     }
     return 0;

@@ -306,7 +306,7 @@ int mdl_gen_crate(MdlOut *o)
     materials(o);
     mdl_comment(o, "light from above, and the room around");
     {
-        double c[3] = { 0, 0, 3.2 }, n[3] = { 0, 0, -1 };
+        double c[3] = { 1.3, -1.1, 3.0 }, n[3] = { 0, 0, -1 };
         mdl_ring(o, "bulb", "lamp", c, n, 0, 0.25);
     }
     got = crate(o, w);
