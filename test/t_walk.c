@@ -235,7 +235,7 @@ static int dist_agrees(double ref, double got)
     return fabs(ref - got) <= 1e-4 * fabs(ref);
 }
 
-static void check_file(Tst *t, const char *name, const char *kind)
+static void check_file(Tst *t, const char *name, const char *kind, int nthr)
 {
     char rel[256], cmd[4 * PATH_MAX + 256], inpath[1024], octrel[256];
     char octabs[PATH_MAX], scenes[PATH_MAX];
@@ -266,8 +266,8 @@ static void check_file(Tst *t, const char *name, const char *kind)
     p = tst_fixture_dir("scenes");
     if (!p || !realpath(p, scenes))
         strcpy(scenes, ".");
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' rays -t 0 '%s' < '%s'", scenes,
-             tst_raycost(), octabs, inpath);
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' rays -t %d '%s' < '%s'", scenes,
+             tst_raycost(), nthr, octabs, inpath);
     int st = tst_run(cmd, &out, &outlen, &err);
     if (st != 0) {
         FAILF("%s: raycost rays exited %d: %.300s", rel, st, err ? err : "");
@@ -304,16 +304,23 @@ done:
     free(ref);
 }
 
-static void check_scene(Tst *t, const char *name)
+static int have_rays(Tst *t)
 {
     char cmd[PATH_MAX + 64];
     snprintf(cmd, sizeof cmd, "'%s' rays -h", tst_raycost());
     if (tst_run(cmd, NULL, NULL, NULL) != 0) {
         tst_skip(t, "raycost rays is not built yet");
-        return;
+        return 0;
     }
-    check_file(t, name, "random");
-    check_file(t, name, "view");
+    return 1;
+}
+
+static void check_scene(Tst *t, const char *name)
+{
+    if (!have_rays(t))
+        return;
+    check_file(t, name, "random", 0);       /* 0 = all cores */
+    check_file(t, name, "view", 0);
 }
 
 TEST(trace_rays_prims)   { check_scene(t, "prims"); }
@@ -323,6 +330,38 @@ TEST(trace_rays_inst)    { check_scene(t, "inst"); }
 TEST(trace_rays_balls)   { check_scene(t, "balls"); }
 TEST(trace_rays_office)  { check_scene(t, "office"); }
 TEST(trace_rays_terrain) { check_scene(t, "terrain"); }
+
+/* Uneven thread splits and several batches must keep the input order. */
+TEST(trace_rays_thread_order)
+{
+    if (have_rays(t))
+        check_file(t, "prims", "view", 7);
+}
+
+/* -on adds the object hit, '*' for a miss; a ray's line is otherwise
+** unchanged.  (No reference names exist: only the form is checked.) */
+TEST(trace_rays_object_names)
+{
+    char cmd[2 * PATH_MAX + 128], *out = NULL;
+    size_t len;
+    const char *oct = tst_fixture("octrees/prims.oct");
+    if (!oct) {
+        tst_skip(t, "octrees/prims.oct not present");
+        return;
+    }
+    /* straight down from above the scene, and straight up out of it */
+    snprintf(cmd, sizeof cmd, "printf '0 0 4.9 0 0 -1\\n0 0 4.9 0 0 1\\n' | '%s' rays -on '%s'",
+             tst_raycost(), oct);
+    CHECK_EQ_INT(tst_run(cmd, &out, &len, NULL), 0);
+    char name[256];
+    double d;
+    long c, f, k;
+    char *nl = out ? strchr(out, '\n') : NULL;
+    CHECK(out && sscanf(out, "%lf %ld %ld %ld %255s", &d, &c, &f, &k, name) == 5);
+    CHECK(nl && sscanf(nl + 1, "%lf %ld %ld %ld %255s", &d, &c, &f, &k, name) == 5
+          && d == 1e10 && !strcmp(name, "*"));
+    free(out);
+}
 
 TEST(trace_rays_cli_errors)
 {
@@ -341,5 +380,12 @@ TEST(trace_rays_cli_errors)
              tst_raycost(), oct);
     CHECK(tst_run(cmd, &out, &len, &err) != 0);
     CHECK(err && strstr(err, "stdin:2:"));
+    free(out); free(err); out = err = NULL;
+    snprintf(cmd, sizeof cmd, "'%s' rays /nonexistent/x.oct < /dev/null", tst_raycost());
+    CHECK(tst_run(cmd, &out, &len, &err) != 0);
+    CHECK(err && strstr(err, "x.oct"));
+    free(out); free(err); out = err = NULL;
+    snprintf(cmd, sizeof cmd, "'%s' rays -t x '%s' < /dev/null", tst_raycost(), oct);
+    CHECK(tst_run(cmd, &out, &len, &err) != 0);
     free(out); free(err);
 }

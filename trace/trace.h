@@ -18,7 +18,7 @@
 #include "octree/octree.h"
 
 #define TRC_MAXCSET   1023      /* checked set limit, 2*(OCT_MAXSET+1)-1 */
-#define TRC_MAXNEST   8         /* instance-in-instance nesting limit */
+#define TRC_MAXNEST   16        /* instance-in-instance nesting limit */
 
 /* Counters of spec §5.5.  Per ray or per thread: plain adds, no locks. */
 typedef struct TrcCount {
