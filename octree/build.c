@@ -98,7 +98,7 @@ static int object_bbox(OctTree *t, int32_t i, double lo[3], double hi[3], RcErr 
             p[0] = (k & 1) ? in->org[0] + in->size : in->org[0];
             p[1] = (k & 2) ? in->org[1] + in->size : in->org[1];
             p[2] = (k & 4) ? in->org[2] + in->size : in->org[2];
-            rad_xf_point(&in->fwd, p, q);
+            oct_xf_pt(in->fwd.m, p, q);
             ext_point(lo, hi, q);
         }
         return 1;
@@ -276,15 +276,16 @@ int oct_insert_objects(OctTree *t, int32_t start, const OctParams *p, int have_c
             return oom(err);
         t->nnode = 1;
         t->node[0] = OCT_MAKE(OCT_EMPTY, 0);
-    } else if (oct_make_growable(t, &b.pool, err) < 0)
+    } else if (oct_relayout(t, &b.pool, err) < 0)
         return -1;
     for (i = start; i < sc->nobj; i++)
-        if (oct_add(&b, 0, t->org, t->size, 0, i) < 0)
+        if (oct_add(&b, 0, t->org, t->size, 0, i) < 0) {
+            oct_pool_free(&b.pool);
             return -1;
+        }
     oct_combine(t, &b.pool, 0);
     t->nobj = sc->nobj;
-    /* Compact only when combine or splits left much garbage behind. */
-    return oct_compact(t, err);
+    return oct_compact(t, &b.pool, err);
 }
 
 int oct_build(OctTree **out, RadScene *sc, const OctParams *p, RcErr *err)

@@ -198,12 +198,6 @@ int oct_cube_cone(const RadCone *c, const double org[3], double size, double min
 
 /* ---- instance / mesh --------------------------------------------------------- */
 
-static void xf_pt(const double m[4][4], const double p[3], double o[3])
-{
-    for (int j = 0; j < 3; j++)
-        o[j] = ((p[0] * m[0][j] + p[1] * m[1][j]) + p[2] * m[2][j]) + m[3][j];
-}
-
 static void corner(const double org[3], double s, int k, double out[3])
 {
     out[0] = (k & 1) ? org[0] + s : org[0];
@@ -223,7 +217,7 @@ int oct_cube_instance(const OctInstance *in, const double org[3], double size)
     }
     for (k = 0; k < 8; k++) {
         corner(org, size, k, p);
-        xf_pt(in->inv.m, p, q);
+        oct_xf_pt(in->inv.m, p, q);
         code = oct_loc(q, in->org, ihi);
         if (code) {
             nout++;
@@ -239,7 +233,7 @@ int oct_cube_instance(const OctInstance *in, const double org[3], double size)
     all = ~0;
     for (k = 0; k < 8; k++) {
         corner(in->org, in->size, k, p);
-        xf_pt(in->fwd.m, p, fc[k]);
+        oct_xf_pt(in->fwd.m, p, fc[k]);
         code = oct_loc(fc[k], org, hi);
         if (code == 0)
             return OCT_HIT;

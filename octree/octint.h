@@ -12,33 +12,34 @@
 enum { OCT_MISS = 0, OCT_HIT = 1, OCT_IN = 2 };
 
 /* ---- node and set storage (pool.c) -------------------------------------
-** Nodes live in OctTree.node; a TREE's 8 children are consecutive.  A
-** FULL node's set lives in OctTree.set at its ref: set[ref] = count,
-** set[ref+1..] = members ascending.  While a tree is being built a set
-** occupies a block of 2^k words (k >= 1, 2^k > count) so that it can grow
-** in place; freed blocks go to per-size free lists (the link is stored in
-** the block's second word).  oct_compact() copies a tree into exact-size
-** storage, children in pre-order-friendly blocks. */
+** Nodes live in OctTree.node; a TREE's 8 children are consecutive.  Sets
+** are interned with a reference count (see pool.c): a FULL node's ref r
+** has set[r] = count, set[r+1..] = members ascending, set[r-1] = refs. */
 typedef struct OctPool {
-    uint32_t freeset[11];       /* free block lists by class, +1 (0 = none) */
-    uint32_t freenode;          /* free 8-node blocks, +1 (0 = none) */
+    uint32_t  freeset[OCT_MAXSET + 1];  /* free blocks by set size, +1 (0 = none) */
+    uint32_t  freenode;         /* free 8-node blocks, +1 (0 = none) */
+    size_t    nfreenode, freewords;
+    uint32_t *hash;             /* open addressing: ref+1, 0 empty, ~0 deleted */
+    size_t    hcap, hcount, hused;
 } OctPool;
 
-/* New set {obj}; returns its ref or -1 (out of memory / too large). */
+/* The set m[0..n-1] (ascending, 1 <= n <= 511), one more reference.
+** Returns its ref or -1 (out of memory). */
+int64_t oct_set_intern(OctTree *t, OctPool *p, const int32_t *m, int32_t n);
 int64_t oct_set_new(OctTree *t, OctPool *p, int32_t obj);
-/* Insert obj (not yet present) keeping order; returns the (possibly
-** moved) ref or -1.  The caller checks count < OCT_MAXSET first. */
+/* The set at ref plus obj (not yet present); drops one reference to ref.
+** The caller checks count < OCT_MAXSET first. */
 int64_t oct_set_insert(OctTree *t, OctPool *p, uint32_t ref, int32_t obj);
-void    oct_set_free(OctTree *t, OctPool *p, uint32_t ref);
-/* Eight EMPTY nodes; returns the index of the first or -1. */
+void    oct_set_free(OctTree *t, OctPool *p, uint32_t ref);   /* drop a reference */
+/* Eight EMPTY nodes (p may be NULL: no reuse); index of the first or -1. */
 int64_t oct_nodes_new(OctTree *t, OctPool *p);
 void    oct_nodes_free(OctTree *t, OctPool *p, uint32_t first);
-/* Append count+1 words exactly (reader); returns ref or -1. */
-int64_t oct_set_append(OctTree *t, const int32_t *members, int32_t count);
-/* Make exact-size sets growable (before inserting into a read tree). */
-int     oct_make_growable(OctTree *t, OctPool *p, RcErr *err);
-/* Copy into compact storage (after combine). */
-int     oct_compact(OctTree *t, RcErr *err);
+void    oct_pool_free(OctPool *p);
+/* Copy the tree reachable from the root into fresh arrays, interning the
+** sets in p (a tree read from a file becomes ready for insertion). */
+int     oct_relayout(OctTree *t, OctPool *p, RcErr *err);
+/* After building: relayout if much was freed; frees p. */
+int     oct_compact(OctTree *t, OctPool *p, RcErr *err);
 /* §2.7 combine, bottom-up from node ni. */
 void    oct_combine(OctTree *t, OctPool *p, uint32_t ni);
 
@@ -70,6 +71,14 @@ static inline void oct_child_org(const double org[3], double size, int k, double
     out[0] = (k & 1) ? org[0] + h : org[0];
     out[1] = (k & 2) ? org[1] + h : org[1];
     out[2] = (k & 4) ? org[2] + h : org[2];
+}
+
+/* A point through a matrix, strict sums (oconv is uncontracted, spec §9;
+** rad_xf_point follows the FMA-contracted tracer instead). */
+static inline void oct_xf_pt(const double m[4][4], const double p[3], double o[3])
+{
+    for (int j = 0; j < 3; j++)
+        o[j] = ((p[0] * m[0][j] + p[1] * m[1][j]) + p[2] * m[2][j]) + m[3][j];
 }
 
 /* ---- insertion (build.c) -------------------------------------------------- */

@@ -195,6 +195,7 @@ typedef struct In {
     size_t      pos, len;
     int         objsize;
     int32_t     nobj;
+    OctPool     pool;           /* interns the sets read */
     int32_t     mem[OCT_MAXSET];
     char        str[MAXSTR + 1];
     unsigned char buf[1 << 16];
@@ -337,7 +338,7 @@ int oct_read_header_text(FILE *fp, const char *name, RcBuf *out, RcErr *err)
     int rc;
     if (in == NULL)
         return rc_fail(err, name, 0, "memory limit reached");
-    memset(in, 0, offsetof(In, mem));
+    memset(in, 0, sizeof *in);
     in->fp = fp;
     in->path = name;
     in->err = err;
@@ -367,7 +368,7 @@ static int in_full(In *in, OctTree *t, OctNode *out)
             return damaged(in, "set not in increasing order");
         in->mem[i] = (int32_t)v;
     }
-    if ((ref = oct_set_append(t, in->mem, (int32_t)n)) < 0)
+    if ((ref = oct_set_intern(t, &in->pool, in->mem, (int32_t)n)) < 0)
         return rc_fail(in->err, in->path, 0, "memory limit reached");
     *out = OCT_MAKE(OCT_FULL, ref);
     return 0;
@@ -508,14 +509,20 @@ static int in_scene(In *in, RadScene *sc)
 
 /* ---- unfrozen: scene files ------------------------------------------------------ */
 
+static int leaf_has_modifier(void *ctx, int depth, const double org[3], double size,
+                             const int32_t *set, int n)
+{
+    const RadScene *sc = ctx;
+    (void)depth; (void)org; (void)size;
+    for (int k = 0; k < n; k++)
+        if (rad_is_modifier(sc->obj[set[k]].type))
+            return 1;
+    return 0;
+}
+
 static int tree_has_modifier(const OctTree *t)
 {
-    /* the reader stores sets back to back, without gaps */
-    for (size_t r = 0; r < t->nset; r += (size_t)t->set[r] + 1)
-        for (int32_t k = 1; k <= t->set[r]; k++)
-            if (rad_is_modifier(t->scene->obj[t->set[r + k]].type))
-                return 1;
-    return 0;
+    return oct_leaves(t, leaf_has_modifier, t->scene);
 }
 
 static int in_scene_files(In *in, OctTree *t)
@@ -635,7 +642,7 @@ int oct_read_shared(OctTree **out, const char *path, int load, const RadOptions 
         oct_free(t);
         return rc_fail(err, path, 0, "memory limit reached");
     }
-    memset(in, 0, offsetof(In, mem));
+    memset(in, 0, sizeof *in);
     in->path = path;
     in->err = err;
     in->fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
@@ -646,6 +653,7 @@ int oct_read_shared(OctTree **out, const char *path, int load, const RadOptions 
         if (in->fp != stdin)
             fclose(in->fp);
     }
+    oct_pool_free(&in->pool);
     rc_free(in);
     if (rc == 0 && shared && oct_cache_attach(t, shared, err) < 0)
         rc = -1;

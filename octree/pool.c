@@ -1,83 +1,172 @@
 /*
 ** pool.c — storage for nodes and sets without a malloc per node.
 **
-** All nodes of a tree are one array, all sets another (see octint.h for
-** the block layout).  Building needs sets that grow one member at a time
-** and nodes that are split and merged; both reuse freed blocks through
-** free lists, so memory stays near what the final tree needs.
+** All nodes of a tree are one array, all sets another.  Sets are interned:
+** a set that occurs in many leaves (the usual case around instances, and
+** for big objects crossing many cells) is stored once, with a reference
+** count, and found again through a hash table.  So a tree of 5 million
+** leaves over 28 instances needs a few kilobytes of sets, and "the same
+** set" in combine (spec §2.7) is just the same reference.
+**
+** Set block at word b: set[b] = reference count, set[b+1] = count,
+** set[b+2..] = members ascending; a FULL node's ref is b+1, so set[ref] is
+** the count as octree.h promises.  Freed blocks go to free lists by size;
+** freed 8-node blocks to a free list of their own.
 */
 #include <string.h>
 
 #include "octree/octint.h"
 
-#define REF_MAX 0x3fffffffu
+#define REF_MAX   0x3fffffffu
+#define TOMB      0xffffffffu
 
-static int set_class(int32_t count)
+static uint32_t hash_members(const int32_t *m, int32_t n)
 {
-    int k = 1;
-    while ((1 << k) < count + 1)
-        k++;
-    return k;
-}
-
-/* A block of 2^k words in t->set; ref or -1. */
-static int64_t set_block(OctTree *t, OctPool *p, int k)
-{
-    size_t n = (size_t)1 << k;
-    if (p->freeset[k]) {
-        uint32_t ref = p->freeset[k] - 1;
-        p->freeset[k] = (uint32_t)t->set[ref + 1];
-        return ref;
+    uint32_t h = 2166136261u ^ (uint32_t)n;
+    for (int32_t i = 0; i < n; i++) {
+        h ^= (uint32_t)m[i];
+        h *= 16777619u;
+        h ^= h >> 15;
     }
-    if (t->nset + n > REF_MAX)
-        return -1;
-    if (rc_grow((void **)&t->set, &t->capset, t->nset + n, sizeof *t->set) < 0)
-        return -1;
-    t->nset += n;
-    return (int64_t)(t->nset - n);
+    return h;
 }
 
-static void set_block_free(OctTree *t, OctPool *p, uint32_t ref, int k)
-{
-    t->set[ref + 1] = (int32_t)p->freeset[k];
-    p->freeset[k] = ref + 1;
-}
+/* ---- hash table of interned sets ------------------------------------------ */
 
-int64_t oct_set_new(OctTree *t, OctPool *p, int32_t obj)
+static int hash_grow(OctTree *t, OctPool *p)
 {
-    int64_t ref = set_block(t, p, 1);
-    if (ref < 0)
+    size_t ncap = 1024;
+    uint32_t *nh;
+    while (ncap < (p->hcount + 1) * 4)     /* live sets fill at most a quarter */
+        ncap *= 2;
+    nh = rc_calloc(ncap, sizeof *nh);
+    if (nh == NULL)
         return -1;
-    t->set[ref] = 1;
-    t->set[ref + 1] = obj;
-    return ref;
-}
-
-int64_t oct_set_insert(OctTree *t, OctPool *p, uint32_t ref, int32_t obj)
-{
-    int32_t n = t->set[ref];
-    int k = set_class(n), k2 = set_class(n + 1);
-    int32_t *s;
-    int i;
-    if (k2 != k) {
-        int64_t nr = set_block(t, p, k2);
-        if (nr < 0)
-            return -1;
-        memcpy(t->set + nr, t->set + ref, (size_t)(n + 1) * sizeof *t->set);
-        set_block_free(t, p, ref, k);
-        ref = (uint32_t)nr;
+    for (size_t i = 0; i < p->hcap; i++) {
+        uint32_t e = p->hash[i];
+        if (e == 0 || e == TOMB)
+            continue;
+        const int32_t *s = t->set + (e - 1);
+        size_t j = hash_members(s + 1, s[0]) & (ncap - 1);
+        while (nh[j])
+            j = (j + 1) & (ncap - 1);
+        nh[j] = e;
     }
-    s = t->set + ref + 1;
-    for (i = n; i > 0 && s[i - 1] > obj; i--)
-        s[i] = s[i - 1];
-    s[i] = obj;
-    t->set[ref] = n + 1;
-    return ref;
+    rc_free(p->hash);
+    p->hash = nh;
+    p->hcap = ncap;
+    p->hused = p->hcount;
+    return 0;
+}
+
+/* Slot holding the set equal to m[0..n-1], or the slot to put it in. */
+static size_t hash_find(const OctTree *t, const OctPool *p, const int32_t *m, int32_t n,
+                        uint32_t h, int *found)
+{
+    size_t j = h & (p->hcap - 1), free_at = (size_t)-1;
+    for (;; j = (j + 1) & (p->hcap - 1)) {
+        uint32_t e = p->hash[j];
+        if (e == 0) {
+            *found = 0;
+            return free_at != (size_t)-1 ? free_at : j;
+        }
+        if (e == TOMB) {
+            if (free_at == (size_t)-1)
+                free_at = j;
+            continue;
+        }
+        const int32_t *s = t->set + (e - 1);
+        if (s[0] == n && !memcmp(s + 1, m, (size_t)n * sizeof *m)) {
+            *found = 1;
+            return j;
+        }
+    }
+}
+
+/* ---- blocks ------------------------------------------------------------- */
+
+static int64_t block_new(OctTree *t, OctPool *p, int32_t n)
+{
+    size_t words = (size_t)n + 2;
+    if (p->freeset[n]) {
+        uint32_t b = p->freeset[n] - 1;
+        p->freeset[n] = (uint32_t)t->set[b];
+        p->freewords -= words;
+        return b;
+    }
+    if (t->nset + words > REF_MAX)
+        return -1;
+    if (rc_grow((void **)&t->set, &t->capset, t->nset + words, sizeof *t->set) < 0)
+        return -1;
+    t->nset += words;
+    return (int64_t)(t->nset - words);
+}
+
+int64_t oct_set_intern(OctTree *t, OctPool *p, const int32_t *m, int32_t n)
+{
+    uint32_t h = hash_members(m, n);
+    size_t j;
+    int found;
+    int64_t b;
+
+    if (n < 1 || n > OCT_MAXSET)
+        return -1;
+    if ((p->hused + 1) * 2 > p->hcap && hash_grow(t, p) < 0)
+        return -1;
+    j = hash_find(t, p, m, n, h, &found);
+    if (found) {
+        t->set[p->hash[j] - 2]++;
+        return p->hash[j] - 1;
+    }
+    if ((b = block_new(t, p, n)) < 0)
+        return -1;
+    t->set[b] = 1;
+    t->set[b + 1] = n;
+    memcpy(t->set + b + 2, m, (size_t)n * sizeof *m);
+    if (p->hash[j] == 0)
+        p->hused++;
+    p->hash[j] = (uint32_t)b + 2;
+    p->hcount++;
+    return b + 1;
 }
 
 void oct_set_free(OctTree *t, OctPool *p, uint32_t ref)
 {
-    set_block_free(t, p, ref, set_class(t->set[ref]));
+    int32_t n = t->set[ref];
+    uint32_t b = ref - 1;
+    int found;
+    size_t j;
+
+    if (--t->set[b] > 0)
+        return;
+    j = hash_find(t, p, t->set + ref + 1, n, hash_members(t->set + ref + 1, n), &found);
+    if (found)
+        p->hash[j] = TOMB;
+    p->hcount--;
+    t->set[b] = (int32_t)p->freeset[n];
+    p->freeset[n] = b + 1;
+    p->freewords += (size_t)n + 2;
+}
+
+int64_t oct_set_new(OctTree *t, OctPool *p, int32_t obj)
+{
+    return oct_set_intern(t, p, &obj, 1);
+}
+
+int64_t oct_set_insert(OctTree *t, OctPool *p, uint32_t ref, int32_t obj)
+{
+    int32_t m[OCT_MAXSET + 1], n = t->set[ref], i, k = 0;
+    const int32_t *s = t->set + ref + 1;
+    int64_t nr;
+    for (i = 0; i < n && s[i] < obj; i++)
+        m[k++] = s[i];
+    m[k++] = obj;
+    for (; i < n; i++)
+        m[k++] = s[i];
+    if ((nr = oct_set_intern(t, p, m, k)) < 0)
+        return -1;
+    oct_set_free(t, p, ref);
+    return nr;
 }
 
 int64_t oct_nodes_new(OctTree *t, OctPool *p)
@@ -86,6 +175,7 @@ int64_t oct_nodes_new(OctTree *t, OctPool *p)
     if (p != NULL && p->freenode) {
         first = p->freenode - 1;
         p->freenode = t->node[first];
+        p->nfreenode--;
     } else {
         if (t->nnode + 8 > REF_MAX)
             return -1;
@@ -102,33 +192,16 @@ void oct_nodes_free(OctTree *t, OctPool *p, uint32_t first)
 {
     t->node[first] = p->freenode;
     p->freenode = first + 1;
+    p->nfreenode++;
 }
 
-int64_t oct_set_append(OctTree *t, const int32_t *members, int32_t count)
+void oct_pool_free(OctPool *p)
 {
-    size_t n = (size_t)count + 1;
-    int64_t ref = (int64_t)t->nset;
-    if (t->nset + n > REF_MAX)
-        return -1;
-    if (rc_grow((void **)&t->set, &t->capset, t->nset + n, sizeof *t->set) < 0)
-        return -1;
-    t->set[ref] = count;
-    memcpy(t->set + ref + 1, members, (size_t)count * sizeof *members);
-    t->nset += n;
-    return ref;
+    rc_free(p->hash);
+    memset(p, 0, sizeof *p);
 }
 
 /* ---- combine (spec §2.7) -------------------------------------------------- */
-
-static int same_leaf(const OctTree *t, OctNode a, OctNode b)
-{
-    if (OCT_KIND(a) != OCT_KIND(b) || OCT_KIND(a) == OCT_TREE)
-        return 0;
-    if (OCT_KIND(a) == OCT_EMPTY || a == b)
-        return 1;
-    const int32_t *sa = t->set + OCT_REF(a), *sb = t->set + OCT_REF(b);
-    return sa[0] == sb[0] && !memcmp(sa + 1, sb + 1, (size_t)sa[0] * sizeof *sa);
-}
 
 void oct_combine(OctTree *t, OctPool *p, uint32_t ni)
 {
@@ -140,13 +213,15 @@ void oct_combine(OctTree *t, OctPool *p, uint32_t ni)
     c = OCT_REF(n);
     for (k = 0; k < 8; k++)
         oct_combine(t, p, c + k);
+    /* interned sets: equal contents is equal reference */
+    if (OCT_KIND(t->node[c]) == OCT_TREE)
+        return;
     for (k = 1; k < 8; k++)
-        if (!same_leaf(t, t->node[c], t->node[c + k]))
+        if (t->node[c + k] != t->node[c])
             return;
     if (OCT_KIND(t->node[c]) == OCT_FULL)
         for (k = 1; k < 8; k++)
-            if (t->node[c + k] != t->node[c])
-                oct_set_free(t, p, OCT_REF(t->node[c + k]));
+            oct_set_free(t, p, OCT_REF(t->node[c]));
     t->node[ni] = t->node[c];
     oct_nodes_free(t, p, c);
 }
@@ -156,7 +231,7 @@ void oct_combine(OctTree *t, OctPool *p, uint32_t ni)
 typedef struct Relay {
     OctTree *src;
     OctTree  dst;               /* only node/set arrays used */
-    OctPool *pool;              /* NULL: exact sets; else growable blocks */
+    OctPool *pool;
 } Relay;
 
 static int relay_node(Relay *r, OctNode n, OctNode *out)
@@ -166,15 +241,7 @@ static int relay_node(Relay *r, OctNode n, OctNode *out)
         *out = n;
     } else if (OCT_KIND(n) == OCT_FULL) {
         const int32_t *set = s->set + OCT_REF(n);
-        int64_t ref;
-        if (r->pool == NULL)
-            ref = oct_set_append(&r->dst, set + 1, set[0]);
-        else {
-            int k = set_class(set[0]);
-            ref = set_block(&r->dst, r->pool, k);
-            if (ref >= 0)
-                memcpy(r->dst.set + ref, set, (size_t)(set[0] + 1) * sizeof *set);
-        }
+        int64_t ref = oct_set_intern(&r->dst, r->pool, set + 1, set[0]);
         if (ref < 0)
             return -1;
         *out = OCT_MAKE(OCT_FULL, ref);
@@ -194,15 +261,14 @@ static int relay_node(Relay *r, OctNode n, OctNode *out)
     return 0;
 }
 
-static int relayout(OctTree *t, OctPool *pool, RcErr *err)
+int oct_relayout(OctTree *t, OctPool *pool, RcErr *err)
 {
     Relay r;
     OctNode root;
     memset(&r, 0, sizeof r);
     r.src = t;
     r.pool = pool;
-    if (pool != NULL)
-        memset(pool, 0, sizeof *pool);
+    oct_pool_free(pool);
     /* node[0] is the root: reserve it by hand, children follow. */
     if (rc_grow((void **)&r.dst.node, &r.dst.capnode, 1, sizeof *r.dst.node) < 0)
         goto oom;
@@ -220,15 +286,16 @@ static int relayout(OctTree *t, OctPool *pool, RcErr *err)
 oom:
     rc_free(r.dst.node);
     rc_free(r.dst.set);
+    oct_pool_free(pool);
     return rc_fail(err, NULL, 0, "memory limit reached (octree of %zu nodes)", t->nnode);
 }
 
-int oct_compact(OctTree *t, RcErr *err)
+int oct_compact(OctTree *t, OctPool *p, RcErr *err)
 {
-    return relayout(t, NULL, err);
-}
-
-int oct_make_growable(OctTree *t, OctPool *p, RcErr *err)
-{
-    return relayout(t, p, err);
+    size_t garbage = p->nfreenode * 8 + p->freewords;
+    int rc = 0;
+    if (garbage * 4 > t->nnode + t->nset)
+        rc = oct_relayout(t, p, err);
+    oct_pool_free(p);
+    return rc;
 }
