@@ -494,8 +494,9 @@ static void lit_vs_shadow(Tst *t, const char *scene, const char *mat, int lit, i
 TEST(trace_render_prims_shadows)  { lit_vs_shadow(t, "prims", "floor", 3, 0, 64, 64, 4.0); }
 /* balls: three lamp spheres over a ground plane and a sphere flake. */
 TEST(trace_render_balls_shadows)  { lit_vs_shadow(t, "balls", "floor", 3, 0, 64, 64, 4.0); }
-/* office: 48 ceiling lamps; under the desks the floor sees few of them. */
-TEST(trace_render_office_shadows) { lit_vs_shadow(t, "office", "floor", 30, 8, 48, 48, 2.0); }
+/* office: 48 ceiling lamps over a big room: the floor sees a good part of
+** them everywhere, but the chairs' fabric under the desks sees few. */
+TEST(trace_render_office_shadows) { lit_vs_shadow(t, "office", "fabric", 32, 7, 48, 48, 3.0); }
 
 /* Lamps seen from the front show exactly their radiance. */
 static void lamps_show_radiance(Tst *t, const char *scene)

@@ -1,0 +1,29 @@
+#!/bin/sh
+# trace_table.sh — the table of docs/trace.md: our `raycost trace` against
+# Radiance's own rpict renders (fixtures/render-counts.txt), same view,
+# 48x48, -ab 0/1, -ad 64, -lr 6.  Usage: test/trace_table.sh [raycost] [fixtures]
+RC=${1:-./raycost}
+FX=${2:-../shared/fixtures}
+RC=$(cd "$(dirname "$RC")" && pwd)/$(basename "$RC")
+FX=$(cd "$FX" && pwd)
+echo "| octree | -ab | Radiance rays | ours rays | Radiance cells/ray | ours cells/ray | Radiance tests/ray | ours tests/ray | ours primary cells/ray | ours primary tests/ray | ours shadow share |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+for rc in "$FX/render-counts.txt" "$FX/meshes/render-counts.txt"; do
+  dir=$(dirname "$rc")
+  [ "$dir" = "$FX" ] && dir="$FX/octrees"
+  tail -n +2 "$rc" | while read oct ab cpr tpr rays secs; do
+    name=${oct%%.*}
+    view=$(grep "^$name " "$FX/views.txt" | cut -d' ' -f2-)
+    [ "$name" = meshes ] && view="-vp 14 -6 9 -vd -1 1 -0.7 -vu 0 0 1 -vh 50 -vv 40"
+    [ -f "$dir/$oct" ] || continue
+    sd="$FX/scenes"; [ "$name" = meshes ] && sd="$FX/meshes"
+    js=$(cd "$sd" && "$RC" trace -q -w --json $view -x 48 -y 48 -ab "$ab" -ad 64 -lr 6 "$dir/$oct" 2>/dev/null) || { echo "| $oct | $ab | $rays | (failed) |"; continue; }
+    echo "$js" | python3 -c '
+import json,sys
+j=json.load(sys.stdin); k=j["by_kind"]
+oct,ab,rays,cpr,tpr=sys.argv[1:6]
+print("| %s | %s | %s | %d | %s | %.4f | %s | %.4f | %.4f | %.4f | %.0f %% |" % (oct,ab,rays,j["rays"],cpr,j["cells_per_ray"],tpr,j["tests_per_ray"],
+  k["primary"]["cells_per_ray"],k["primary"]["tests_per_ray"],100.0*k["shadow"]["rays"]/max(1,j["rays"])))
+' "$oct" "$ab" "$rays" "$cpr" "$tpr"
+  done
+done
