@@ -3,6 +3,7 @@
 ** prepared once (so tracing only reads and threads need no locks), every
 ** instance octree loaded and given its global index range.
 */
+#include <stdlib.h>
 #include <string.h>
 #include "trace/trcint.h"
 
@@ -98,6 +99,22 @@ static int prep_object(TrcScene *s, TrcOct *o, OctTree *t, int32_t i, int depth,
     return 0;
 }
 
+/* Radiance walks the cube it parses from the file's %.12g strings (spec
+** §5.1); a tree built in this process has the same strings, so parse
+** them when present and the walk is the one of the written file. */
+static void walk_cube(const OctTree *t, double org[3], double *size)
+{
+    for (int i = 0; i < 4; i++)
+        if (t->cubestr[i][0] == '\0') {
+            memcpy(org, t->org, 3 * sizeof *org);
+            *size = t->size;
+            return;
+        }
+    for (int i = 0; i < 3; i++)
+        org[i] = atof(t->cubestr[i]);
+    *size = atof(t->cubestr[3]);
+}
+
 static TrcOct *add_oct(TrcScene *s, OctTree *t, int depth, RcErr *err)
 {
     for (int k = 0; k < s->noct; k++)
@@ -136,8 +153,7 @@ static TrcOct *add_oct(TrcScene *s, OctTree *t, int depth, RcErr *err)
     s->nglobal += nobj;
     o->walk.node = t->node;
     o->walk.set = t->set;
-    memcpy(o->walk.org, t->org, sizeof o->walk.org);
-    o->walk.size = t->size;
+    walk_cube(t, o->walk.org, &o->walk.size);
     o->building = 1;
     s->oct[s->noct++] = o;
     o->g = rc_arena_alloc(s->arena, (size_t)(nobj ? nobj : 1) * sizeof *o->g);
