@@ -31,6 +31,19 @@ static int report(const RcErr *e, int status)
     return status;
 }
 
+/* obj2mesh would insert a polygon of a material file into the mesh octree
+** and then abort or misbehave (mesh.md §2.6): refuse it up front. */
+static int no_polygons(const MeshBuild *mb, const char *name, RcErr *err)
+{
+    int32_t i;
+    for (i = 0; i < mb->mats->nobj; i++)
+        if (mb->mats->obj[i].type == RAD_POLYGON)
+            return rc_fail(err, mb->mats->obj[i].file ? mb->mats->obj[i].file : name,
+                           mb->mats->obj[i].line, "polygon \"%s\" in a material file: "
+                           "obj2mesh cannot mesh it", mb->mats->obj[i].id);
+    return 0;
+}
+
 static int read_matfile(MeshBuild *mb, const char *name, int lib, RcErr *err)
 {
     char *path = NULL;
@@ -42,7 +55,7 @@ static int read_matfile(MeshBuild *mb, const char *name, int lib, RcErr *err)
     rc = rad_read_input(mb->mats, path ? path : name, err);
     rc_free(path);
     mb->nmatobj = mb->mats->nobj;
-    return rc;
+    return rc ? rc : no_polygons(mb, name, err);
 }
 
 /* The header's command line: "obj2mesh" and the arguments up to the

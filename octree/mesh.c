@@ -13,7 +13,7 @@
 #include "octree/octint.h"
 
 #define MESH_OMARGIN   (10*RC_FTINY)
-#define MESH_MAXNODES  (1L << 27)     /* our limit on mesh octree nodes */
+#define MESH_MAXNODES  (1L << 25)     /* our limit on mesh octree nodes */
 #define MESH_MAXLEVEL  60             /* our limit on mesh octree depth */
 
 void mesh_build_init(MeshBuild *mb)
@@ -197,6 +197,13 @@ static int insert(MeshBuild *mb, int32_t ni, const double org[3], double s,
                                (long)mb->nmatobj + (long)t);
             return set_add(nd, t, err);
         }
+        /* Stock obj2mesh recurses until it crashes here (mesh.md §2.4
+        ** caution): below FTINY the widened cube test cannot separate the
+        ** triangles any more. */
+        if (mb->mincusize <= 0.0 && s/2 < RC_FTINY/64)
+            return rc_fail(err, "", 0, "mesh octree cannot separate %d triangles meeting "
+                           "within 1e-6 (-r %d is too fine for a mesh of size %g; use a "
+                           "smaller -r or larger -n)", nd->n + 1, mb->resolu, mb->size);
         if (level >= MESH_MAXLEVEL)
             return rc_fail(err, "", 0, "mesh octree deeper than %d levels (mesh too "
                            "small for the resolution; try a smaller -r)", MESH_MAXLEVEL);

@@ -528,3 +528,27 @@ TEST(mesh_obj_materials)
         free(s);
     }
 }
+
+/* A tiny mesh at the default resolution: stock obj2mesh recurses until it
+** crashes (mesh.md §2.4 caution); we stop with a message, and a coarser
+** -r works. */
+TEST(mesh_obj_tiny_fan)
+{
+    char text[4096];
+    size_t n = 0;
+    int i;
+    char *err = NULL;
+    RtmMesh *m = NULL;
+    n += (size_t)snprintf(text + n, sizeof text - n, "v 0 0 0\n");
+    for (i = 0; i < 20; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "v %.6f %.6f 0\n",
+                              0.001*cos(2*M_PI*i/20), 0.001*sin(2*M_PI*i/20));
+    for (i = 0; i < 20; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "f 1 %d %d\n", i + 2, (i + 1) % 20 + 2);
+    CHECK(obj2mesh_text(t, "fan", "", text, NULL, &err) != 0);
+    CHECK(err && strstr(err, "cannot separate"));
+    free(err); err = NULL;
+    CHECK_EQ_INT(obj2mesh_text(t, "fan", "-r 100", text, &m, &err), 0);
+    if (m) { CHECK_EQ_INT(oct_mesh_ntris(m), 20); oct_mesh_free(m); }
+    free(err);
+}
