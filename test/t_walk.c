@@ -235,7 +235,8 @@ static int dist_agrees(double ref, double got)
     return fabs(ref - got) <= 1e-4 * fabs(ref);
 }
 
-static void check_file(Tst *t, const char *name, const char *kind, int nthr)
+/* Returns 1 if the file was checked, 0 if its fixtures are absent. */
+static int check_file(Tst *t, const char *name, const char *kind, int nthr)
 {
     char rel[256], cmd[4 * PATH_MAX + 256], inpath[1024], octrel[256];
     char octabs[PATH_MAX], scenes[PATH_MAX];
@@ -248,19 +249,19 @@ static void check_file(Tst *t, const char *name, const char *kind, int nthr)
     snprintf(octrel, sizeof octrel, "octrees/%s.oct", name);
     if (!(p = tst_fixture(rel))) {
         tst_note(t, "%s: not present, skipped", rel);
-        return;
+        return 0;
     }
     long n = read_ref(p, &ref);
     snprintf(inpath, sizeof inpath, "%s/%s.%s.in", tst_tmpdir(), name, kind);
     if (n <= 0 || write_input(p, inpath) < 0) {
         FAILF("%s: cannot read it", rel);
         free(ref);
-        return;
+        return 1;
     }
     if (!(p = tst_fixture(octrel)) || !realpath(p, octabs)) {
         tst_note(t, "%s: not present, skipped", octrel);
         free(ref);
-        return;
+        return 0;
     }
     /* instance octrees (chair.oct) are named relative to scenes/ */
     p = tst_fixture_dir("scenes");
@@ -302,6 +303,7 @@ done:
     free(out);
     free(err);
     free(ref);
+    return 1;
 }
 
 static int have_rays(Tst *t)
@@ -319,8 +321,10 @@ static void check_scene(Tst *t, const char *name)
 {
     if (!have_rays(t))
         return;
-    check_file(t, name, "random", 0);       /* 0 = all cores */
-    check_file(t, name, "view", 0);
+    int n = check_file(t, name, "random", 0);       /* 0 = all cores */
+    n += check_file(t, name, "view", 0);
+    if (n == 0)
+        tst_skip(t, "rays/%s.*.ref or octrees/%s.oct not present", name, name);
 }
 
 TEST(trace_rays_prims)   { check_scene(t, "prims"); }
@@ -334,8 +338,8 @@ TEST(trace_rays_terrain) { check_scene(t, "terrain"); }
 /* Uneven thread splits and several batches must keep the input order. */
 TEST(trace_rays_thread_order)
 {
-    if (have_rays(t))
-        check_file(t, "prims", "view", 7);
+    if (have_rays(t) && !check_file(t, "prims", "view", 7))
+        tst_skip(t, "rays/prims.view.ref or octrees/prims.oct not present");
 }
 
 /* -on adds the object hit, '*' for a miss; a ray's line is otherwise
