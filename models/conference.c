@@ -223,6 +223,7 @@ static long trial(const MdlOut *o, const Hall *h)
 {
     MdlOut t = *o;
     memset(&t.b, 0, sizeof t.b);
+    t.dry = 1;
     emit(&t, h);
     rc_buf_free(&t.b);
     return t.nsurf - o->nsurf;
@@ -249,7 +250,10 @@ int mdl_gen_conference(MdlOut *o)
     layout(&h, o->scale, n);
     got = trial(o, &h);
     while (got > target && n > 1) {
-        layout(&h, o->scale, --n);
+        n -= (got - target + 29) / 30;
+        if (n < 1)
+            n = 1;
+        layout(&h, o->scale, n);
         got = trial(o, &h);
     }
     h.nglass = target - got;

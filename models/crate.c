@@ -112,7 +112,7 @@ static void nail_pair(MdlOut *o, const Box *c, const Box *p, int ax, int sgn)
 }
 
 typedef struct Crate {
-    Box   plank[400];
+    Box   plank[4 * 60 + 2 * 90];    /* the caps in crate() */
     int   np;
     Box   cleat[64];
     int   nc;

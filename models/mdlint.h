@@ -15,6 +15,7 @@ typedef struct MdlOut {
     long     nsurf, nobj;
     uint64_t rng;
     double   scale;         /* the -s value */
+    int      dry;           /* count records only, write nothing (layout trials) */
     int      bad;           /* set by the first invalid primitive */
     char     why[256];
     char     view[160];     /* default view, set by the generator */

@@ -71,6 +71,8 @@ static double printed(double x)
 static void put_reals(MdlOut *o, int n, const double *v)
 {
     int i;
+    if (o->dry)
+        return;
     rc_buf_printf(&o->b, "0\n0\n%d", n);
     for (i = 0; i < n; i++)
         rc_buf_printf(&o->b, " %.8g", v[i] == 0 ? 0.0 : v[i]);   /* no "-0" */
@@ -79,13 +81,15 @@ static void put_reals(MdlOut *o, int n, const double *v)
 
 static void head(MdlOut *o, const char *mat, const char *type, const char *id, int surface)
 {
-    if (surface)
-        rc_buf_printf(&o->b, "\n%s %s %s.%ld\n", mat, type, id, o->nobj);
-    else
-        rc_buf_printf(&o->b, "\n%s %s %s\n", mat, type, id);
     o->nobj++;
     if (surface)
         o->nsurf++;
+    if (o->dry)
+        return;
+    if (surface)
+        rc_buf_printf(&o->b, "\n%s %s %s.%ld\n", mat, type, id, o->nobj - 1);
+    else
+        rc_buf_printf(&o->b, "\n%s %s %s\n", mat, type, id);
 }
 
 void mdl_comment(MdlOut *o, const char *fmt, ...)
@@ -174,6 +178,10 @@ static void polygon(MdlOut *o, const char *mat, const char *id, int n,
 {
     double p[MAXV][3], nrm[3], len, off = 0, flat[3 * MAXV];
     int i, j;
+    if (o->dry) {
+        head(o, mat, "polygon", id, 1);
+        return;
+    }
     if (n < 3 || n > MAXV) {
         fail(o, "polygon %s with %d vertices", id, n);
         return;
