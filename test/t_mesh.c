@@ -10,6 +10,8 @@
 #include <string.h>
 #include "test/tst.h"
 #include "octree/octree.h"
+#include "trace/trace.h"
+#include <unistd.h>
 
 /* Offset of the first byte after the information header (the blank line). */
 static size_t after_header(const char *s, size_t n)
@@ -551,4 +553,43 @@ TEST(mesh_obj_tiny_fan)
     CHECK_EQ_INT(obj2mesh_text(t, "fan", "-r 100", text, &m, &err), 0);
     if (m) { CHECK_EQ_INT(oct_mesh_ntris(m), 20); oct_mesh_free(m); }
     free(err);
+}
+
+/* The worked example ray of mesh.md §5.3 through the in-process walk:
+** counts 8 2 15, land hit at 10.192668; then what shading gets of it. */
+TEST(mesh_walk_worked_example)
+{
+    const char *dir;
+    char oct[PATH_MAX], cwd[PATH_MAX];
+    const char *p;
+    OctTree *tree = NULL;
+    TrcScene *sc = NULL;
+    TrcRay r;
+    TrcCount c = { 0, 0, 0 };
+    TrcMeshSurf ms;
+    RcErr err;
+    double o[3] = { 4.129045, 7.614006, 8.656843 }, d[3] = { 0.574039, 0.103339, -0.812281 };
+    if (!(dir = mesh_dir(t))) return;
+    if (!(p = tst_fixture("meshes/meshes.oct"))) { tst_skip(t, "meshes/meshes.oct not present"); return; }
+    snprintf(oct, sizeof oct, "%s/meshes.oct", dir);
+    if (copy_file(p, oct) || !getcwd(cwd, sizeof cwd)) { FAILF("setup"); return; }
+    if (chdir(dir)) { FAILF("chdir %s", dir); return; }
+    if (oct_read(&tree, "meshes.oct", 2, NULL, &err) || !(sc = trc_scene_new(tree, &err))) {
+        FAILF("meshes.oct: %s", err.msg);
+        goto done;
+    }
+    trc_ray_init(&r, o, d);
+    CHECK(trc_trace(sc, &r, &c) == 1);
+    CHECK(c.cells == 8 && c.fullcells == 2 && c.tests == 15);
+    CHECK(fabs(r.rot - 10.192668) < 1e-5);
+    CHECK(r.surf.oct && !strcmp(trc_obj(r.surf)->id, "land"));
+    CHECK_EQ_INT(trc_mesh_surface(sc, &r, &ms), 1);
+    CHECK(ms.tri >= 0 && ms.mat == NULL && ms.has_uv);     /* no -a: void triangles */
+    CHECK(fabs(rc_dot(ms.normal, ms.normal) - 1.0) < 1e-9);
+    CHECK(fabs(rc_dot(ms.normal, r.ron)) > 0.8);            /* smooth, near the facet's */
+    CHECK(ms.uv[0] > 0.0 && ms.uv[0] < 1.0 && ms.uv[1] > 0.0 && ms.uv[1] < 1.0);
+done:
+    if (sc) trc_scene_free(sc);
+    if (tree) oct_free(tree);
+    if (chdir(cwd)) FAILF("chdir back");
 }
