@@ -17,19 +17,28 @@
 
 #define FTINY RC_FTINY
 
-void rad_check_msg(RadCheck *ck, int error, const char *file, int line,
-                   const char *fmt, ...)
+#define KIND_SHOW 10     /* messages shown per kind (same format string) */
+
+/* Count a message of this kind; is it among the first KIND_SHOW? */
+static int show_kind(RadCheck *ck, int error, const char *fmt, const char *text)
 {
-    char buf[1024];
-    va_list ap;
+    int k;
+    for (k = 0; k < ck->nkind; k++)
+        if (ck->kind[k].fmt == fmt)
+            return ++ck->kind[k].n <= KIND_SHOW;
+    if (ck->nkind < (int)(sizeof ck->kind / sizeof ck->kind[0])) {
+        struct RadMsgKind *kd = &ck->kind[ck->nkind++];
+        kd->fmt = fmt;
+        kd->error = error;
+        kd->n = 1;
+        snprintf(kd->first, sizeof kd->first, "%.99s", text);
+    }
+    return 1;
+}
+
+static void add_msg(RadCheck *ck, int error, const char *file, int line, const char *buf)
+{
     RadMsg *m;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    if (error)
-        ck->nerr++;
-    else
-        ck->nwarn++;
     if (rc_grow((void **)&ck->msg, &ck->capmsg, ck->nmsg + 1, sizeof(RadMsg)) < 0) {
         ck->oom = 1;
         return;
@@ -43,6 +52,37 @@ void rad_check_msg(RadCheck *ck, int error, const char *file, int line,
     m->file = file;
     m->line = line;
     ck->nmsg++;
+}
+
+void rad_check_msg(RadCheck *ck, int error, const char *file, int line,
+                   const char *fmt, ...)
+{
+    char buf[1024];
+    va_list ap;
+    if (error)
+        ck->nerr++;
+    else
+        ck->nwarn++;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    if (show_kind(ck, error, fmt, buf))
+        add_msg(ck, error, file, line, buf);
+}
+
+/* "... and N more like this" for every kind past its first few. */
+static void summarize_kinds(RadCheck *ck)
+{
+    int k;
+    for (k = 0; k < ck->nkind; k++) {
+        char buf[256];
+        if (ck->kind[k].n <= KIND_SHOW)
+            continue;
+        snprintf(buf, sizeof buf, "... and %ld more %s like \"%s\"",
+                 ck->kind[k].n - KIND_SHOW, ck->kind[k].error ? "errors" : "warnings",
+                 ck->kind[k].first);
+        add_msg(ck, ck->kind[k].error, NULL, 0, buf);
+    }
 }
 
 void rad_check_free(RadCheck *ck)
@@ -425,6 +465,7 @@ int rad_check(RadCheck *ck, const RadScene *sc)
         check_object(ck, i);
         check_material_of(ck, i);
     }
+    summarize_kinds(ck);
     if (mark_reached(ck) < 0)
         return -1;
     return ck->oom ? -1 : 0;

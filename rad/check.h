@@ -23,6 +23,8 @@ typedef struct RadCheck {
     size_t nmsg, capmsg;
     int    nerr, nwarn;
     int    oom;
+    struct RadMsgKind { const char *fmt; long n; int error; char first[100]; } kind[64];
+    int    nkind;           /* messages of one kind past the first few are only counted */
 } RadCheck;
 
 /* Examine a scene that was read without a fatal error.  Returns 0, or -1

@@ -12,7 +12,7 @@
 #include <string.h>
 
 static const char usage_text[] =
-    "usage: raycost check [--json] [--allow-commands] [--max-depth N] scene.rad ...\n"
+    "usage: raycost check [--json] [--allow-commands] [--max-depth N] [-M SIZE] scene.rad ...\n"
     "\n"
     "Reads the scene files (\"-\" = standard input, \"!cmd\" = a command's output)\n"
     "as oconv does and reports objects by type, materials used and unused, and\n"
@@ -24,7 +24,8 @@ static const char usage_text[] =
     "\n"
     "  --json            the report as one JSON object on stdout\n"
     "  --allow-commands  run other !commands through /bin/sh\n"
-    "  --max-depth N     nesting limit for commands (default 32)\n";
+    "  --max-depth N     nesting limit for commands (default 32)\n"
+    "  -M SIZE           memory ceiling, e.g. 500M or 2G (default: RAYCOST_MAXMEM, else none)\n";
 
 typedef struct Opts {
     int json;
@@ -32,6 +33,22 @@ typedef struct Opts {
     int nin;
     char **in;
 } Opts;
+
+/* "500M", "2G", "100000" -> bytes; 0 if malformed. */
+static size_t parse_size(const char *s)
+{
+    char *e;
+    double v = strtod(s, &e);
+    if (e == s || v <= 0)
+        return 0;
+    switch (*e) {
+    case 'k': case 'K': v *= 1024; e++; break;
+    case 'm': case 'M': v *= 1024.0 * 1024; e++; break;
+    case 'g': case 'G': v *= 1024.0 * 1024 * 1024; e++; break;
+    default: break;
+    }
+    return *e || v > 1e18 ? 0 : (size_t)v;
+}
 
 static int parse(Opts *o, int argc, char **argv)
 {
@@ -49,6 +66,8 @@ static int parse(Opts *o, int argc, char **argv)
         } else if (!strcmp(a, "--max-depth") && i + 1 < argc && rc_is_int_word(argv[i + 1])
                    && atoi(argv[i + 1]) > 0) {
             o->ro.max_depth = atoi(argv[++i]);
+        } else if (!strcmp(a, "-M") && i + 1 < argc && parse_size(argv[i + 1]) > 0) {
+            rc_set_mem_limit(parse_size(argv[++i]));
         } else if (a[0] == '-' && a[1] != '\0') {
             fprintf(stderr, "raycost check: unknown option '%s'\n%s", a, usage_text);
             return 2;

@@ -737,6 +737,9 @@ TEST(rad_check_bad_inputs)
     bad_scene(t, "gensurf.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
               "!gensurf red s '0' '0' 't' 4 4\n", "", "gensurf.rad:2: command 'gensurf red",
               "not run; pass --allow-commands to run shell commands from scene files");
+    write_file(tst_tmpdir(), "tri.rad", "void polygon p 0 0 9 0 0 0 1 0 0 0 1 0\n");
+    bad_scene(t, "big.rad", "void plastic m 0 0 0\n!xform -a 20000 -t 1 0 0 tri.rad\n",
+              "-M 1M", "big.rad:2:", "memory limit reached");
     bad_scene(t, "cmdquote.rad", "!xform -n \"abc chair.rad\n", "",
               "cmdquote.rad:1: command 'xform -n \"abc", "unterminated quote");
     bad_scene(t, "degen.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
@@ -823,6 +826,23 @@ TEST(rad_check_warnings)
     CHECK(err && strstr(err, "warn.rad:10: warning: colorpict 'pic': file 'nothere.hdr'"));
     CHECK(out && strstr(out, "materials unused: 1\n  spare"));
     CHECK(out && strstr(out, "9 warnings: usable"));
+    free(out);
+    free(err);
+    /* many of one kind: the first ten, then a count */
+    {
+        char text[20000];
+        size_t n = 0;
+        int k;
+        for (k = 0; k < 30; k++)
+            n += (size_t)snprintf(text + n, sizeof text - n,
+                                  "void sphere s%d 0 0 4 0 0 0 1\n", k);
+        write_file(dir, "many.rad", text);
+    }
+    st = run_check(dir, "", "many.rad", &out, &err);
+    CHECK_EQ_INT(st, 0);
+    CHECK(err && strstr(err, "many.rad:10: warning: sphere 's9'")
+          && !strstr(err, "'s10'") && strstr(err, "... and 20 more warnings like"));
+    CHECK(out && strstr(out, "30 warnings: usable"));
     free(out);
     free(err);
     st = run_check(dir, "--json", "warn.rad", &out, &err);
