@@ -11,18 +11,6 @@
 #define FTINY RC_FTINY
 #define ROOT3 1.732050808
 
-int oct_loc(const double p[3], const double lo[3], const double hi[3])
-{
-    int code = 0;
-    for (int i = 0; i < 3; i++) {
-        if (p[i] < lo[i] - FTINY)
-            code |= 1 << (2 * i);
-        else if (p[i] > hi[i] + FTINY)
-            code |= 2 << (2 * i);
-    }
-    return code;
-}
-
 int oct_clip(const double a0[3], const double b0[3], const double lo[3], const double hi[3])
 {
     double pa[3], pb[3], *a = pa, *b = pb, *tp;

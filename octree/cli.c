@@ -209,13 +209,49 @@ bad:
 /* ---- getinfo ----------------------------------------------------------------- */
 
 static const char getinfo_usage[] =
-    "usage: raycost getinfo [-d] file.oct ...   (or: raycost getinfo < file.oct)\n"
-    "Prints an octree's information header; -d prints its cube instead.\n";
+    "usage: raycost getinfo [-d|-s] file.oct ...   (or: raycost getinfo < file.oct)\n"
+    "Prints an octree's information header; -d prints its cube instead;\n"
+    "-s (raycost only) its statistics: objects, leaves, full leaves, set members,\n"
+    "deepest leaf.\n";
+
+typedef struct Stats {
+    long leaves, full, members;
+    int depth;
+} Stats;
+
+static int count_leaf(void *ctx, int depth, const double org[3], double size,
+                      const int32_t *set, int n)
+{
+    Stats *s = ctx;
+    (void)org; (void)size; (void)set;
+    s->leaves++;
+    s->full += n > 0;
+    s->members += n;
+    if (depth > s->depth)
+        s->depth = depth;
+    return 0;
+}
+
+static int getinfo_stats(const char *path)
+{
+    RcErr err;
+    OctTree *t;
+    Stats s = { 0, 0, 0, 0 };
+    if (oct_read(&t, path, 1, NULL, &err) < 0)
+        return fail("getinfo", &err);
+    oct_leaves(t, count_leaf, &s);
+    printf("%s: objects %ld leaves %ld full %ld members %ld depth %d\n", path,
+           (long)t->nobj, s.leaves, s.full, s.members, s.depth);
+    oct_free(t);
+    return 0;
+}
 
 static int getinfo_one(const char *path, int dims)
 {
     RcErr err;
     memset(&err, 0, sizeof err);
+    if (dims == 2)
+        return getinfo_stats(path);
     if (dims) {
         OctTree *t;
         if (oct_read(&t, path, 0, NULL, &err) < 0)
@@ -256,8 +292,8 @@ int cmd_getinfo_main(int argc, char **argv)
         fputs(getinfo_usage, stdout);
         return 0;
     }
-    if (i < argc && !strcmp(argv[i], "-d")) {
-        dims = 1;
+    if (i < argc && (!strcmp(argv[i], "-d") || !strcmp(argv[i], "-s"))) {
+        dims = argv[i][1] == 'd' ? 1 : 2;
         i++;
     }
     if (i == argc) {

@@ -51,8 +51,19 @@ typedef struct OctCtx {
     RcErr    *err;
 } OctCtx;
 
-/* loc(), clip(), dist2lseg() of §2.6. */
-int    oct_loc(const double p[3], const double lo[3], const double hi[3]);
+/* loc(), clip(), dist2lseg() of §2.6.  loc is the innermost test of all
+** (instances run it 8 times per cube): inline. */
+static inline int oct_loc(const double p[3], const double lo[3], const double hi[3])
+{
+    int code = 0;
+    for (int i = 0; i < 3; i++) {
+        if (p[i] < lo[i] - RC_FTINY)
+            code |= 1 << (2 * i);
+        else if (p[i] > hi[i] + RC_FTINY)
+            code |= 2 << (2 * i);
+    }
+    return code;
+}
 int    oct_clip(const double a[3], const double b[3], const double lo[3], const double hi[3]);
 double oct_dist2lseg(const double p[3], const double a[3], const double b[3]);
 
