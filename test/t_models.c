@@ -230,3 +230,70 @@ TEST(models_cli)
     CHECK(out && strstr(out, "usage: raycost model"));
     free(out); free(err);
 }
+
+/* Extend box lo/hi by the geometry of object o (rough: enough for a
+** sanity check of scale and view). */
+static void grow_box(const RadObj *o, double lo[3], double hi[3])
+{
+    int i, j, np = 0;
+    double r = 0;
+    switch (o->type) {
+    case RAD_POLYGON: np = o->nfargs / 3; break;
+    case RAD_SPHERE:  np = 1; r = o->fargs[3]; break;
+    case RAD_CYLINDER: np = 2; r = o->fargs[6]; break;
+    case RAD_CONE:    np = 2; r = fmax(o->fargs[6], o->fargs[7]); break;
+    case RAD_RING:    np = 1; r = o->fargs[7]; break;
+    default: return;
+    }
+    for (i = 0; i < np; i++)
+        for (j = 0; j < 3; j++) {
+            double v = o->fargs[3 * i + j];
+            if (v - r < lo[j]) lo[j] = v - r;
+            if (v + r > hi[j]) hi[j] = v + r;
+        }
+}
+
+TEST(models_scale_and_view)
+{
+    const char *const *n;
+    for (n = mdl_names(); *n; n++) {
+        RcBuf b;
+        RadScene *sc;
+        RcErr err = { 0 };
+        double lo[3] = { 1e30, 1e30, 1e30 }, hi[3] = { -1e30, -1e30, -1e30 };
+        double vp[3], vd[3], t0 = 0, t1 = 1e30, size = 0;
+        const char *v;
+        int32_t i;
+        int j, room = !strcmp(*n, "office") || !strcmp(*n, "conference");
+        if (gen(t, *n, 1, 1, &b) < 0)
+            continue;
+        v = strstr(b.s, "# view: ");
+        CHECK(v && sscanf(v, "# view: -vp %lf %lf %lf -vd %lf %lf %lf", &vp[0], &vp[1], &vp[2],
+                          &vd[0], &vd[1], &vd[2]) == 6);
+        sc = rad_scene_new(NULL);
+        if (rad_read_text(sc, *n, NULL, b.s, b.len, &err) == 0)
+            for (i = 0; i < sc->nobj; i++)
+                grow_box(&sc->obj[i], lo, hi);
+        for (j = 0; j < 3; j++) {
+            size = fmax(size, hi[j] - lo[j]);
+            if (room && (vp[j] <= lo[j] || vp[j] >= hi[j]))
+                FAILF("%s: the view point is outside the room", *n);
+            if (vd[j] != 0) {       /* slab test: the view's central ray meets the scene */
+                double a = (lo[j] - vp[j]) / vd[j], c = (hi[j] - vp[j]) / vd[j];
+                t0 = fmax(t0, fmin(a, c));
+                t1 = fmin(t1, fmax(a, c));
+            } else if (vp[j] < lo[j] || vp[j] > hi[j]) {
+                t1 = -1;
+            }
+        }
+        if (!(size > 1 && size < 100))      /* metres: a room, a crate, a teapot */
+            FAILF("%s: %g m across", *n, size);
+        if (!(t0 <= t1))
+            FAILF("%s: the default view looks past the scene", *n);
+        if (!strcmp(*n, "teapot") && !(size < 3))
+            FAILF("teapot scene %g m across", size);
+        tst_note(t, "%s: %.2f x %.2f x %.2f m", *n, hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+        rad_scene_free(sc);
+        rc_buf_free(&b);
+    }
+}
