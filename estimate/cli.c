@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "estimate/estimate.h"
+#include "estimate/costmap.h"    /* --cost-map, --partition (issue 11) */
 
 /* The models engineer's generator; weak so estimate links without it. */
 #if defined(__has_include)
@@ -36,6 +37,7 @@ typedef struct Args {
     unsigned    seed;
     char      **inputs;
     int         ninputs;
+    EstCostOpts cost;       /* issue 11: costcli.c */
 } Args;
 
 static int usage(FILE *fp)
@@ -57,7 +59,10 @@ static int usage(FILE *fp)
 "  --no-surface              skip the surface-area reading in the report\n"
 "  --allow-commands          run !commands other than xform and genbox\n"
 "  -c FILE                   calibration file for alpha, beta (default: calibrate's)\n"
-"  --model NAME              estimate a built-in model (--scale S, --seed N)\n");
+"  --model NAME              estimate a built-in model (--scale S, --seed N)\n"
+"  --cost-map FILE           per-cell predicted share of the work (.json or CSV)\n"
+"  --cost-depth D            cost map rows are the subtrees at depth D\n"
+"  --partition P             print a balanced split of the octree into P parts\n");
     return fp == stdout ? 0 : 2;
 }
 
@@ -84,7 +89,7 @@ static int number(const char *s, double *v, const char *opt)
 static int parse(Args *a, int argc, char **argv)
 {
     double v;
-    int i;
+    int i, k;
     for (i = 1; i < argc; i++) {
         const char *s = argv[i];
         if (s[0] != '-' || !s[1]) {
@@ -141,6 +146,10 @@ static int parse(Args *a, int argc, char **argv)
             } else
                 a->seed = (unsigned)v;
             i++;
+        } else if ((k = est_costopts_parse(&a->cost, argc, argv, i)) != 0) {
+            if (k < 0)
+                return 2;
+            i += k - 1;
         } else {
             fprintf(stderr, "raycost estimate: unknown option '%s' (see -h)\n", s);
             return 2;
@@ -238,6 +247,7 @@ int cmd_estimate_main(int argc, char **argv)
     memset(&err, 0, sizeof err);
     oct_params_default(&a.op);
     est_options_default(&a.eo);
+    est_costopts_default(&a.cost);
     a.scale = 1.0;
     a.seed = 1;
     a.inputs = rc_alloc((size_t)(argc > 0 ? argc : 1) * sizeof *a.inputs);
@@ -256,6 +266,8 @@ int cmd_estimate_main(int argc, char **argv)
         goto fail;
     r.read_seconds = rc_now() - t0;
     rc = est_run(t, &a.eo, &r, &err);
+    if (rc == 0 && (a.cost.map || a.cost.parts))
+        rc = est_costmap_run(&a.cost, t, a.json, &err) < 0 ? -1 : 0;
     oct_free(t);
     if (rc < 0)
         goto fail;
