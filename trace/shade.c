@@ -157,7 +157,8 @@ static int ring_source(Source *s, const RadScene *sc, int32_t i)
 }
 
 /* Fill s for object i with material m; 1 = a source, 0 = not, -1 = OOM. */
-static int make_source(Source *s, const RadScene *sc, int32_t i, const RadObj *m)
+static int make_source(Source *s, const RadScene *sc, int32_t i, const RadObj *m,
+                       int *warned)
 {
     const RadObj *o = &sc->obj[i];
     memset(s, 0, sizeof *s);
@@ -199,9 +200,10 @@ static int make_source(Source *s, const RadScene *sc, int32_t i, const RadObj *m
         return 1;
     }
     }
-    rc_warn(o->file, o->line, "%s '%s' has a light material but this shape is not "
-            "a light source here: it glows but casts no light", rad_type_name(o->type),
-            o->id);
+    if (o->type >= 0 && o->type < RAD_NTYPES && !warned[o->type]++)
+        rc_warn(o->file, o->line, "%s '%s' has a light material but a %s is not a light "
+                "source here: it glows but casts no light (warned once per type)",
+                rad_type_name(o->type), o->id, rad_type_name(o->type));
     return 0;
 }
 
@@ -227,7 +229,7 @@ static int find_sources(TrcStage *st, RcErr *err)
 {
     const RadScene *sc = trc_oct_scene(st->root);
     size_t cap = 0;
-    int warned[RAD_NTYPES] = { 0 };
+    int warned[RAD_NTYPES] = { 0 }, shape_warned[RAD_NTYPES] = { 0 };
     st->nroot = sc->nobj;
     st->srcof = rc_alloc(sizeof(int32_t) * (size_t)(sc->nobj ? sc->nobj : 1));
     if (!st->srcof)
@@ -247,7 +249,7 @@ static int find_sources(TrcStage *st, RcErr *err)
             continue;
         if (rc_grow((void **)&st->src, &cap, (size_t)st->nsrc + 1, sizeof *st->src) < 0)
             return rc_fail(err, NULL, 0, "memory limit reached (light sources)");
-        int k = make_source(&st->src[st->nsrc], sc, i, &sc->obj[m]);
+        int k = make_source(&st->src[st->nsrc], sc, i, &sc->obj[m], shape_warned);
         if (k < 0)
             return rc_fail(err, NULL, 0, "memory limit reached (light sources)");
         if (k > 0)
@@ -794,6 +796,20 @@ static void trace_path(TrcShader *sh, int kind, const double org[3], const doubl
         return;
     }
     m = hit_material(&r, &sc);
+    if (trc_obj(r.surf) && trc_obj(r.surf)->type == RAD_MESH) {
+        /* mesh.md §4.3: a void mesh shades each triangle with its own
+        ** material; the normal is interpolated from the vertex normals */
+        TrcMeshSurf ms;
+        if (trc_mesh_surface(sh->st->ts, &r, &ms)) {
+            if (!m && ms.mat) {
+                m = ms.mat;
+                sc = ms.matscene;
+            }
+            memcpy(r.ron, ms.normal, sizeof r.ron);
+        }
+        if (!m)
+            return;         /* a void triangle is black, as rtrace -ov gives */
+    }
     shade_material(sh, kind, &r, m, sc, pa, col, 0);
 }
 
