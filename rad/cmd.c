@@ -9,6 +9,7 @@
 ** from customers, and running their shell commands by default is a hole.
 */
 #include "rad/rad.h"
+#include "rad/names.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -34,6 +35,16 @@ typedef struct Pipeline {
 /* Set when the nesting limit was hit, so every level on the way out can
 ** replace the long chain of "in '!xform ...'" with one clear message. */
 static _Thread_local int depth_hit;
+
+/* Where the command being run comes from, for warnings (set by read.c). */
+static _Thread_local const char *origin_file;
+static _Thread_local int origin_line;
+
+void rad_cmd_origin(const char *file, int line)
+{
+    origin_file = file;
+    origin_line = line;
+}
 
 static int max_depth(const RadOptions *opt)
 {
@@ -287,7 +298,7 @@ static int run_shell(const char *dir, const char *cmdline, const char *in, size_
     if (out->oom)
         return rc_fail(err, NULL, 0, "memory limit reached (output of '%.200s')", cmdline);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        rc_warn(NULL, 0, "bad status from \"!%.200s\"", cmdline);
+        rc_warn(origin_file, origin_line, "bad status from \"!%.200s\"", cmdline);
     return 0;
 }
 

@@ -405,8 +405,12 @@ static int run_line(Reader *r, const char *cmd, int line)
     Src sub;
     char *name;
     int rc;
-    if (rad_run_command(&r->sc->opt, r->src->dir, cmd + 1, NULL, 0, &out,
-                        r->src->depth + 1, r->err) < 0) {
+    rad_cmd_origin(r->src->at_file ? r->src->at_file : r->src->name,
+                   r->src->at_file ? r->src->at_line : line);
+    rc = rad_run_command(&r->sc->opt, r->src->dir, cmd + 1, NULL, 0, &out,
+                         r->src->depth + 1, r->err);
+    rad_cmd_origin(NULL, 0);
+    if (rc < 0) {
         rc_buf_free(&out);
         wrap_command_error(r->err, r->src, line, cmd, NULL);
         return -1;

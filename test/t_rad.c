@@ -874,3 +874,55 @@ TEST(rad_check_shell_commands)
               "line 1 of its output: bad arguments for sphere 's1'");
     bad_scene(t, "shbad.rad", NULL, "", "shbad.rad:2: command 'echo red sphere", "not run");
 }
+
+/* Command lines are split the way sh would split them. */
+TEST(rad_command_split)
+{
+    RadOptions opt = { 0, 0, 0 };
+    static const struct { const char *cmd; int ok; const char *want; } c[] = {
+        { "genbox m 'b'x 1 1 1", 1, "m polygon bx.1540" },
+        { "genbox m \"b\"\\.y 1 1 1 | xform -n \"p\"'q'", 1, "m polygon pq.b.y.1540" },
+        { "genbox m b 1 1 1 \\\n -i", 1, "# genbox m b 1 1 1 -i" },
+        { "genbox m b 1 1 1 # a comment", 1, "# genbox m b 1 1 1\n" },
+        { "/usr/local/bin/genbox m b 1 1 1", 1, "m polygon b.1540" },
+        { "genbox m b 1 1 1 > out.rad", 0, "not run" },
+        { "genbox m b 1 1 1; rm -rf x", 0, "not run" },
+        { "genbox m b $HOME 1 1", 0, "not run" },
+        { "genbox m b 1 1 1 | ", 0, "empty command" },
+        { "genbox m 'b 1 1 1", 0, "unterminated quote" },
+    };
+    size_t k;
+    for (k = 0; k < sizeof c / sizeof c[0]; k++) {
+        RcBuf out = {0};
+        RcErr err;
+        int rc;
+        memset(&err, 0, sizeof err);
+        rc = rad_run_command(&opt, ".", c[k].cmd, NULL, 0, &out, 1, &err);
+        if (c[k].ok && (rc != 0 || !out.s || !strstr(out.s, c[k].want)))
+            FAILF("'%s': rc %d, %s, output '%.200s'", c[k].cmd, rc, err.msg,
+                  out.s ? out.s : "");
+        if (!c[k].ok && (rc == 0 || !strstr(err.msg, c[k].want)))
+            FAILF("'%s': rc %d, message '%s' (want '%s')", c[k].cmd, rc, err.msg, c[k].want);
+        rc_buf_free(&out);
+    }
+}
+
+TEST(rad_lex_long_command)
+{
+    /* a !line takes at most 2047 characters; the rest is scene text */
+    size_t n = 2047 + 10;
+    char *text = malloc(n + 1);
+    RadLex lx;
+    RcBuf b = {0};
+    char w[LEX_WORDMAX + 1];
+    memset(text, 'c', n);
+    text[0] = '!';
+    memcpy(text + 2047, " rest\\\nx\n", 10);
+    lex_init(&lx, "t", text, n);
+    lex_command_line(&lx, &b);
+    CHECK_EQ_INT(b.len, 2047);
+    CHECK(lex_word(&lx, w) && strcmp(w, "rest\\") == 0);
+    CHECK(lex_word(&lx, w) && strcmp(w, "x") == 0 && lx.word_line == 2);
+    rc_buf_free(&b);
+    free(text);
+}
