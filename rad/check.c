@@ -451,6 +451,37 @@ static void check_material_of(RadCheck *ck, int32_t i)
                  rad_type_name(o->type), o->id);
 }
 
+/* Real-argument counts the renderer insists on for common materials
+** (it stops with "bad number of arguments" when it first shades one).
+** exact = 0: at least `n`. */
+static const struct { int type, n, exact; } mat_reals[] = {
+    { RAD_PLASTIC, 5, 1 }, { RAD_METAL, 5, 1 }, { RAD_TRANS, 7, 1 },
+    { RAD_DIELECTRIC, 5, 1 }, { RAD_INTERFACE, 8, 1 }, { RAD_GLASS, 3, 0 },
+    { RAD_LIGHT, 3, 0 }, { RAD_GLOW, 4, 0 }, { RAD_ILLUM, 3, 0 }, { RAD_SPOTLIGHT, 7, 0 },
+    { RAD_MIRROR, 3, 0 }, { RAD_PLASTIC2, 6, 0 }, { RAD_METAL2, 6, 0 },
+    { RAD_TRANS2, 8, 0 },
+};
+
+/* After marking: a used material with bad arguments breaks the render
+** (error); an unused one only would (warning). */
+static void check_material_args(RadCheck *ck, int32_t i)
+{
+    const RadObj *o = &ck->sc->obj[i];
+    size_t k;
+    for (k = 0; k < sizeof mat_reals / sizeof mat_reals[0]; k++) {
+        int n = mat_reals[k].n;
+        if (mat_reals[k].type != o->type)
+            continue;
+        if (mat_reals[k].exact ? o->nfargs == n : o->nfargs >= n)
+            return;
+        rad_check_msg(ck, ck->uses[i] > 0 || ck->reached[i], o->file, o->line,
+                      "%s '%s' needs %s%d reals, has %d%s", rad_type_name(o->type), o->id,
+                      mat_reals[k].exact ? "" : "at least ", n, o->nfargs,
+                      ck->uses[i] > 0 || ck->reached[i] ? "" : " (unused)");
+        return;
+    }
+}
+
 int rad_check(RadCheck *ck, const RadScene *sc)
 {
     int32_t i;
@@ -465,8 +496,10 @@ int rad_check(RadCheck *ck, const RadScene *sc)
         check_object(ck, i);
         check_material_of(ck, i);
     }
-    summarize_kinds(ck);
     if (mark_reached(ck) < 0)
         return -1;
+    for (i = 0; i < sc->nobj; i++)
+        check_material_args(ck, i);
+    summarize_kinds(ck);
     return ck->oom ? -1 : 0;
 }

@@ -744,6 +744,8 @@ TEST(rad_check_bad_inputs)
               "cmdquote.rad:1: command 'xform -n \"abc", "unterminated quote");
     bad_scene(t, "degen.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
               "red polygon p 0 0 6 0 0 0 1 0 0\n", "", "degen.rad:2:", "3 or more vertices");
+    bad_scene(t, "matargs.rad", "void plastic red 0 0 3 .5 .5 .5\n"
+              "red sphere s 0 0 4 0 0 0 1\n", "", "matargs.rad:1:", "plastic 'red' needs 5 reals");
     bad_scene(t, "noinst.rad", "void instance i 1 nothere.oct 0 0\n", "",
               "noinst.rad:1:", "cannot find octree 'nothere.oct'");
     write_file(tst_tmpdir(), "part.rad", "# a part\n\nred sphear s 0 0 4 0 0 0 1\n");
