@@ -12,6 +12,11 @@ CFLAGS  ?= $(OPT) -g
 XCFLAGS  = -std=c11 -D_GNU_SOURCE -Wall -Wextra -ffp-contract=off -pthread -I.
 LDLIBS   = -lm -pthread
 BUILD   ?= build
+# make MPI=1 BUILD=build-mpi build-mpi/raycost: `raycost trace` under mpirun
+ifeq ($(MPI),1)
+CC       = mpicc
+XCFLAGS += -DRAYCOST_MPI
+endif
 
 # == nothing below this line needs changing ===================================
 MODULES  = rad octree estimate trace calibrate models
@@ -24,7 +29,7 @@ HDRS     = $(wildcard */*.h)
 all: raycost
 
 raycost: $(BUILD)/raycost
-	cp $< $@
+	cp $< $@.tmp && mv -f $@.tmp $@
 
 $(BUILD)/raycost: $(BUILD)/raycost.o $(LIBOBJ)
 	$(CC) $(CFLAGS) $(XCFLAGS) -o $@ $^ $(LDLIBS)
@@ -69,11 +74,19 @@ FUZZ_TIME ?= 60
 FUZZERS   = $(patsubst test/fuzz/fz_%.c,build-fuzz/fz_%,$(wildcard test/fuzz/fz_*.c))
 FUZZFLAGS = -O1 -g -fsanitize=fuzzer,address,undefined -std=c11 -D_GNU_SOURCE -ffp-contract=off -pthread -I.
 
-build-fuzz/fz_%: test/fuzz/fz_%.c $(LIBSRC) $(HDRS)
-	@mkdir -p build-fuzz
-	clang $(FUZZFLAGS) -o $@ $< $(LIBSRC) -lm
+FUZZOBJ   = $(LIBSRC:%.c=build-fuzz/obj/%.o)
+
+# Module objects are compiled once (instrumented, no libFuzzer main) and
+# linked into every target.
+build-fuzz/obj/%.o: %.c $(HDRS)
+	@mkdir -p $(dir $@)
+	clang $(subst fuzzer,fuzzer-no-link,$(FUZZFLAGS)) -c -o $@ $<
+
+build-fuzz/fz_%: test/fuzz/fz_%.c $(FUZZOBJ) $(HDRS)
+	clang $(FUZZFLAGS) -o $@ $< $(FUZZOBJ) -lm
 
 fuzz: $(FUZZERS)
 	test/fuzz/run.sh $(FUZZ_TIME) $(FUZZERS)
 
+.PRECIOUS: build-fuzz/obj/%.o
 .PHONY: fuzz
