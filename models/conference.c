@@ -197,7 +197,7 @@ static void glasses(MdlOut *o, const Hall *h)
     }
 }
 
-static void layout(Hall *h, double scale, long nseats)
+static void layout(Hall *h, long nseats)
 {
     h->nseats = nseats;
     h->rows = (nseats + h->spr - 1) / h->spr;
@@ -205,7 +205,6 @@ static void layout(Hall *h, double scale, long nseats)
     if (h->w < h->npanel * 0.75 + 3)
         h->w = h->npanel * 0.75 + 3;
     h->l = 3.0 + h->rows * ROW_PITCH + 4.0 + STAGE;
-    (void)scale;
 }
 
 static void emit(MdlOut *o, const Hall *h)
@@ -240,20 +239,20 @@ int mdl_gen_conference(MdlOut *o)
     n = mdl_count(target / 30.0 * 0.95, 1);
     for (iter = 0; iter < 8; iter++) {      /* the lamp grid follows the hall's length */
         long d;
-        layout(&h, o->scale, n);
+        layout(&h, n);
         got = trial(o, &h);
         d = (target - got) / 30;
         if (d == 0 || n + d < 1)
             break;
         n += d;
     }
-    layout(&h, o->scale, n);
+    layout(&h, n);
     got = trial(o, &h);
     while (got > target && n > 1) {
         n -= (got - target + 29) / 30;
         if (n < 1)
             n = 1;
-        layout(&h, o->scale, n);
+        layout(&h, n);
         got = trial(o, &h);
     }
     h.nglass = target - got;

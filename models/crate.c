@@ -142,7 +142,7 @@ static void cleat(MdlOut *o, Crate *k, double x0, double y0, double z0,
 static void brace(MdlOut *o, const Crate *k, int ax, double face, int sgn,
                   double s0, double z0, double s1, double z1, int p0, int p1)
 {
-    int su = ax == 1 ? 0 : 1, i, j;
+    int su = ax == 1 ? 0 : 1, i;
     double c[3], axes[3][3] = { { 0 } }, h[3], ls = s1 - s0, lz = z1 - z0;
     double len = sqrt(ls * ls + lz * lz), d[3] = { 0, 0, 0 };
     c[ax] = face + sgn * TC / 2;
@@ -161,8 +161,6 @@ static void brace(MdlOut *o, const Crate *k, int ax, double face, int sgn,
         q[ax] = face + sgn * TC;
         q[su] = s0 + t * ls;
         q[2] = zm;
-        for (j = 0; j < 3; j++)
-            q[j] += 0;
         nail(o, q, d);
     }
 }
@@ -232,14 +230,13 @@ static void deck(MdlOut *o, Crate *k, int top, int nx)
         }
 }
 
-static long crate(MdlOut *o, double w)
+static void crate(MdlOut *o, double w)
 {
     Crate *k = rc_calloc(1, sizeof *k);
-    long before = o->nsurf;
     int nz = (int)mdl_count((ZT - ZB - T) / w, 2), nx = (int)mdl_count(2 * CX / w, 2);
     if (k == NULL) {
         o->b.oom = 1;
-        return 0;
+        return;
     }
     if (nz > 60) nz = 60;
     if (nx > 90) nx = 90;
@@ -251,7 +248,6 @@ static long crate(MdlOut *o, double w)
     end_wall(o, k, 1, nz);
     deck(o, k, 1, nx);
     rc_free(k);
-    return o->nsurf - before;
 }
 
 /* Surfaces of a floor of nb boards (square, nb x FB wide). */
@@ -296,7 +292,7 @@ static void dropped(MdlOut *o, long n)
 
 int mdl_gen_crate(MdlOut *o)
 {
-    long target = lround(12668 * o->scale), got, nb;
+    long target = lround(12668 * o->scale), nb;
     double w = 0.075 / o->scale, shrink = o->scale < 1 ? sqrt(o->scale) : 1;
     Floor fl;
     fl.fw = FB / shrink;
@@ -309,14 +305,13 @@ int mdl_gen_crate(MdlOut *o)
         double c[3] = { 1.3, -1.1, 3.0 }, n[3] = { 0, 0, -1 };
         mdl_ring(o, "bulb", "lamp", c, n, 0, 0.25);
     }
-    got = crate(o, w);
+    crate(o, w);
     nb = (long)ceil(2.8 / fl.fw);     /* wider than the crate, whatever the target */
     while (o->nsurf + floor_cost(&fl, nb + 1) <= target)
         nb++;
     floor_boards(o, &fl, nb);
     mdl_comment(o, "dropped nails");
     dropped(o, (target - o->nsurf) / 4 > 0 ? (target - o->nsurf) / 4 : 0);
-    (void)got;
     {
         double vp[3] = { 3.0, -2.4, 1.9 }, at[3] = { 0, 0, 0.6 };
         mdl_set_view(o, vp, at, 50, 40);

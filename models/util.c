@@ -361,10 +361,8 @@ static void cpt(const double lo[3], const double hi[3], double ch,
 void mdl_chamfer_box(MdlOut *o, const char *mat, const char *id,
                      const double lo[3], const double hi[3], double ch)
 {
-    double c[3];
     int a, s, j;
     for (j = 0; j < 3; j++) {
-        c[j] = 0.5 * (lo[j] + hi[j]);
         if (!(hi[j] - lo[j] > 2 * ch + 1e-4)) {
             fail(o, "plank %s too thin for its bevel", id);
             return;
@@ -418,7 +416,6 @@ void mdl_chamfer_box(MdlOut *o, const char *mat, const char *id,
             out[j] = (s >> j & 1) ? 1 : -1;
         mdl_polygon_out(o, mat, id, 3, (const double (*)[3])v, out);
     }
-    (void)c;
 }
 
 /* ---- frames ------------------------------------------------------------ */
