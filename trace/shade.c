@@ -328,6 +328,25 @@ static const RadObj *hit_material(const TrcRay *r, const RadScene **scp)
     return m == RAD_VOID ? NULL : &sc->obj[m];
 }
 
+/* mesh.md §4.3: a void mesh shades each triangle with the material
+** embedded for it, and the normal is interpolated from the vertex normals
+** (trace/mesh.c).  Returns 1 if r hit a mesh (*m, *scp, r->ron updated). */
+static int mesh_material(const TrcShader *sh, TrcRay *r, const RadObj **m,
+                         const RadScene **scp)
+{
+    TrcMeshSurf ms;
+    if (!trc_obj(r->surf) || trc_obj(r->surf)->type != RAD_MESH)
+        return 0;
+    if (trc_mesh_surface(sh->st->ts, r, &ms)) {
+        if (!*m && ms.mat) {
+            *m = ms.mat;
+            *scp = ms.matscene;
+        }
+        memcpy(r->ron, ms.normal, sizeof r->ron);
+    }
+    return 1;
+}
+
 /* Thin glass pane transmission (per channel) at incidence cosine ci. */
 static void glass_coefs(const RadObj *m, double ci, double tr[3], double *refl)
 {
@@ -365,6 +384,10 @@ static void shadow(TrcShader *sh, const double org[3], const double dir[3],
         if (target >= 0 && r.surf.oct == st->root && r.surf.idx == target)
             return;
         m = hit_material(&r, &sc);
+        if (mesh_material(sh, &r, &m, &sc) && !m) {
+            cset(T, 0, 0, 0);   /* a void triangle stops the ray */
+            return;
+        }
         switch (m ? m->type : RAD_ANTIMATTER) {
         case RAD_GLASS:
             glass_coefs(m, fabs(r.rod), tr, &refl);
@@ -796,20 +819,8 @@ static void trace_path(TrcShader *sh, int kind, const double org[3], const doubl
         return;
     }
     m = hit_material(&r, &sc);
-    if (trc_obj(r.surf) && trc_obj(r.surf)->type == RAD_MESH) {
-        /* mesh.md §4.3: a void mesh shades each triangle with its own
-        ** material; the normal is interpolated from the vertex normals */
-        TrcMeshSurf ms;
-        if (trc_mesh_surface(sh->st->ts, &r, &ms)) {
-            if (!m && ms.mat) {
-                m = ms.mat;
-                sc = ms.matscene;
-            }
-            memcpy(r.ron, ms.normal, sizeof r.ron);
-        }
-        if (!m)
-            return;         /* a void triangle is black, as rtrace -ov gives */
-    }
+    if (mesh_material(sh, &r, &m, &sc) && !m)
+        return;             /* a void triangle is black, as rtrace -ov gives */
     shade_material(sh, kind, &r, m, sc, pa, col, 0);
 }
 
