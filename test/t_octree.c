@@ -76,10 +76,11 @@ typedef struct ShaLine {
     char opts[64];              /* oconv options the name implies */
 } ShaLine;
 
-/* Parse SHA256SIZE (duplicates dropped).  Returns count, -1 if absent. */
-static int sha_lines(ShaLine *v, int max)
+/* Parse a SHA256SIZE, .oct lines only (duplicates dropped).  Returns
+** the count, -1 if absent. */
+static int sha_lines_of(const char *rel, ShaLine *v, int max)
 {
-    const char *p = tst_fixture("octrees/SHA256SIZE");
+    const char *p = tst_fixture(rel);
     char *text, *line, *save;
     int n = 0;
     if (p == NULL || (text = tst_slurp(p, NULL)) == NULL)
@@ -89,7 +90,8 @@ static int sha_lines(ShaLine *v, int max)
         char full[65], body[65], name[128], *dot;
         long size;
         int dup = 0;
-        if (sscanf(line, "%64s %64s %ld %127s", full, body, &size, name) != 4)
+        if (sscanf(line, "%64s %64s %ld %127s", full, body, &size, name) != 4
+            || strlen(name) < 5 || strcmp(name + strlen(name) - 4, ".oct") != 0)
             continue;
         for (int i = 0; i < n; i++)
             dup |= !strcmp(v[i].name, name);
@@ -111,6 +113,11 @@ static int sha_lines(ShaLine *v, int max)
     }
     free(text);
     return n;
+}
+
+static int sha_lines(ShaLine *v, int max)
+{
+    return sha_lines_of("octrees/SHA256SIZE", v, max);
 }
 
 static int run_to_file(const char *dir, const char *args, const char *out, char **err)
@@ -742,4 +749,47 @@ TEST(octree_missing_instance)
     out = run_oconv(t, d, "noinst.rad 2>&1", &len, &st);
     CHECK(st != 0 && out && strstr(out, "bad transform"));
     free(out);
+}
+
+/* ---- meshes (mesh.md §4.2): the oconv side of mesh objects ------------------ */
+
+TEST(octree_sha_meshes)
+{
+    ShaLine v[16];
+    int n = sha_lines_of("meshes/SHA256SIZE", v, 16), done = 0;
+    const char *p = tst_fixture("meshes/land.rtm");
+    char out[1024], dir[4096], hex[65], args[8192], rel[256], scene[4200];
+    if (n < 0 || p == NULL) {
+        tst_skip(t, "fixtures meshes/SHA256SIZE or meshes/land.rtm not found");
+        return;
+    }
+    snprintf(dir, sizeof dir, "%s", p);
+    *strrchr(dir, '/') = '\0';
+    snprintf(scene, sizeof scene, "%s/meshes.rad", dir);
+    if (access(scene, R_OK) != 0) {
+        tst_skip(t, "meshes.rad not next to land.rtm");
+        return;
+    }
+    snprintf(out, sizeof out, "%s/mesh.oct", tst_tmpdir());
+    for (int i = 0; i < n; i++) {
+        char *err = NULL;
+        snprintf(args, sizeof args, "oconv %s %s.rad", v[i].opts, v[i].base);
+        if (run_to_file(dir, args, out, &err) != 0)
+            FAILF("%s: raycost %s failed: %s", v[i].name, args, err ? err : "");
+        else if (body_sha(t, out, hex) == 0 && strcmp(hex, v[i].body) != 0)
+            FAILF("%s: raycost %s: sha256 after header differs", v[i].name, args);
+        free(err);
+        err = NULL;
+        snprintf(rel, sizeof rel, "meshes/%s", v[i].name);
+        if ((p = tst_fixture(rel)) != NULL) {
+            snprintf(args, sizeof args, "oconv -w -i '%s'", p);
+            if (run_to_file(dir, args, out, &err) != 0)
+                FAILF("%s: read back failed: %s", v[i].name, err ? err : "");
+            else if (body_sha(t, out, hex) == 0 && strcmp(hex, v[i].body) != 0)
+                FAILF("%s: re-written bytes differ", v[i].name);
+            free(err);
+        }
+        done++;
+    }
+    tst_note(t, "%d mesh octrees rebuilt, compared and re-written", done);
 }
