@@ -7,6 +7,9 @@
 #define CALIBRATE_H
 
 #include "rad/rc.h"
+#include "estimate/estimate.h"
+#include "trace/trace.h"
+#include "trace/mini.h"         /* views; the tracer's render API */
 
 /* One measured run: the estimate's figures and what it cost. */
 typedef struct CalRun {
@@ -52,6 +55,26 @@ int cal_load(const char *path, CalFit *fit, RcErr *err);
 
 /* Read runs.csv (docs/runs-example.csv describes the columns). */
 int cal_read_runs_csv(const char *path, CalRun **runs, int *nruns, RcErr *err);
+
+/* ---- predicting a render (predict.c) ---------------------------------- */
+
+/* Trace a coarse grid (at most 32 x 32) of the render's primary rays and
+** one diffuse ray from each hit; what they hit feeds est_ray_model(). */
+int  cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe *pr,
+               RcErr *err);
+void cal_probe_free(EstProbe *pr);
+
+typedef struct CalPrediction {
+    EstRayPred rays;            /* rays by kind */
+    double spr;                 /* CPU seconds per ray, eq 8 (0: uncalibrated) */
+    double cpu_seconds;         /* for the whole render */
+    double rel_err;             /* ± range, relative */
+} CalPrediction;
+
+/* Predict a render: rays (with a probe when ts and v are given) and CPU
+** seconds with the fit's α, β (fit NULL or empty: rays only). */
+int cal_predict(OctTree *t, const EstResult *er, const EstRender *rp, const TrcScene *ts,
+                const TrcView *v, const CalFit *fit, CalPrediction *out, RcErr *err);
 
 /* ---- plots (svg.c) ------------------------------------------------------ */
 

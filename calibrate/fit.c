@@ -41,6 +41,25 @@ int cal_lsq2(const double *x1, const double *x2, const double *y, const double *
     }
     *a = (s1y * s22 - s2y * s12) / det;
     *b = (s2y * s11 - s1y * s12) / det;
+    /* Machine constants are costs: a negative one means the data cannot
+    ** tell the two apart, so fit the other alone (non-negative LSQ for
+    ** two unknowns). */
+    if (*a < 0 || *b < 0) {
+        double a1 = s1y / s11, b2 = s2y / s22;
+        double r1 = 0, r2 = 0;
+        for (i = 0; i < n; i++) {
+            double wi = w ? w[i] : 1.0, e1 = y[i] - a1 * x1[i], e2 = y[i] - b2 * x2[i];
+            r1 += wi * e1 * e1;
+            r2 += wi * e2 * e2;
+        }
+        if (r1 <= r2 && a1 >= 0) {
+            *a = a1;
+            *b = 0;
+        } else {
+            *a = 0;
+            *b = b2 > 0 ? b2 : 0;
+        }
+    }
     return 0;
 }
 

@@ -1,0 +1,367 @@
+/*
+** cli.c — `raycost calibrate`: measure this machine, fit α and β.
+**
+**   raycost calibrate [models ...] [-n 4,6,10] [-x X -y Y] [-ab N] [-ad N]
+**                     [-t N] [-o calib.json] [--no-save] [--json]
+**   raycost calibrate --runs runs.csv [--dir D] [-o calib.json] [--json]
+**
+** The first form renders each built-in model (default: all five) with
+** `raycost trace` at low resolution for each -n and times it; the second
+** takes timings measured elsewhere (Radiance's rpict, say) and fits the
+** same constants from them.
+*/
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "calibrate/calibrate.h"
+#include "models/models.h"
+
+#define MAXRUNS 256
+
+typedef struct Args {
+    const char *models[16];
+    int    nmodels;
+    int    nlist[8], nn;
+    int    xres, yres, ab, ad, lr, nthreads;
+    double scale;
+    const char *out, *runs, *dir;
+    int    save, json, quiet;
+} Args;
+
+static int usage(FILE *fp)
+{
+    fprintf(fp,
+"usage: raycost calibrate [models ...] [-n 4,6,10] [-x X -y Y] [-ab N] [-ad N]\n"
+"                         [-t N] [-s scale] [-o calib.json] [--no-save] [--json]\n"
+"       raycost calibrate --runs runs.csv [--dir D] [-o calib.json] [--json]\n"
+"\n"
+"Fits this machine's constants of the paper's eq 8, time per ray =\n"
+"alpha*Ct + beta*mCt, by least squares (weighted for relative error), and\n"
+"the measured-counts form a*cells + b*tests.  The first form renders each\n"
+"built-in model (default: all five, at scale 0.5) with raycost trace for\n"
+"each -n (default 4,6,10) at -x 64 -y 64 -ab 1 -ad 16 on one thread and\n"
+"times the CPU seconds per ray.  The second reads timings measured with\n"
+"the renderer you use (columns: octree, seconds, rays; optional ab, n,\n"
+"cells_per_ray, tests_per_ray; see docs/calibration.md); octree paths are\n"
+"relative to --dir (default: the file's directory).\n"
+"Prints alpha, beta, R^2, residuals per run and the leave-one-model-out\n"
+"error, and saves the fit (default $RAYCOST_CALIB, else\n"
+"~/.config/raycost/calib.json) for estimate and trace to use.\n");
+    return fp == stdout ? 0 : 2;
+}
+
+static int parse_nlist(Args *a, const char *s)
+{
+    char buf[128], *tok, *save = NULL;
+    snprintf(buf, sizeof buf, "%s", s);
+    a->nn = 0;
+    for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        char *end;
+        long v = strtol(tok, &end, 10);
+        if (*end || v < 1 || v > 511 || a->nn >= 8)
+            return -1;
+        a->nlist[a->nn++] = (int)v;
+    }
+    return a->nn ? 0 : -1;
+}
+
+static int int_opt(int argc, char **argv, int *i, int lo, int hi, int *v)
+{
+    char *end;
+    long x;
+    if (*i + 1 >= argc)
+        return -1;
+    x = strtol(argv[++*i], &end, 10);
+    if (*end || x < lo || x > hi)
+        return -1;
+    *v = (int)x;
+    return 0;
+}
+
+static int parse_args(Args *a, int argc, char **argv)
+{
+    int i;
+    memset(a, 0, sizeof *a);
+    a->xres = a->yres = 64;
+    a->ab = 1;
+    a->ad = 16;
+    a->lr = 7;
+    a->nthreads = 1;
+    a->scale = 0.5;
+    a->save = 1;
+    a->nlist[0] = 4, a->nlist[1] = 6, a->nlist[2] = 10, a->nn = 3;
+    for (i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        int bad = 0;
+        if (!strcmp(s, "-h") || !strcmp(s, "--help"))
+            return 1;
+        else if (!strcmp(s, "-n"))
+            bad = i + 1 >= argc || parse_nlist(a, argv[++i]) < 0;
+        else if (!strcmp(s, "-x"))
+            bad = int_opt(argc, argv, &i, 1, 8192, &a->xres);
+        else if (!strcmp(s, "-y"))
+            bad = int_opt(argc, argv, &i, 1, 8192, &a->yres);
+        else if (!strcmp(s, "-ab"))
+            bad = int_opt(argc, argv, &i, 0, 8, &a->ab);
+        else if (!strcmp(s, "-ad"))
+            bad = int_opt(argc, argv, &i, 1, 4096, &a->ad);
+        else if (!strcmp(s, "-lr"))
+            bad = int_opt(argc, argv, &i, 0, 64, &a->lr);
+        else if (!strcmp(s, "-t"))
+            bad = int_opt(argc, argv, &i, 1, 256, &a->nthreads);
+        else if (!strcmp(s, "-s")) {
+            char *end;
+            bad = i + 1 >= argc;
+            if (!bad) {
+                a->scale = strtod(argv[++i], &end);
+                bad = *end || a->scale < MDL_MIN_SCALE || a->scale > MDL_MAX_SCALE;
+            }
+        } else if (!strcmp(s, "-o") || !strcmp(s, "-c")) {
+            bad = i + 1 >= argc;
+            if (!bad)
+                a->out = argv[++i];
+        } else if (!strcmp(s, "--runs") || !strcmp(s, "--dir")) {
+            bad = i + 1 >= argc;
+            if (!bad)
+                *(s[2] == 'r' ? &a->runs : &a->dir) = argv[++i];
+        } else if (!strcmp(s, "--no-save"))
+            a->save = 0;
+        else if (!strcmp(s, "--json"))
+            a->json = 1;
+        else if (!strcmp(s, "-q"))
+            a->quiet = 1;
+        else if (s[0] == '-') {
+            fprintf(stderr, "raycost calibrate: unknown option '%s'\n", s);
+            return -1;
+        } else if (mdl_paper_count(s) < 0) {
+            fprintf(stderr, "raycost calibrate: '%s' is not a built-in model "
+                    "(raycost model -l lists them; use --runs for your own timings)\n", s);
+            return -1;
+        } else if (a->nmodels < 16)
+            a->models[a->nmodels++] = s;
+        if (bad) {
+            fprintf(stderr, "raycost calibrate: %s needs a valid value\n", s);
+            return -1;
+        }
+    }
+    if (a->nmodels == 0 && a->runs == NULL) {
+        const char *const *nm = mdl_names();
+        while (*nm && a->nmodels < 16)
+            a->models[a->nmodels++] = *nm++;
+    }
+    return 0;
+}
+
+/* Parse "-vp ... -vh ..." into a view and set it up. */
+static int view_from_string(TrcView *v, const char *s, RcErr *err)
+{
+    char buf[512], *w[64], *save = NULL, *tok;
+    int n = 0, i = 0, k;
+    snprintf(buf, sizeof buf, "%s", s);
+    for (tok = strtok_r(buf, " \t", &save); tok && n < 64; tok = strtok_r(NULL, " \t", &save))
+        w[n++] = tok;
+    trc_view_default(v);
+    while (i < n) {
+        k = trc_view_option(v, n - i, w + i, err);
+        if (k <= 0)
+            return k < 0 ? -1 : rc_fail(err, NULL, 0, "bad view '%s'", s);
+        i += k;
+    }
+    return trc_view_setup(v, err);
+}
+
+/* Build, estimate and render one model at one -n; fill run. */
+static int measure(const Args *a, const char *name, int n, CalRun *run, RcErr *err)
+{
+    RcBuf txt = { 0 };
+    MdlStats ms;
+    RadScene *sc = NULL;
+    OctTree *t = NULL;
+    OctParams op;
+    EstOptions eo;
+    EstResult er;
+    TrcScene *ts = NULL;
+    TrcStage *st = NULL;
+    TrcShadeParams sp = { a->ab, a->ad, a->lr, 2e-3 };
+    TrcRenderParams rp;
+    TrcImage img = { 0 };
+    TrcRenderResult res;
+    int rc = -1, k;
+    memset(run, 0, sizeof *run);
+    if (mdl_stats(name, a->scale, 1, &ms, err) < 0 || mdl_generate(name, a->scale, 1, &txt, err) < 0)
+        goto done;
+    if (!(sc = rad_scene_new(NULL)) || rad_read_text(sc, name, ".", txt.s, txt.len, err) < 0)
+        goto done;
+    oct_params_default(&op);
+    op.objlim = n;
+    op.frozen = 1;
+    if (oct_build(&t, sc, &op, err) < 0) {
+        sc = NULL;              /* oct_build owns it even on failure */
+        goto done;
+    }
+    sc = NULL;
+    est_options_default(&eo);
+    if (est_run(t, &eo, &er, err) < 0)
+        goto done;
+    memset(&rp, 0, sizeof rp);
+    if (view_from_string(&rp.view, ms.view, err) < 0)
+        goto done;
+    rp.xres = a->xres;
+    rp.yres = a->yres;
+    trc_view_resolution(&rp.view, &rp.xres, &rp.yres);
+    rp.seed = 1;
+    rp.nthreads = a->nthreads;
+    rp.quiet = 1;
+    if (!(ts = trc_scene_new(t, err)) || !(st = trc_stage_new(ts, &sp, err)))
+        goto done;
+    if (trc_render(st, &rp, &img, &res, err) < 0)
+        goto done;
+    snprintf(run->model, sizeof run->model, "%s", name);
+    snprintf(run->path, sizeof run->path, "model %s -s %g", name, a->scale);
+    run->n = n;
+    run->ab = a->ab;
+    run->ct = er.ct.ct;
+    run->mct = er.mct;
+    for (k = 0; k < TRC_NKINDS; k++) {
+        run->rays += (double)res.cnt.k[k].rays;
+        run->cells += (double)res.cnt.k[k].cells;
+        run->tests += (double)res.cnt.k[k].tests;
+    }
+    if (run->rays > 0) {
+        run->cells /= run->rays;
+        run->tests /= run->rays;
+    }
+    run->seconds = res.cpu;
+    rc = 0;
+done:
+    trc_image_free(&img);
+    trc_stage_free(st);
+    trc_scene_free(ts);
+    oct_free(t);
+    rad_scene_free(sc);
+    rc_buf_free(&txt);
+    return rc;
+}
+
+/* --runs: the estimate of each run's octree. */
+static int estimate_runs(const Args *a, CalRun *runs, int n, RcErr *err)
+{
+    char dir[1024], path[2048];
+    const char *slash = strrchr(a->runs, '/');
+    int i;
+    if (a->dir)
+        snprintf(dir, sizeof dir, "%s", a->dir);
+    else if (slash)
+        snprintf(dir, sizeof dir, "%.*s", (int)(slash - a->runs), a->runs);
+    else
+        snprintf(dir, sizeof dir, ".");
+    for (i = 0; i < n; i++) {
+        OctTree *t = NULL;
+        EstOptions eo;
+        EstResult er;
+        if (runs[i].path[0] == '/')
+            snprintf(path, sizeof path, "%s", runs[i].path);
+        else
+            snprintf(path, sizeof path, "%s/%s", dir, runs[i].path);
+        if (oct_read(&t, path, 2, NULL, err) < 0) {
+            rc_err_wrap(err, a->runs, i + 2, "run %d", i + 1);
+            return -1;
+        }
+        est_options_default(&eo);
+        if (est_run(t, &eo, &er, err) < 0) {
+            oct_free(t);
+            return -1;
+        }
+        runs[i].ct = er.ct.ct;
+        runs[i].mct = er.mct;
+        oct_free(t);
+    }
+    return 0;
+}
+
+static void print_text(const CalRun *r, int n, const CalFit *f, const char *saved)
+{
+    int i;
+    printf("  %-12s %3s %3s %8s %8s %9s %9s %12s %12s %7s\n", "model", "n", "ab", "Ct", "mCt",
+           "cells/ray", "tests/ray", "s/ray", "predicted", "resid");
+    for (i = 0; i < n; i++)
+        printf("  %-12s %3d %3d %8.3f %8.3f %9.3f %9.3f %12.4g %12.4g %+6.1f%%\n", r[i].model,
+               r[i].n, r[i].ab, r[i].ct, r[i].mct, r[i].cells, r[i].tests, r[i].spr,
+               r[i].pred_spr, r[i].spr > 0 ? 100 * (r[i].pred_spr - r[i].spr) / r[i].spr : 0);
+    printf("\nalpha = %.4g s per unit Ct, beta = %.4g s per unit mCt (eq 8)\n", f->alpha, f->beta);
+    printf("R^2 = %.4f over %d runs; leave-one-model-out error %.1f %%\n", f->r2, f->nruns,
+           f->loo_mape);
+    if (f->a_cells > 0 || f->b_tests > 0)
+        printf("measured-counts form: %.4g s per cell + %.4g s per test (R^2 = %.4f)\n",
+               f->a_cells, f->b_tests, f->r2_counts);
+    if (saved)
+        printf("saved to %s\n", saved);
+}
+
+static void print_json(const CalRun *r, int n, const CalFit *f, const char *saved)
+{
+    int i;
+    printf("{\"alpha\": %.9g, \"beta\": %.9g, \"r2\": %.6f, \"loo_mape\": %.4f, "
+           "\"a_cells\": %.9g, \"b_tests\": %.9g, \"r2_counts\": %.6f, \"saved\": \"%s\", "
+           "\"runs\": [", f->alpha, f->beta, f->r2, f->loo_mape == f->loo_mape ? f->loo_mape : -1,
+           f->a_cells, f->b_tests, f->r2_counts, saved ? saved : "");
+    for (i = 0; i < n; i++)
+        printf("%s{\"model\": \"%s\", \"n\": %d, \"ab\": %d, \"Ct\": %.6g, \"tests_per_ray\": %.6g, "
+               "\"cells_measured\": %.6g, \"tests_measured\": %.6g, \"rays\": %.0f, "
+               "\"seconds\": %.6g, \"seconds_per_ray\": %.6g, \"predicted_seconds_per_ray\": %.6g}",
+               i ? ", " : "", r[i].model, r[i].n, r[i].ab, r[i].ct, r[i].mct, r[i].cells,
+               r[i].tests, r[i].rays, r[i].seconds, r[i].spr, r[i].pred_spr);
+    printf("]}\n");
+}
+
+int cmd_calibrate_main(int argc, char **argv)
+{
+    Args a;
+    CalRun *runs = NULL;
+    CalFit fit;
+    RcErr err;
+    char msg[2048], path[1024];
+    const char *saved = NULL;
+    int n = 0, i, j, pr = parse_args(&a, argc, argv);
+    if (pr > 0)
+        return usage(stdout);
+    if (pr < 0)
+        return 2;
+    if (a.runs) {
+        if (cal_read_runs_csv(a.runs, &runs, &n, &err) < 0 || estimate_runs(&a, runs, n, &err) < 0)
+            goto fail;
+    } else {
+        runs = rc_calloc(MAXRUNS, sizeof *runs);
+        if (!runs) {
+            rc_fail(&err, NULL, 0, "memory limit reached");
+            goto fail;
+        }
+        for (i = 0; i < a.nmodels; i++)
+            for (j = 0; j < a.nn && n < MAXRUNS; j++) {
+                if (!a.quiet)
+                    fprintf(stderr, "raycost calibrate: %s -n %d ...\n", a.models[i], a.nlist[j]);
+                if (measure(&a, a.models[i], a.nlist[j], &runs[n], &err) < 0)
+                    goto fail;
+                n++;
+            }
+    }
+    if (cal_fit(runs, n, &fit, &err) < 0)
+        goto fail;
+    if (a.save) {
+        const char *p = a.out ? a.out : cal_default_path(path, sizeof path);
+        if (cal_save(p, &fit, NULL, &err) < 0)
+            goto fail;
+        saved = p;
+    }
+    if (a.json)
+        print_json(runs, n, &fit, saved);
+    else
+        print_text(runs, n, &fit, saved);
+    rc_free(runs);
+    return 0;
+fail:
+    fprintf(stderr, "raycost calibrate: %s\n", rc_err_text(&err, msg, sizeof msg));
+    rc_free(runs);
+    return 1;
+}

@@ -1,0 +1,133 @@
+/*
+** predict.c — the answer to "how long will this render take here?".
+**
+** Rays come from the ray-count model (estimate/raymodel.c), fed by a
+** probe: a coarse grid of the render's own primary rays, traced, and one
+** diffuse ray from each hit.  The probe costs a few hundred rays, far
+** below the render (it is the paper's "quick look", not a render); it
+** tells what fraction of rays hit and what they hit, which the scene's
+** areas alone cannot.  Time per ray is eq 8 with this machine's α, β.
+*/
+#include "calibrate/calibrate.h"
+
+#include <math.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+#define PROBE_MAX 32            /* probe grid: at most 32 x 32 rays */
+
+static uint64_t next(uint64_t *x)
+{
+    *x ^= *x << 13;
+    *x ^= *x >> 7;
+    *x ^= *x << 17;
+    return *x;
+}
+static double uni(uint64_t *x) { return (next(x) >> 11) * (1.0 / 9007199254740992.0); }
+
+/* The hit as the model wants it: material, point, normal facing the ray. */
+static void record(const TrcRay *r, EstProbeHit *h)
+{
+    const RadScene *sc = trc_oct_scene(r->ro.oct);
+    int k;
+    h->sc = sc;
+    h->mat = rad_material(sc, r->ro.idx);
+    for (k = 0; k < 3; k++) {
+        h->p[k] = r->rop[k];
+        h->n[k] = r->rod < 0 ? -r->ron[k] : r->ron[k];
+    }
+}
+
+/* A cosine-weighted direction about n (the tracer's diffuse sampling). */
+static void cosine_dir(const double n[3], uint64_t *g, double d[3])
+{
+    double u[3], v[3], u1 = uni(g), phi = 2 * PI * uni(g), sr = sqrt(u1), cz = sqrt(1 - u1);
+    int k;
+    if (fabs(n[0]) < 0.6) { u[0] = 0; u[1] = n[2]; u[2] = -n[1]; }
+    else { u[0] = -n[2]; u[1] = 0; u[2] = n[0]; }
+    rc_normalize(u);
+    v[0] = n[1] * u[2] - n[2] * u[1];
+    v[1] = n[2] * u[0] - n[0] * u[2];
+    v[2] = n[0] * u[1] - n[1] * u[0];
+    for (k = 0; k < 3; k++)
+        d[k] = cz * n[k] + sr * (cos(phi) * u[k] + sin(phi) * v[k]);
+    rc_normalize(d);
+}
+
+int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe *pr,
+              RcErr *err)
+{
+    int nx = xres < PROBE_MAX ? xres : PROBE_MAX, ny = yres < PROBE_MAX ? yres : PROBE_MAX;
+    int i, j;
+    uint64_t g = 0x2545f4914f6cdd1dull;
+    memset(pr, 0, sizeof *pr);
+    if (nx < 1 || ny < 1)
+        return rc_fail(err, NULL, 0, "probe: empty image");
+    pr->primary = rc_calloc((size_t)nx * ny, sizeof *pr->primary);
+    pr->secondary = rc_calloc((size_t)nx * ny, sizeof *pr->secondary);
+    if (!pr->primary || !pr->secondary) {
+        cal_probe_free(pr);
+        return rc_fail(err, NULL, 0, "memory limit reached (probe)");
+    }
+    for (j = 0; j < ny; j++)
+        for (i = 0; i < nx; i++) {
+            int px = (int)((i + 0.5) * xres / nx), py = (int)((j + 0.5) * yres / ny);
+            double o[3], d[3];
+            TrcRay r;
+            TrcCount c = { 0, 0, 0 };
+            EstProbeHit *h;
+            if (!trc_view_pixel_ray(v, xres, yres, px, py, o, d))
+                continue;
+            pr->nprimary++;
+            trc_ray_init(&r, o, d);
+            if (!trc_trace(ts, &r, &c) || r.ro.oct == NULL)
+                continue;
+            h = &pr->primary[pr->nprimary_hit++];
+            record(&r, h);
+            cosine_dir(h->n, &g, d);
+            pr->nsecondary++;
+            trc_ray_init(&r, h->p, d);
+            if (trc_trace(ts, &r, &c) && r.ro.oct != NULL)
+                record(&r, &pr->secondary[pr->nsecondary_hit++]);
+        }
+    return 0;
+}
+
+void cal_probe_free(EstProbe *pr)
+{
+    rc_free(pr->primary);
+    rc_free(pr->secondary);
+    memset(pr, 0, sizeof *pr);
+}
+
+int cal_predict(OctTree *t, const EstResult *er, const EstRender *rp, const TrcScene *ts,
+                const TrcView *v, const CalFit *fit, CalPrediction *out, RcErr *err)
+{
+    EstProbe probe;
+    int have_probe = 0, k;
+    memset(out, 0, sizeof *out);
+    if (ts && v) {
+        if (cal_probe(ts, v, rp->xres, rp->yres, &probe, err) < 0)
+            return -1;
+        have_probe = 1;
+    }
+    if (est_ray_model(t, er, rp, have_probe ? &probe : NULL, &out->rays, err) < 0) {
+        if (have_probe)
+            cal_probe_free(&probe);
+        return -1;
+    }
+    if (have_probe)
+        cal_probe_free(&probe);
+    out->spr = fit && fit->nruns >= 0 && (fit->alpha > 0 || fit->beta > 0)
+               ? fit->alpha * er->ct.ct + fit->beta * er->mct : 0;
+    out->cpu_seconds = out->spr * out->rays.total;
+    /* The range: the leave-one-model-out error of the calibration when it
+    ** is known, else the ±20 % the issue holds us to. */
+    out->rel_err = fit && fit->loo_mape > 0 ? fit->loo_mape / 100.0 : 0.20;
+    if (out->rel_err < 0.10)
+        out->rel_err = 0.10;
+    for (k = 0; k < EST_NKINDS; k++)
+        if (out->rays.rays[k] < 0)
+            out->rays.rays[k] = 0;
+    return 0;
+}
