@@ -78,11 +78,12 @@ FUZZOBJ   = $(LIBSRC:%.c=build-fuzz/obj/%.o)
 
 # Module objects are compiled once (instrumented, no libFuzzer main) and
 # linked into every target.
-build-fuzz/obj/%.o: %.c $(HDRS)
+build-fuzz/obj/%.o: %.c
 	@mkdir -p $(dir $@)
-	clang $(subst fuzzer,fuzzer-no-link,$(FUZZFLAGS)) -c -o $@ $<
+	clang $(subst fuzzer,fuzzer-no-link,$(FUZZFLAGS)) -MMD -MP -c -o $@ $<
+-include $(wildcard build-fuzz/obj/*/*.d)
 
-build-fuzz/fz_%: test/fuzz/fz_%.c $(FUZZOBJ) $(HDRS)
+build-fuzz/fz_%: test/fuzz/fz_%.c test/fuzz/fzutil.h $(FUZZOBJ) $(HDRS)
 	clang $(FUZZFLAGS) -o $@ $< $(FUZZOBJ) -lm
 
 fuzz: $(FUZZERS)

@@ -4,6 +4,7 @@
 ** cells, full cells and tests per ray, by ray kind and overall.
 */
 #include "trace/mini.h"
+#include "trace/scale.h"     /* trc_mpi_render: make MPI=1 (issue 11) */
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -287,7 +288,15 @@ static int run(const Opts *o, int argc, char **argv, RcErr *err)
         return -1;
     if (!(ts = trc_scene_new(t, err)) || !(st = trc_stage_new(ts, &sp, err)))
         goto done;
-    if (trc_render(st, &rp, &img, &res, err) < 0)
+    if (trc_mpi_render) {           /* the MPI build; rank 0 alone reports */
+        int root;
+        if (trc_mpi_render(st, &rp, &img, &res, &root, err) < 0)
+            goto done;
+        if (!root) {
+            rc = 0;
+            goto done;
+        }
+    } else if (trc_render(st, &rp, &img, &res, err) < 0)
         goto done;
     if (o->out) {
         RcBuf cmd = { 0 };
