@@ -793,3 +793,59 @@ TEST(octree_sha_meshes)
     }
     tst_note(t, "%d mesh octrees rebuilt, compared and re-written", done);
 }
+
+/* ---- §1.8 rewrites stored by a frozen octree ----------------------------------- */
+
+TEST(octree_prepare_rewrites)
+{
+    const char *d = tst_tmpdir();
+    char path[1024], args[1200];
+    size_t len;
+    int st;
+    OctTree *tr;
+    RcErr err;
+    snprintf(path, sizeof path, "%s/rew.rad", d);
+    write_text(path,
+        "void sphere s1 0 0 4 0 0 0 -1\n"                  /* -> bubble, r 1 */
+        "void bubble b1 0 0 4 3 0 0 -0.5\n"                /* -> sphere, r .5 */
+        "void cone c1 0 0 8 0 0 0 0 0 1 -1 -1\n"           /* -> cup -> tube, 7 reals */
+        "void cone c2 0 0 8 0 0 0 0 0 1 1 1\n"             /* -> cylinder, 7 reals */
+        "void cone c3 0 0 8 0 0 0 0 0 1 -2 -0.5\n"         /* -> cup, radii 2 .5 */
+        "void cylinder y1 0 0 7 0 0 0 0 0 1 -0.3\n"        /* -> tube, r .3 */
+        "void ring r1 0 0 8 0 0 0 0 0 1 1 1\n"             /* illegal: kept as is */
+        "void polygon p1 0 0 12 0 0 0 1 0 0 1 1 0 0 0 0\n"); /* 4 vertices kept */
+    snprintf(args, sizeof args, "-w -f rew.rad > rew.oct");
+    free(run_oconv(t, d, args, &len, &st));
+    CHECK_EQ_INT(st, 0);
+    snprintf(path, sizeof path, "%s/rew.oct", d);
+    if (oct_read(&tr, path, 2, NULL, &err) < 0) {
+        FAILF("oct_read: %s", err.msg);
+        return;
+    }
+    RadObj *o = tr->scene->obj;
+    CHECK_EQ_INT(tr->scene->nobj, 8);
+    CHECK(o[0].type == RAD_BUBBLE && o[0].fargs[3] > 0.99 && o[0].fargs[3] < 1.01);
+    CHECK(o[1].type == RAD_SPHERE && o[1].fargs[3] > 0.49 && o[1].fargs[3] < 0.51);
+    CHECK(o[2].type == RAD_TUBE && o[2].nfargs == 7 && o[2].fargs[6] > 0.99);
+    CHECK(o[3].type == RAD_CYLINDER && o[3].nfargs == 7);
+    CHECK(o[4].type == RAD_CUP && o[4].nfargs == 8 && o[4].fargs[7] > 0.49
+          && o[4].fargs[7] < 0.51 && o[4].fargs[6] > 1.99);
+    CHECK(o[5].type == RAD_TUBE && o[5].fargs[6] > 0.29 && o[5].fargs[6] < 0.31);
+    CHECK(o[6].type == RAD_RING && o[6].nfargs == 8);
+    CHECK(o[7].type == RAD_POLYGON && o[7].nfargs == 12);
+    /* prepared again after reading: roles and the face record */
+    CHECK(rad_prepare(tr->scene, 4, &err) == 1);
+    const RadCone *c = rad_cone(tr->scene, 4);
+    CHECK(c && c->r0 < c->r1 && c->p0[2] > 0.99 && c->p1[2] == 0.0);
+    CHECK(c && c->ad[2] < -0.99 && c->have_tm);
+    CHECK(rad_prepare(tr->scene, 7, &err) == 1);
+    const RadFace *f = rad_face(tr->scene, 7);
+    CHECK(f && f->nv == 3 && f->ax == 2 && f->norm[2] > 0.99);
+    CHECK(f && f->area > 0.49 && f->area < 0.51);
+    double in[3] = { 0.6, 0.3, 0 }, out[3] = { 0.3, 0.6, 0 };
+    CHECK(f && rad_inside_face(f, in) && !rad_inside_face(f, out));
+    rc_set_warnings(0);
+    CHECK(rad_prepare(tr->scene, 6, &err) == 0);
+    rc_set_warnings(1);
+    oct_free(tr);
+}
