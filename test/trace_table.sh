@@ -6,8 +6,8 @@ RC=${1:-./raycost}
 FX=${2:-../shared/fixtures}
 RC=$(cd "$(dirname "$RC")" && pwd)/$(basename "$RC")
 FX=$(cd "$FX" && pwd)
-echo "| octree | -ab | Radiance rays | ours rays | Radiance cells/ray | ours cells/ray | Radiance tests/ray | ours tests/ray | ours primary cells/ray | ours primary tests/ray | ours shadow share |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+echo "| octree | -ab | rays R / ours | cells/ray R / ours | tests/ray R / ours | non-primary cells/ray R* / ours | non-primary tests/ray R* / ours | ours shadow rays |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|"
 for rc in "$FX/render-counts.txt" "$FX/meshes/render-counts.txt"; do
   dir=$(dirname "$rc")
   [ "$dir" = "$FX" ] && dir="$FX/octrees"
@@ -20,10 +20,15 @@ for rc in "$FX/render-counts.txt" "$FX/meshes/render-counts.txt"; do
     js=$(cd "$sd" && "$RC" trace -q -w --json $view -x 48 -y 48 -ab "$ab" -ad 64 -lr 6 "$dir/$oct" 2>/dev/null) || { echo "| $oct | $ab | $rays | (failed) |"; continue; }
     echo "$js" | python3 -c '
 import json,sys
-j=json.load(sys.stdin); k=j["by_kind"]
+j=json.load(sys.stdin); k=j["by_kind"]; p=k["primary"]
 oct,ab,rays,cpr,tpr=sys.argv[1:6]
-print("| %s | %s | %s | %d | %s | %.4f | %s | %.4f | %.4f | %.4f | %.0f %% |" % (oct,ab,rays,j["rays"],cpr,j["cells_per_ray"],tpr,j["tests_per_ray"],
-  k["primary"]["cells_per_ray"],k["primary"]["tests_per_ray"],100.0*k["shadow"]["rays"]/max(1,j["rays"])))
+rays=int(rays); cpr=float(cpr); tpr=float(tpr)
+def np(tot,n,pt,pn):
+    return (tot-pt)/(n-pn) if n>pn else float("nan")
+rc=np(cpr*rays,rays,p["cells"],p["rays"]); rt=np(tpr*rays,rays,p["tests"],p["rays"])
+oc=np(j["cells"],j["rays"],p["cells"],p["rays"]); ot=np(j["tests"],j["rays"],p["tests"],p["rays"])
+print("| %s | %s | %d / %d | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %d %% |" % (oct,ab,rays,j["rays"],cpr,j["cells_per_ray"],tpr,j["tests_per_ray"],
+  rc,oc,rt,ot,round(100.0*k["shadow"]["rays"]/max(1,j["rays"]))))
 ' "$oct" "$ab" "$rays" "$cpr" "$tpr"
   done
 done

@@ -118,7 +118,7 @@ static void progress(Job *job, double t0, int final)
     int done = atomic_load(&job->rows_done), n = job->img->yres;
     double el = rc_now() - t0, rays = (double)atomic_load(&job->rays_done);
     double eta = done > 0 ? el * (n - done) / done : 0;
-    fprintf(stderr, "\rtrace: %d/%d rows, %.3g rays/s, %s %.0f s   ", done, n,
+    fprintf(stderr, "\rtrace: %d/%d rows, %.3g rays/s, %s %.1f s   ", done, n,
             el > 0 ? rays / el : 0.0, final ? "took" : "ETA", final ? el : eta);
     if (final)
         fputc('\n', stderr);
