@@ -2,7 +2,8 @@
 ** cli_obj2mesh.c — `raycost obj2mesh [options] [in.obj [out.rtm]]`:
 ** Radiance's obj2mesh (mesh.md §2.1, §2.2).  Writes the same .rtm bytes.
 ** Errors: "obj2mesh: file:line: message" on stderr; exit 1 for bad input,
-** 2 for files that cannot be found, opened or written.
+** 2 for files that cannot be found, opened or written, 3 for obj2mesh's
+** internal errors (set overflow, patch limits).
 */
 #include <stdio.h>
 #include <stdlib.h>
@@ -84,8 +85,10 @@ static int make_mesh(MeshBuild *mb, const char *inname, const char *outname,
         return rc_fail(err, outname, 0, "cannot open for writing");
     }
     if (mesh_write_header(fp, cmdline, err)) { *status = 2; goto done; }
-    if (mesh_make_octree(mb, err) || mesh_make_patches(mb, err) || mesh_validate(mb, err))
+    if (mesh_make_octree(mb, err) || mesh_make_patches(mb, err) || mesh_validate(mb, err)) {
+        if (mb->internal) *status = 3;
         goto done;
+    }
     if (mesh_write_body(mb, fp, err)) { *status = 2; goto done; }
     if (stats) mesh_print_stats(mb, stderr);
     rc = 0;

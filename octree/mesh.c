@@ -13,7 +13,7 @@
 #include "octree/octint.h"
 
 #define MESH_OMARGIN   (10*RC_FTINY)
-#define MESH_MAXNODES  (1L << 25)     /* our limit on mesh octree nodes */
+#define MESH_MAXNODES  (1L << 22)     /* our least limit on mesh octree nodes */
 #define MESH_MAXLEVEL  60             /* our limit on mesh octree depth */
 
 void mesh_build_init(MeshBuild *mb)
@@ -133,10 +133,14 @@ int mesh_bounds(MeshBuild *mb, RcErr *err)
 static int32_t new_nodes(MeshBuild *mb, int n, RcErr *err)
 {
     size_t first = mb->nnode;
-    if ((long)(mb->nnode + (size_t)n) > MESH_MAXNODES) {
-        rc_fail(err, "", 0, "mesh octree larger than %ld nodes (triangles meeting "
-                "closer than the resolution allows; try a smaller -r or larger -n)",
-                MESH_MAXNODES);
+    /* Real meshes need about 2 nodes per triangle; many coincident
+    ** triangles split down to the resolution everywhere they lie. */
+    long maxnodes = MESH_MAXNODES > 32L*(long)mb->ntri ? MESH_MAXNODES : 32L*(long)mb->ntri;
+    if ((long)(mb->nnode + (size_t)n) > maxnodes) {
+        rc_fail(err, "", 0, "mesh octree larger than %ld nodes (more than -n %d "
+                "triangles overlap over a large area, or meet closer than -r %d "
+                "resolves; try a larger -n or a smaller -r)", maxnodes, mb->objlim,
+                mb->resolu);
         return -1;
     }
     if (rc_grow((void **)&mb->node, &mb->capnode, mb->nnode + (size_t)n, sizeof *mb->node)) {
@@ -193,7 +197,7 @@ static int insert(MeshBuild *mb, int32_t ni, const double org[3], double s,
         int n, k, i, j;
         if (nd->n < mb->objlim || s/2 < lim) {
             if (nd->n >= OCT_MAXSET)
-                return rc_fail(err, "", 0, "set overflow in addobject (t%ld)",
+                return mb->internal = 1, rc_fail(err, "", 0, "set overflow in addobject (t%ld)",
                                (long)mb->nmatobj + (long)t);
             return set_add(nd, t, err);
         }
@@ -347,7 +351,7 @@ void mesh_decode_dir(int32_t code, double n[3])
         if (code & (1 << i)) n[i] = -n[i];
 }
 
-static int encode_vertex(const MeshBuild *mb, const MeshTri *t, int k, MeshVKey *key,
+static int encode_vertex(MeshBuild *mb, const MeshTri *t, int k, MeshVKey *key,
                          RcErr *err)
 {
     int i;
@@ -355,7 +359,8 @@ static int encode_vertex(const MeshBuild *mb, const MeshTri *t, int k, MeshVKey 
     key->flags = t->flags;
     for (i = 0; i < 3; i++) {
         if (t->p[k][i] < mb->org[i] || t->p[k][i] >= mb->org[i] + mb->size)
-            return rc_fail(err, "", 0, "addmeshtri failed (vertex outside the cube)");
+            return mb->internal = 1,
+               rc_fail(err, "", 0, "addmeshtri failed (vertex outside the cube)");
         key->xyz[i] = (uint32_t)(4294967296.0*(t->p[k][i] - mb->org[i]) / mb->size);
     }
     if (t->flags & MESH_N)
@@ -364,7 +369,8 @@ static int encode_vertex(const MeshBuild *mb, const MeshTri *t, int k, MeshVKey 
         for (i = 0; i < 2; i++) {
             double lo = mb->uvmin[i], hi = mb->uvmax[i];
             if (t->uv[k][i] <= lo || t->uv[k][i] >= hi)
-                return rc_fail(err, "", 0, "addmeshtri failed (uv out of range)");
+                return mb->internal = 1,
+                       rc_fail(err, "", 0, "addmeshtri failed (uv out of range)");
             key->uv[i] = (uint32_t)(4294967296.0*(t->uv[k][i] - lo) / (hi - lo));
         }
     return 0;
@@ -462,7 +468,7 @@ static int32_t add_triangle(MeshBuild *mb, MeshTri *t, RcErr *err)
         if (mb->patch[pt[k]]->nj2 < mb->patch[pt[c]]->nj2) c = k;
     p = mb->patch[pt[c]];
     if (p->nj2 >= MESH_MAXJ)
-        return rc_fail(err, "", 0, "too many patch triangles in addmeshtri"), -1;
+        return mb->internal = 1, rc_fail(err, "", 0, "too many patch triangles in addmeshtri"), -1;
     k = p->nj2++;
     p->j2[k].v1 = r[(c + 1) % 3];
     p->j2[k].v2 = r[(c + 2) % 3];

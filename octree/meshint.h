@@ -94,6 +94,7 @@ typedef struct MeshBuild {
     size_t    nvhash, caphash;
     int32_t   nmats;            /* 1 + highest material index used */
     long      nverts;           /* statistics */
+    int       internal;         /* the error is obj2mesh's "internal" kind (exit 3) */
 } MeshBuild;
 
 /* obj.c: read OBJ text (named `name` in messages) into mb->tri. */
