@@ -271,6 +271,25 @@ TEST(trace_view_file)
     fclose(fp);
     CHECK(trc_view_file(&v, path, &err) < 0 && strstr(err.msg, "no view"));
     CHECK(trc_view_file(&v, "/nonexistent/x.vf", &err) < 0);
+    /* a picture we wrote: its VIEW= line, the pixels not read as text */
+    {
+        TrcView pv;
+        TrcImage img = { 64, 64, NULL };
+        img.pix = calloc(3 * 64 * 64, sizeof(float));
+        for (int i = 0; i < 3 * 64 * 64; i++)
+            img.pix[i] = (float)((i * 7919) % 1000) / 100;
+        trc_view_default(&pv);
+        pv.type = TRC_VT_PAR;
+        pv.vp[0] = 0.5; pv.horiz = 3; pv.vert = 2;
+        trc_view_setup(&pv, &err);
+        snprintf(path, sizeof path, "%s/trace_vf.hdr", tst_tmpdir());
+        CHECK_EQ_INT(trc_image_write(&img, path, &pv, "rpict -vf x.vf -vh 77", 0, &err), 0);
+        trc_view_default(&v);
+        if (trc_view_file(&v, path, &err) < 0)
+            FAILF("view of a picture: %s", err.msg);
+        CHECK(v.type == TRC_VT_PAR && v.vp[0] == 0.5 && v.horiz == 3 && v.vert == 2);
+        free(img.pix);
+    }
 }
 
 /* ---- images ---------------------------------------------------------------- */

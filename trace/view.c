@@ -137,8 +137,10 @@ static int scan_view_words(TrcView *v, int n, char **w, const char *path, int li
 {
     int i = 0, k;
     while (i < n) {
-        if (w[i][0] == '-' && w[i][1] == 'v' && w[i][2] == 'f')
-            return rc_fail(err, path, line, "view: bad option -vf inside a view file");
+        if (!strcmp(w[i], "-vf")) {        /* no nesting: the view follows */
+            i += 2;
+            continue;
+        }
         k = trc_view_option(v, n - i, w + i, err);
         if (k < 0) {
             err->line = line;
@@ -157,14 +159,18 @@ int trc_view_file(TrcView *v, const char *path, RcErr *err)
 {
     RcBuf b = { 0 };
     char *line, *next, *w[VF_MAXWORDS];
-    int lineno = 0, found = 0, n;
+    int lineno = 0, found = 0, n, picture;
     if (rc_buf_read_file(&b, path, err) < 0)
         return -1;
+    /* a picture (or octree): only its information header is text */
+    picture = b.s && !strncmp(b.s, "#?", 2);
     for (line = b.s; line && *line; line = next) {
         next = strchr(line, '\n');
         if (next)
             *next++ = '\0';
         lineno++;
+        if (picture && !*line)
+            break;
         if (strlen(line) > VF_MAXLINE) {
             rc_buf_free(&b);
             return rc_fail(err, path, lineno, "view: line too long in view file");
