@@ -391,7 +391,24 @@ typedef struct OctCounts {
     long nlisted;           /* object records in the scene section */
     long *mod;              /* per object: modifier index (malloc'ed) */
     int *nsargs;            /* per object: string count */
+    long *rec;              /* per object: offset of its record in data */
+    char *data;             /* the whole file */
+    size_t len;
+    int objsize;
+    int map[256];           /* octree type byte -> our type (-1 unknown) */
 } OctCounts;
+
+static void oc_free(OctCounts *oc)
+{
+    free(oc->mod);
+    free(oc->nsargs);
+    free(oc->rec);
+    free(oc->data);
+    oc->mod = NULL;
+    oc->nsargs = NULL;
+    oc->rec = NULL;
+    oc->data = NULL;
+}
 
 typedef struct Rd { const unsigned char *p, *end; int bad; } Rd;
 
@@ -456,6 +473,10 @@ static int oct_counts(const char *path, OctCounts *oc)
     }
     oc->mod = calloc((size_t)oc->nobj + 1, sizeof(long));
     oc->nsargs = calloc((size_t)oc->nobj + 1, sizeof(int));
+    oc->rec = calloc((size_t)oc->nobj + 1, sizeof(long));
+    oc->data = data;
+    oc->len = len;
+    oc->objsize = objsize;
     while (pending > 0 && !r.bad) {     /* pre-order tree */
         int b = (int)rd_int(&r, 1);
         pending--;
@@ -475,13 +496,16 @@ static int oct_counts(const char *path, OctCounts *oc)
         if (k < 256)
             map[k] = rad_type_index(n);
     }
+    memcpy(oc->map, map, sizeof map);
     while (!r.bad) {
+        long at = (long)(r.p - (const unsigned char *)data);
         int ty = (int)(rd_int(&r, 1) & 0xff), ns, nr;
         if (ty == 0xff)
             break;
-        if (oc->nlisted < oc->nobj)
+        if (oc->nlisted < oc->nobj) {
+            oc->rec[oc->nlisted] = at;
             oc->mod[oc->nlisted] = rd_int(&r, objsize);
-        else
+        } else
             r.bad = 1;
         rd_str(&r);
         ns = (int)rd_int(&r, 2);
@@ -497,7 +521,6 @@ static int oct_counts(const char *path, OctCounts *oc)
             oc->ntype[map[ty]]++;
         oc->nlisted++;
     }
-    free(data);
     return r.bad ? -1 : 0;
 }
 
@@ -538,6 +561,99 @@ static int frozen_type(const RadObj *o)
     }
 }
 
+/* A real as a frozen octree writes it (spec §3.2). */
+static void encode_real(double x, unsigned char out[5])
+{
+    int e;
+    double m = frexp(x, &e);
+    long M = (long)(m * 2147483647.0);
+    if (e > 127) {
+        M = M < 0 ? -2147483647L : 2147483647L;
+        e = 127;
+    } else if (e < -128) {
+        M = 0;
+        e = 0;
+    }
+    out[0] = (unsigned char)((unsigned long)M >> 24);
+    out[1] = (unsigned char)((unsigned long)M >> 16);
+    out[2] = (unsigned char)((unsigned long)M >> 8);
+    out[3] = (unsigned char)M;
+    out[4] = (unsigned char)e;
+}
+
+/* Does the object carry reals that oconv's checks may alter (§1.8)? */
+static int reals_may_change(const RadObj *o)
+{
+    int i;
+    if (frozen_type(o) != o->type)
+        return 1;
+    switch (o->type) {
+    case RAD_SPHERE: case RAD_BUBBLE: case RAD_CONE: case RAD_CUP:
+    case RAD_CYLINDER: case RAD_TUBE: case RAD_RING:
+        for (i = 3; i < o->nfargs; i++)
+            if (o->fargs[i] < 0)
+                return 1;
+        return 0;
+    default:
+        return 0;
+    }
+}
+
+/* Compare object i with its frozen record: identifier, strings, and the
+** reals byte for byte (unless oconv may have altered them).  Returns 0
+** or -1 after a FAILF. */
+static int same_record(Tst *t, const char *name, const OctCounts *oc, const RadObj *o,
+                       long i, long *skipped)
+{
+    Rd r;
+    const char *id;
+    int ns, nr, k;
+    r.p = (const unsigned char *)oc->data + oc->rec[i];
+    r.end = (const unsigned char *)oc->data + oc->len;
+    r.bad = 0;
+    k = oc->map[rd_int(&r, 1) & 0xff];
+    if (k != frozen_type(o)) {
+        FAILF("%s: object %ld '%s': type %s, octree has %s", name, i, o->id,
+              rad_type_name(frozen_type(o)), k >= 0 ? rad_type_name(k) : "?");
+        return -1;
+    }
+    rd_int(&r, oc->objsize);
+    id = rd_str(&r);
+    if (strcmp(id, o->id) != 0) {
+        FAILF("%s: object %ld: id '%s', octree has '%s'", name, i, o->id, id);
+        return -1;
+    }
+    ns = (int)rd_int(&r, 2);
+    for (k = 0; k < ns; k++) {
+        const char *sa = rd_str(&r);
+        if (k < o->nsargs && strcmp(sa, o->sargs[k]) != 0) {
+            FAILF("%s: object %ld '%s': string %d '%s', octree has '%s'", name, i, o->id,
+                  k + 1, o->sargs[k], sa);
+            return -1;
+        }
+    }
+    nr = (int)rd_int(&r, 2);
+    if (reals_may_change(o)) {
+        (*skipped)++;
+        return 0;
+    }
+    if (nr != o->nfargs) {
+        FAILF("%s: object %ld '%s': %d reals, octree has %d", name, i, o->id, o->nfargs, nr);
+        return -1;
+    }
+    for (k = 0; k < nr; k++) {
+        unsigned char b[5];
+        encode_real(o->fargs[k], b);
+        if (r.end - r.p < 5 || memcmp(b, r.p, 5) != 0) {
+            FAILF("%s: object %ld '%s': real %d (%.17g) differs from the octree", name, i,
+                  o->id, k + 1, o->fargs[k]);
+            return -1;
+        }
+        r.p += 5;
+    }
+    return 0;
+}
+
 /* chdir into the directory of a fixture scene (its commands run there)
 ** and back. */
 static int enter_scenes(Tst *t, const char *rel, char *old, size_t n)
@@ -565,7 +681,7 @@ static void scene_vs_octree(Tst *t, const char *name)
     OctCounts oc;
     RadScene *sc;
     RcErr err;
-    long mine[RAD_NTYPES];
+    long mine[RAD_NTYPES], skipped = 0;
     int32_t i;
     int k, same = 1;
     snprintf(rad, sizeof rad, "scenes/%s.rad", name);
@@ -581,8 +697,7 @@ static void scene_vs_octree(Tst *t, const char *name)
     }
     if (oct_counts(octpath, &oc) < 0) {
         FAILF("cannot parse %s", octpath);
-        free(oc.mod);
-        free(oc.nsargs);
+        oc_free(&oc);
         return;
     }
     CHECK_EQ_INT(oc.nlisted, oc.nobj);
@@ -612,13 +727,16 @@ static void scene_vs_octree(Tst *t, const char *name)
                       sc->obj[i].nsargs, oc.mod[i], oc.nsargs[i]);
                 same = 0;
             }
+        for (i = 0; i < sc->nobj && i < oc.nobj && same; i++)
+            if (same_record(t, name, &oc, &sc->obj[i], (long)i, &skipped) < 0)
+                same = 0;
         if (same)
-            tst_note(t, "%s: %ld objects; per-type counts and modifiers as in %s", name,
-                     (long)sc->nobj, oct);
+            tst_note(t, "%s: %ld objects; types, modifiers, ids, strings and reals as in %s "
+                     "(reals of %ld altered objects not compared)", name, (long)sc->nobj,
+                     oct, skipped);
     }
     rad_scene_free(sc);
-    free(oc.mod);
-    free(oc.nsargs);
+    oc_free(&oc);
     if (chdir(old) != 0)
         FAILF("cannot return to %s", old);
 }
@@ -768,12 +886,13 @@ TEST(rad_check_fixture_scenes)
         int st;
         snprintf(oct, sizeof oct, "octrees/%s.oct", names[k]);
         snprintf(rad, sizeof rad, "scenes/%s.rad", names[k]);
+        memset(&oc, 0, sizeof oc);
         if ((p = tst_fixture(oct)) == NULL || oct_counts(p, &oc) < 0) {
             tst_note(t, "%s: octree missing, skipped", names[k]);
+            oc_free(&oc);
             continue;
         }
-        free(oc.mod);
-        free(oc.nsargs);
+        oc_free(&oc);
         if ((p = tst_fixture(rad)) == NULL) {
             tst_note(t, "%s: scene missing, skipped", names[k]);
             continue;
