@@ -76,6 +76,20 @@ typedef struct CalPrediction {
 int cal_predict(OctTree *t, const EstResult *er, const EstRender *rp, const TrcScene *ts,
                 const TrcView *v, const CalFit *fit, CalPrediction *out, RcErr *err);
 
+/* ---- measured runs (measure.c) ---------------------------------------- */
+
+/* How a calibration run renders. */
+typedef struct CalMeasure {
+    double scale;               /* model detail (1 = the paper's size) */
+    int    xres, yres, ab, ad, lr, nthreads;
+} CalMeasure;
+
+/* Generate model `name`, build it with -n n, estimate, render with the
+** model's default view, and fill run (CPU seconds, rays, counts). */
+int cal_measure_model(const CalMeasure *m, const char *name, int n, CalRun *run, RcErr *err);
+/* Parse "-vp ... -vd ..." (Radiance view options) and set the view up. */
+int cal_view_parse(TrcView *v, const char *s, RcErr *err);
+
 /* ---- plots (svg.c) ------------------------------------------------------ */
 
 /* One series of a scatter plot (borrowed arrays). */

@@ -54,6 +54,39 @@ static void cosine_dir(const double n[3], uint64_t *g, double d[3])
     rc_normalize(d);
 }
 
+/* The specular or transmitted child of a primary hit, if its material
+** spawns one (mirror, glass, shiny plastic or metal, trans). */
+static void probe_specular(const TrcScene *ts, const TrcRay *r0, const EstProbeHit *h,
+                           EstProbe *pr)
+{
+    const RadObj *m = h->mat == RAD_VOID ? NULL : &h->sc->obj[h->mat];
+    double d[3], dn;
+    int k, through;
+    TrcRay r;
+    TrcCount c = { 0, 0, 0 };
+    if (m == NULL)
+        return;
+    switch (m->type) {
+    case RAD_MIRROR: case RAD_METAL: case RAD_PLASTIC:
+        if (m->type != RAD_MIRROR && !(m->nfargs > 3 && m->fargs[3] > 0))
+            return;
+        through = 0;
+        break;
+    case RAD_GLASS: case RAD_DIELECTRIC: case RAD_TRANS: case RAD_INTERFACE:
+        through = 1;
+        break;
+    default:
+        return;
+    }
+    dn = rc_dot(r0->dir, h->n);
+    for (k = 0; k < 3; k++)
+        d[k] = through ? r0->dir[k] : r0->dir[k] - 2 * dn * h->n[k];
+    pr->nspecular++;
+    trc_ray_init(&r, h->p, d);
+    if (trc_trace(ts, &r, &c) && r.ro.oct != NULL)
+        record(&r, &pr->specular[pr->nspecular_hit++]);
+}
+
 int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe *pr,
               RcErr *err)
 {
@@ -65,7 +98,8 @@ int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe
         return rc_fail(err, NULL, 0, "probe: empty image");
     pr->primary = rc_calloc((size_t)nx * ny, sizeof *pr->primary);
     pr->secondary = rc_calloc((size_t)nx * ny, sizeof *pr->secondary);
-    if (!pr->primary || !pr->secondary) {
+    pr->specular = rc_calloc((size_t)nx * ny, sizeof *pr->specular);
+    if (!pr->primary || !pr->secondary || !pr->specular) {
         cal_probe_free(pr);
         return rc_fail(err, NULL, 0, "memory limit reached (probe)");
     }
@@ -84,6 +118,7 @@ int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe
                 continue;
             h = &pr->primary[pr->nprimary_hit++];
             record(&r, h);
+            probe_specular(ts, &r, h, pr);
             cosine_dir(h->n, &g, d);
             pr->nsecondary++;
             trc_ray_init(&r, h->p, d);
@@ -97,6 +132,7 @@ void cal_probe_free(EstProbe *pr)
 {
     rc_free(pr->primary);
     rc_free(pr->secondary);
+    rc_free(pr->specular);
     memset(pr, 0, sizeof *pr);
 }
 

@@ -400,12 +400,15 @@ typedef struct Class {
 typedef struct Model {
     Class  *cls;                /* hits of primary rays (d = 0) */
     int     ncls;
-    Class  *cls1;               /* hits of secondary rays (d > 0) */
+    Class  *cls1;               /* hits of diffuse rays (d > 0) */
     int     ncls1;
-    double  h;                  /* hit probability of secondary rays */
+    Class  *cls2;               /* hits of specular and transmitted rays */
+    int     ncls2;
+    double  h;                  /* hit probability of diffuse rays */
+    double  h2;                 /* ... of specular and transmitted rays */
     EstRender p;
-    double  memo[MAXLR + 2][8][WBUCKETS][EST_NKINDS];
-    char    have[MAXLR + 2][8][WBUCKETS];
+    double  memo[2][MAXLR + 2][8][WBUCKETS][EST_NKINDS];
+    char    have[2][MAXLR + 2][8][WBUCKETS];
 } Model;
 
 static int wbucket(double w)
@@ -414,7 +417,7 @@ static int wbucket(double w)
     return b < 0 ? 0 : b >= WBUCKETS ? WBUCKETS - 1 : b;
 }
 
-static void descend(Model *M, int d, int a, double w, double out[EST_NKINDS]);
+static void descend(Model *M, int sk, int d, int a, double w, double out[EST_NKINDS]);
 
 /* Add `mult` child rays of one kind, entering state (d, a, w): each is
 ** one ray, and with probability h it hits and spawns descend()'s rays. */
@@ -422,26 +425,30 @@ static void child_rays(Model *M, int kind, int d, int a, double w, double mult,
                        double out[EST_NKINDS])
 {
     double sub[EST_NKINDS];
-    int k;
+    int k, sk = kind != EST_K_DIFFUSE;
     if (w < M->p.lw || d > M->p.lr)
         return;
-    descend(M, d, a, w, sub);
+    descend(M, sk, d, a, w, sub);
     out[kind] += mult;
     for (k = 0; k < EST_NKINDS; k++)
-        out[k] += mult * M->h * sub[k];
+        out[k] += mult * (sk ? M->h2 : M->h) * sub[k];
 }
 
-/* Expected rays spawned, by kind, by a ray of state (d, a, w) that hit. */
-static void descend(Model *M, int d, int a, double w, double out[EST_NKINDS])
+/* Expected rays spawned, by kind, by a ray of state (d, a, w) that hit;
+** sk = 1 for a specular or transmitted ray (they hit other things than
+** diffuse rays do: a mirror's reflection, what is behind glass). */
+static void descend(Model *M, int sk, int d, int a, double w, double out[EST_NKINDS])
 {
     int b = wbucket(w), ai = a < 7 ? a : 7, i, k;
+    int nc = d == 0 ? M->ncls : sk ? M->ncls2 : M->ncls1;
+    const Class *cl = d == 0 ? M->cls : sk ? M->cls2 : M->cls1;
     memset(out, 0, sizeof(double) * EST_NKINDS);
-    if (d <= MAXLR && M->have[d][ai][b]) {
-        memcpy(out, M->memo[d][ai][b], sizeof(double) * EST_NKINDS);
+    if (d <= MAXLR && M->have[sk][d][ai][b]) {
+        memcpy(out, M->memo[sk][d][ai][b], sizeof(double) * EST_NKINDS);
         return;
     }
-    for (i = 0; i < (d ? M->ncls1 : M->ncls); i++) {
-        const Class *c = d ? &M->cls1[i] : &M->cls[i];
+    for (i = 0; i < nc; i++) {
+        const Class *c = &cl[i];
         double acc[EST_NKINDS] = { 0 };
         if (c->sp.emitter || c->f <= 0)
             continue;
@@ -461,8 +468,8 @@ static void descend(Model *M, int d, int a, double w, double out[EST_NKINDS])
             out[k] += c->f * acc[k];
     }
     if (d <= MAXLR) {
-        memcpy(M->memo[d][ai][b], out, sizeof(double) * EST_NKINDS);
-        M->have[d][ai][b] = 1;
+        memcpy(M->memo[sk][d][ai][b], out, sizeof(double) * EST_NKINDS);
+        M->have[sk][d][ai][b] = 1;
     }
 }
 
@@ -596,20 +603,24 @@ int est_ray_model(OctTree *t, const EstResult *r, const EstRender *p, const EstP
         rc = -1;
         goto done;
     }
-    M->cls1 = M->cls;
-    M->ncls1 = M->ncls;
+    M->cls1 = M->cls2 = M->cls;
+    M->ncls1 = M->ncls2 = M->ncls;
     /* The paper's miss term: a ray crossing N = 2^D̄ cells of blocking p̄
     ** misses everything with probability (1 − p̄)^N. */
     M->h = 1.0 - pow(1.0 - r->p8, r->ct.n);
     out->phit_primary = M->h;
+    M->h2 = M->h;
     if (probe && probe->nprimary > 0) {
-        Class *c0, *c1;
-        int n0, n1;
+        Class *c0, *c1, *c2;
+        int n0, n1, n2;
+        double sh2;
         out->phit_primary = (double)probe->nprimary_hit / probe->nprimary;
         if (probe->nsecondary > 0)
             M->h = (double)probe->nsecondary_hit / probe->nsecondary;
+        M->h2 = probe->nspecular > 0 ? (double)probe->nspecular_hit / probe->nspecular : M->h;
         if (probe_classes(t, probe->primary, probe->nprimary_hit, &c0, &n0, &sh0, err) < 0 ||
-            probe_classes(t, probe->secondary, probe->nsecondary_hit, &c1, &n1, &sh1, err) < 0) {
+            probe_classes(t, probe->secondary, probe->nsecondary_hit, &c1, &n1, &sh1, err) < 0 ||
+            probe_classes(t, probe->specular, probe->nspecular_hit, &c2, &n2, &sh2, err) < 0) {
             rc = -1;
             goto done;
         }
@@ -626,11 +637,19 @@ int est_ray_model(OctTree *t, const EstResult *r, const EstRender *p, const EstP
             M->cls1 = M->cls;
             M->ncls1 = M->ncls;
         }
+        if (n2 > 0) {
+            M->cls2 = c2;
+            M->ncls2 = n2;
+        } else {
+            M->cls2 = M->cls1;
+            M->ncls2 = M->ncls1;
+            M->h2 = M->h;
+        }
         out->probed = 1;
     }
     out->phit = M->h;
     prim = (double)p->xres * p->yres;
-    descend(M, 0, 0, 1.0, sub);
+    descend(M, 0, 0, 0, 1.0, sub);
     out->rays[EST_K_PRIMARY] = prim;
     for (k = 1; k < EST_NKINDS; k++)
         out->rays[k] = prim * out->phit_primary * sub[k];
@@ -638,6 +657,8 @@ int est_ray_model(OctTree *t, const EstResult *r, const EstRender *p, const EstP
         out->total += out->rays[k];
 done:
     rc_free(mx.s);
+    if (M->cls2 != M->cls1 && M->cls2 != M->cls)
+        rc_free(M->cls2);
     if (M->cls1 != M->cls)
         rc_free(M->cls1);
     rc_free(M->cls);
