@@ -593,3 +593,44 @@ done:
     if (tree) oct_free(tree);
     if (chdir(cwd)) FAILF("chdir back");
 }
+
+/* 600 coincident tiny triangles: a set of 511 below mincusize/256 is
+** obj2mesh's internal error "set overflow" (mesh.md §2.4), exit 3. */
+TEST(mesh_obj_set_overflow)
+{
+    char *text = malloc(16384), *err = NULL;
+    size_t n = 0;
+    int i;
+    if (!text) { FAILF("out of memory"); return; }
+    n += (size_t)snprintf(text + n, 16384 - n, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0.5 0.25 0\n"
+                          "v 0.5000001 0.25 0\nv 0.5 0.2500001 0\nf 1 2 3\n");
+    for (i = 0; i < 600; i++)
+        n += (size_t)snprintf(text + n, 16384 - n, "f 4 5 6\n");
+    CHECK_EQ_INT(obj2mesh_text(t, "ovf", "", text, NULL, &err), 3);
+    CHECK(err && strstr(err, "set overflow"));
+    free(err);
+    free(text);
+}
+
+/* No file arguments: OBJ from standard input, mesh to standard output. */
+TEST(mesh_obj2mesh_stdio)
+{
+    char cmd[3 * PATH_MAX], *out = NULL;
+    const char *p = tst_fixture("meshes/ball.obj");
+    size_t n = 0;
+    if (!p) { tst_skip(t, "meshes/ball.obj not present"); return; }
+    snprintf(cmd, sizeof cmd, "'%s' obj2mesh -n 9 < '%s'", tst_raycost(), p);
+    CHECK_EQ_INT(tst_run(cmd, &out, &n, NULL), 0);
+    CHECK(out && n > 20 && !strncmp(out, "#?RADIANCE\nobj2mesh -n 9\n", 25));
+    if (out && (p = tst_fixture("meshes/ball.rtm"))) {
+        char path[PATH_MAX];
+        FILE *fp;
+        snprintf(path, sizeof path, "%s/stdio.rtm", tst_tmpdir());
+        if ((fp = fopen(path, "wb"))) {
+            fwrite(out, 1, n, fp);
+            fclose(fp);
+            same_body(t, "stdin -> stdout", p, path);
+        }
+    }
+    free(out);
+}
