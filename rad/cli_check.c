@@ -240,6 +240,9 @@ static void report_text(const Opts *o, const RadCheck *ck, const RcErr *fatal, i
             fprintf(fp, "  %-12s %8ld\n", rad_type_name(i), ck->ntype[i]);
     text_mods(fp, ck, "materials used", 1, 1);
     text_mods(fp, ck, "materials unused", 1, 0);
+    if (ck->ntype[RAD_MESH] || ck->ntype[RAD_INSTANCE])
+        fputs("  (instanced octrees and meshes carry their own materials; those are "
+              "not counted here)\n", fp);
     text_mods(fp, ck, "other modifiers unused", 0, 0);
     fprintf(fp, "%d error%s, %d warning%s: %s\n", ck->nerr + !!fatal,
             ck->nerr + !!fatal == 1 ? "" : "s", ck->nwarn, ck->nwarn == 1 ? "" : "s",

@@ -674,7 +674,7 @@ static int enter_scenes(Tst *t, const char *rel, char *old, size_t n)
     return 0;
 }
 
-static void scene_vs_octree(Tst *t, const char *name)
+static void scene_vs_octree_in(Tst *t, const char *name, const char *sdir, const char *odir)
 {
     char rad[64], oct[64], old[4096], octpath[4096];
     const char *p;
@@ -684,8 +684,8 @@ static void scene_vs_octree(Tst *t, const char *name)
     long mine[RAD_NTYPES], skipped = 0;
     int32_t i;
     int k, same = 1;
-    snprintf(rad, sizeof rad, "scenes/%s.rad", name);
-    snprintf(oct, sizeof oct, "octrees/%s.oct", name);
+    snprintf(rad, sizeof rad, "%s/%s.rad", sdir, name);
+    snprintf(oct, sizeof oct, "%s/%s.oct", odir, name);
     if ((p = tst_fixture(oct)) == NULL) {
         tst_skip(t, "fixture %s not found", oct);
         return;
@@ -741,6 +741,12 @@ static void scene_vs_octree(Tst *t, const char *name)
         FAILF("cannot return to %s", old);
 }
 
+static void scene_vs_octree(Tst *t, const char *name)
+{
+    scene_vs_octree_in(t, name, "scenes", "octrees");
+}
+
+TEST(rad_scene_meshes)  { scene_vs_octree_in(t, "meshes", "meshes", "meshes"); }
 TEST(rad_scene_prims)   { scene_vs_octree(t, "prims"); }
 TEST(rad_scene_chair)   { scene_vs_octree(t, "chair"); }
 TEST(rad_scene_inst)    { scene_vs_octree(t, "inst"); }
@@ -877,15 +883,17 @@ TEST(rad_check_bad_inputs)
 TEST(rad_check_fixture_scenes)
 {
     static const char *names[] = { "prims", "chair", "inst", "cmds", "office", "balls",
-                                   "terrain" };
+                                   "terrain", "meshes" };
     size_t k;
     for (k = 0; k < sizeof names / sizeof names[0]; k++) {
+        const char *sdir = strcmp(names[k], "meshes") ? "scenes" : "meshes";
+        const char *odir = strcmp(names[k], "meshes") ? "octrees" : "meshes";
         char rad[64], oct[64], dir[4096], want[64], *slash, *out = NULL, *err = NULL;
         OctCounts oc;
         const char *p;
         int st;
-        snprintf(oct, sizeof oct, "octrees/%s.oct", names[k]);
-        snprintf(rad, sizeof rad, "scenes/%s.rad", names[k]);
+        snprintf(oct, sizeof oct, "%s/%s.oct", odir, names[k]);
+        snprintf(rad, sizeof rad, "%s/%s.rad", sdir, names[k]);
         memset(&oc, 0, sizeof oc);
         if ((p = tst_fixture(oct)) == NULL || oct_counts(p, &oc) < 0) {
             tst_note(t, "%s: octree missing, skipped", names[k]);
