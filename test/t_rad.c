@@ -909,6 +909,14 @@ TEST(rad_check_fixture_scenes)
         slash = strrchr(dir, '/');
         *slash = '\0';
         snprintf(rad, sizeof rad, "%s.rad", names[k]);
+        if (!strcmp(names[k], "meshes")) {
+            char rtm[4200];
+            snprintf(rtm, sizeof rtm, "%s/land.rtm", dir);
+            if (access(rtm, R_OK) != 0) {
+                tst_note(t, "meshes: %s lacks land.rtm (incomplete copy), skipped", dir);
+                continue;
+            }
+        }
         st = run_check(dir, "", rad, &out, &err);
         snprintf(want, sizeof want, "objects: %ld\n", oc.nobj);
         if (st != 0 || !out || !strstr(out, want) || !strstr(out, ": usable"))
