@@ -127,35 +127,108 @@ static int run_to_file(const char *dir, const char *args, const char *out, char 
     return tst_run(cmd, NULL, NULL, err);
 }
 
+/* Shell jobs run side by side (xargs -P, one per core): job i's stdout
+** goes to res[i] (malloc'ed).  A job prints "<sha of the bytes after the
+** header> <exit status of raycost>" via strip_and_hash below. */
+static void run_jobs(Tst *t, const char *tag, char **cmds, int n, char **res)
+{
+    char dir[1024], path[1200], cmd[2400];
+    snprintf(dir, sizeof dir, "%s/jobs_%s", tst_tmpdir(), tag);
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
+    tst_run(cmd, NULL, NULL, NULL);
+    for (int i = 0; i < n; i++) {
+        snprintf(path, sizeof path, "%s/%03d.sh", dir, i);
+        FILE *fp = fopen(path, "w");
+        if (fp == NULL) {
+            FAILF("cannot write %s", path);
+            return;
+        }
+        fprintf(fp, "%s\n", cmds[i]);
+        fclose(fp);
+    }
+    snprintf(cmd, sizeof cmd,
+             "cd '%s' && ls *.sh | xargs -P \"$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 2)\""
+             " -I@ sh -c 'sh @ > @.out 2> @.err'", dir);
+    if (tst_run(cmd, NULL, NULL, NULL) != 0)
+        FAILF("running the %s jobs failed", tag);
+    for (int i = 0; i < n; i++) {
+        snprintf(path, sizeof path, "%s/%03d.sh.out", dir, i);
+        res[i] = tst_slurp(path, NULL);
+        if (res[i] == NULL || res[i][0] == '\0') {
+            char *e;
+            snprintf(path, sizeof path, "%s/%03d.sh.err", dir, i);
+            e = tst_slurp(path, NULL);
+            FAILF("job %s failed: %s", cmds[i], e ? e : "");
+            free(e);
+        }
+    }
+}
+
+/* A shell pipeline tail: drop the header (lines through the first empty
+** one), sha256sum the rest; then print raycost's exit status. */
+static void job_command(char *buf, size_t n, const char *dir, const char *args)
+{
+    static int seq;
+    char rc[1200];
+    /* the status file lives in the scratch directory: scene dirs may be read-only */
+    snprintf(rc, sizeof rc, "%s/status.%d", tst_tmpdir(), seq++);
+    snprintf(buf, n,
+             "cd '%s' || exit 1\n"
+             "{ '%s' %s; echo $? > '%s'; } | { while IFS= read -r l && [ -n \"$l\" ]; do :; done;"
+             " sha256sum; } | cut -c1-64 | tr '\\n' ' '\n"
+             "cat '%s'\n", dir, tst_raycost(), args, rc, rc);
+}
+
+/* Check "<hash> <status>" against the expected hash. */
+static void check_job(Tst *t, const char *name, const char *what, const char *res,
+                      const char *want)
+{
+    char hex[65];
+    int rc = -1;
+    if (res == NULL)
+        return;                                 /* reported by run_jobs */
+    if (sscanf(res, "%64s %d", hex, &rc) != 2) {
+        FAILF("%s: %s: no result (\"%s\")", name, what, res);
+        return;
+    }
+    if (rc != 0)
+        FAILF("%s: %s failed (exit %d)", name, what, rc);
+    else if (strcmp(hex, want) != 0)
+        FAILF("%s: %s: sha256 after header differs", name, what);
+}
+
 /* ---- every SHA256SIZE octree, rebuilt ------------------------------------- */
 
 TEST(octree_sha_all)
 {
     ShaLine v[64];
-    int n = sha_lines(v, 64), done = 0, skipped = 0;
-    char out[1024], dirbuf[4096], hex[65], args[512];
+    int n = sha_lines(v, 64), nj = 0, skipped = 0;
+    char *cmds[64], *res[64], dirbuf[4096], args[512];
+    const char *names[64], *want[64];
     if (n < 0) {
         tst_skip(t, "fixture octrees/SHA256SIZE not found");
         return;
     }
-    snprintf(out, sizeof out, "%s/sha_all.oct", tst_tmpdir());
     for (int i = 0; i < n; i++) {
         const char *dir = scene_dir(v[i].base, dirbuf, sizeof dirbuf);
-        char *err = NULL;
         if (dir == NULL) {
             tst_note(t, "skipped %s: scenes/%s.rad not found", v[i].name, v[i].base);
             skipped++;
             continue;
         }
         snprintf(args, sizeof args, "oconv %s %s.rad", v[i].opts, v[i].base);
-        if (run_to_file(dir, args, out, &err) != 0)
-            FAILF("%s: raycost %s failed: %s", v[i].name, args, err ? err : "");
-        else if (body_sha(t, out, hex) == 0 && strcmp(hex, v[i].body) != 0)
-            FAILF("%s: raycost %s: sha256 after header differs", v[i].name, args);
-        free(err);
-        done++;
+        cmds[nj] = malloc(16384);
+        job_command(cmds[nj], 16384, dir, args);
+        names[nj] = v[i].name;
+        want[nj++] = v[i].body;
     }
-    tst_note(t, "%d octrees rebuilt and compared, %d skipped", done, skipped);
+    run_jobs(t, "sha", cmds, nj, res);
+    for (int i = 0; i < nj; i++) {
+        check_job(t, names[i], "raycost oconv", res[i], want[i]);
+        free(cmds[i]);
+        free(res[i]);
+    }
+    tst_note(t, "%d octrees rebuilt and compared, %d skipped", nj, skipped);
 }
 
 /* ---- every fixture octree read back and re-written -------------------------- */
@@ -165,16 +238,16 @@ TEST(octree_sha_all)
 TEST(octree_roundtrip_all)
 {
     ShaLine v[64];
-    int n = sha_lines(v, 64), done = 0;
-    char out[1024], dirbuf[4096], hex[65], args[8192], rel[256];
+    int n = sha_lines(v, 64), nj = 0;
+    char *cmds[64], *res[64], dirbuf[4096], args[8192], rel[256];
+    const char *names[64], *want[64];
     if (n < 0) {
         tst_skip(t, "fixture octrees/SHA256SIZE not found");
         return;
     }
-    snprintf(out, sizeof out, "%s/roundtrip.oct", tst_tmpdir());
     for (int i = 0; i < n; i++) {
         const char *oct, *dir;
-        char *err = NULL, octpath[4096];
+        char octpath[4096];
         snprintf(rel, sizeof rel, "octrees/%s", v[i].name);
         if ((oct = tst_fixture(rel)) == NULL)
             continue;                       /* too large to ship */
@@ -184,14 +257,18 @@ TEST(octree_roundtrip_all)
             continue;
         }
         snprintf(args, sizeof args, "oconv -w -i '%s'", octpath);
-        if (run_to_file(dir, args, out, &err) != 0)
-            FAILF("%s: read back failed: %s", v[i].name, err ? err : "");
-        else if (body_sha(t, out, hex) == 0 && strcmp(hex, v[i].body) != 0)
-            FAILF("%s: re-written bytes differ", v[i].name);
-        free(err);
-        done++;
+        cmds[nj] = malloc(16384);
+        job_command(cmds[nj], 16384, dir, args);
+        names[nj] = v[i].name;
+        want[nj++] = v[i].body;
     }
-    tst_note(t, "%d fixture octrees read back and re-written", done);
+    run_jobs(t, "rt", cmds, nj, res);
+    for (int i = 0; i < nj; i++) {
+        check_job(t, names[i], "read back and re-write", res[i], want[i]);
+        free(cmds[i]);
+        free(res[i]);
+    }
+    tst_note(t, "%d fixture octrees read back and re-written", nj);
 }
 
 /* The same in-process for a frozen octree: oct_read + oct_write. */
