@@ -3,10 +3,12 @@
 **
 ** A command line is split into a pipeline on unquoted '|' and each stage
 ** into words the way sh would (single and double quotes, backslashes,
-** backslash-newline).  If every stage is xform or genbox the pipeline runs
-** in-process, each stage reading the previous one's output.  Anything
-** else goes to /bin/sh, and only when the user allowed it: scene files come
-** from customers, and running their shell commands by default is a hole.
+** backslash-newline).  xform and genbox stages run in-process, each stage
+** reading the previous one's output.  Other stages go to /bin/sh (so
+** `gensurf ... | xform ...` works on a machine without Radiance), and a
+** line using more shell syntax than pipes goes to /bin/sh whole; both only
+** when the user allowed it: scene files come from customers, and running
+** their shell commands by default is a hole.
 */
 #include "rad/rad.h"
 #include "rad/names.h"
@@ -22,6 +24,8 @@
 typedef struct Stage {
     char **argv;
     size_t argc, cap;
+    const char *raw;        /* the stage's text in the command line */
+    size_t rawlen;
 } Stage;
 
 typedef struct Pipeline {
@@ -59,11 +63,15 @@ static int depth_error(const RadOptions *opt, RcErr *err)
 
 /* ---- splitting --------------------------------------------------------- */
 
-static int add_stage(Pipeline *pl)
+/* Start a stage whose text begins at raw (the previous one ends before it). */
+static int add_stage(Pipeline *pl, const char *raw)
 {
     if (rc_grow((void **)&pl->st, &pl->cap, pl->n + 1, sizeof(Stage)) < 0)
         return -1;
-    memset(&pl->st[pl->n++], 0, sizeof(Stage));
+    if (pl->n > 0)
+        pl->st[pl->n - 1].rawlen = (size_t)(raw - 1 - pl->st[pl->n - 1].raw);
+    memset(&pl->st[pl->n], 0, sizeof(Stage));
+    pl->st[pl->n++].raw = raw;
     return 0;
 }
 
@@ -91,7 +99,7 @@ static int split(Pipeline *pl, const char *s)
 {
     RcBuf w = {0};
     int in_word = 0, rc = -1;
-    if (add_stage(pl) < 0)
+    if (add_stage(pl, s) < 0)
         return -1;
     for (; *s; s++) {
         int c = (unsigned char)*s;
@@ -104,7 +112,7 @@ static int split(Pipeline *pl, const char *s)
                 goto out;
             in_word = 0;
         } else if (c == '|') {
-            if ((in_word && add_word(pl, &w) < 0) || add_stage(pl) < 0)
+            if ((in_word && add_word(pl, &w) < 0) || add_stage(pl, s + 1) < 0)
                 goto out;
             in_word = 0;
         } else if (c == '#' && !in_word) {
@@ -151,6 +159,7 @@ static int split(Pipeline *pl, const char *s)
     }
     if (in_word && add_word(pl, &w) < 0)
         goto out;
+    pl->st[pl->n - 1].rawlen = strlen(pl->st[pl->n - 1].raw);
     rc = w.oom ? -1 : 0;
 out:
     rc_buf_free(&w);
@@ -181,18 +190,32 @@ static int is_builtin(const Stage *s)
     return strcmp(b, "xform") == 0 || strcmp(b, "genbox") == 0;
 }
 
-/* ---- in-process pipeline ----------------------------------------------- */
+/* ---- the pipeline ------------------------------------------------------ */
 
-static int run_stage(const RadOptions *opt, const char *dir, const Stage *s,
-                     const char *in, size_t inlen, RcBuf *out, int depth, RcErr *err)
+static int run_shell(const char *dir, const char *cmdline, const char *in, size_t inlen,
+                     RcBuf *out, RcErr *err);
+
+/* One stage: xform and genbox in-process, anything else (allowed by the
+** caller) through sh with the previous stage's output as its input. */
+static int run_stage(const RadOptions *opt, const char *dir, const Pipeline *pl,
+                     const Stage *s, const char *in, size_t inlen, RcBuf *out, int depth,
+                     RcErr *err)
 {
+    char *text;
+    if (!is_builtin(s)) {
+        if ((text = rc_arena_alloc(pl->arena, s->rawlen + 1)) == NULL)
+            return rc_fail(err, NULL, 0, "memory limit reached");
+        memcpy(text, s->raw, s->rawlen);
+        text[s->rawlen] = '\0';
+        return run_shell(dir, text, in, inlen, out, err);
+    }
     if (strcmp(base_name(s->argv[0]), "xform") == 0)
         return rad_xform_main(opt, dir, (int)s->argc, s->argv, in, inlen, out, depth, err);
     return rad_genbox_main((int)s->argc, s->argv, out, err);
 }
 
-static int run_builtin(const RadOptions *opt, const char *dir, const Pipeline *pl,
-                       const char *in, size_t inlen, RcBuf *out, int depth, RcErr *err)
+static int run_pipeline(const RadOptions *opt, const char *dir, const Pipeline *pl,
+                        const char *in, size_t inlen, RcBuf *out, int depth, RcErr *err)
 {
     RcBuf cur = {0}, next = {0};
     size_t i;
@@ -200,7 +223,7 @@ static int run_builtin(const RadOptions *opt, const char *dir, const Pipeline *p
     for (i = 0; i < pl->n && rc == 0; i++) {
         RcBuf *dst = i + 1 == pl->n ? out : &next;
         next.len = 0;
-        rc = run_stage(opt, dir, &pl->st[i], i ? (cur.s ? cur.s : "") : in,
+        rc = run_stage(opt, dir, pl, &pl->st[i], i ? (cur.s ? cur.s : "") : in,
                        i ? cur.len : inlen, dst, depth, err);
         if (rc == 0 && dst->oom)
             rc = rc_fail(err, NULL, 0, "memory limit reached (output of '%s')",
@@ -337,8 +360,9 @@ int rad_run_command(const RadOptions *opt, const char *dir, const char *cmdline,
         }
         builtin &= is_builtin(&pl.st[i]);
     }
-    if (builtin && !pl.needs_shell) {
-        rc = run_builtin(opt, dir, &pl, stdin_text, stdin_len, out, depth, err);
+    if (!pl.needs_shell && (builtin || opt->allow_commands)) {
+        /* stage by stage, so `gensurf ... | xform ...` works without Radiance */
+        rc = run_pipeline(opt, dir, &pl, stdin_text, stdin_len, out, depth, err);
         if (rc < 0 && depth_hit)
             depth_error(opt, err);          /* one clear message, not 32 wrappings */
     } else if (!opt->allow_commands) {

@@ -998,7 +998,7 @@ TEST(rad_check_shell_commands)
     int st;
     write_file(dir, "sh.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
                "!echo red sphere s1 0 0 4 1 2 3 \\\n  4\n"
-               "!printf 'red sphere s2 0 0 4 1 2 3 4\\n' | cat\n"
+               "!printf 'red sphere s2 0 0 4 1 2 3 4\\n' | cat | xform -t 1 0 0\n"
                "red sphere s3 0 0 4 0 0 0 1\n");
     st = run_check(dir, "--allow-commands", "sh.rad", &out, &err);
     CHECK_EQ_INT(st, 0);
