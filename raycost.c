@@ -7,6 +7,7 @@
 ** its module lands; a missing one says so instead of failing to link.
 */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "rad/rc.h"
@@ -64,13 +65,43 @@ static int usage(FILE *fp)
     for (i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
         fprintf(fp, "  %-10s %s%s\n", cmds[i].name, cmds[i].summary,
                 lookup(cmds[i].name) ? "" : " (not built)");
-    fprintf(fp, "\n'raycost COMMAND -h' describes a command.\n");
+    fprintf(fp, "\n'raycost COMMAND -h' describes a command.\n"
+                "'raycost -M SIZE COMMAND ...' (or RAYCOST_MAXMEM=SIZE) caps the memory\n"
+                "raycost may use, e.g. -M 500M; past it the command stops with an error.\n");
     return fp == stderr ? 2 : 0;
+}
+
+/* The memory ceiling, for every subcommand at once: a `-M SIZE` or
+** `--max-memory SIZE` pair before the command name or right after it is
+** taken out of argv here (sizes as rc_parse_size reads them: 500M, 2G);
+** RAYCOST_MAXMEM is the default.  Returns 0, or 2 after a message. */
+static int memory_option(int *argc, char **argv, int at)
+{
+    size_t n;
+    const char *env = getenv("RAYCOST_MAXMEM");
+    if (env && *env && rc_parse_size(env, &n) < 0) {
+        fprintf(stderr, "raycost: RAYCOST_MAXMEM='%s' is not a size in bytes "
+                "(e.g. 500000000, 500M, 2G)\n", env);
+        return 2;
+    }
+    if (at >= *argc || (strcmp(argv[at], "-M") && strcmp(argv[at], "--max-memory")))
+        return 0;
+    if (at + 1 >= *argc || rc_parse_size(argv[at + 1], &n) < 0) {
+        fprintf(stderr, "raycost: %s wants a size in bytes (e.g. 500000000, 500M, 2G)\n",
+                argv[at]);
+        return 2;
+    }
+    rc_set_mem_limit(n);
+    memmove(argv + at, argv + at + 2, (size_t)(*argc - at - 1) * sizeof *argv);
+    *argc -= 2;
+    return 0;
 }
 
 int main(int argc, char **argv)
 {
     CmdFn fn;
+    if (memory_option(&argc, argv, 1) || memory_option(&argc, argv, 2))
+        return 2;
     if (argc < 2)
         return usage(stderr);
     if (!strcmp(argv[1], "help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "--help")) {

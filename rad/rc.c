@@ -86,8 +86,9 @@ static void read_limit_env(void)
 {
     const char *s;
     limit_read = 1;
-    if (mem_limit == 0 && (s = getenv("RAYCOST_MAXMEM")) != NULL)
-        mem_limit = (size_t)strtoull(s, NULL, 10);
+    if (mem_limit == 0 && (s = getenv("RAYCOST_MAXMEM")) != NULL
+        && rc_parse_size(s, &mem_limit) < 0)
+        mem_limit = 0;              /* main() reports a malformed value */
 }
 
 void rc_set_mem_limit(size_t bytes) { mem_limit = bytes; limit_read = 1; }

@@ -46,6 +46,9 @@ void   rc_set_mem_limit(size_t bytes);
 size_t rc_mem_limit(void);
 size_t rc_mem_used(void);
 size_t rc_mem_peak(void);
+/* "123", "64k", "500M", "2G" (powers of 1024) -> *out bytes.  Returns 0,
+** or -1 if s is not such a size (rad/rcsize.c). */
+int    rc_parse_size(const char *s, size_t *out);
 
 /* Grow *pv (elements of size esz) to hold at least need elements,
 ** doubling; *pcap is updated only after the allocation succeeded.

@@ -1,13 +1,15 @@
 /* fz_scene.c — libFuzzer target: scene text through the reader, with
-** built-in !xform/!genbox lines allowed and shell commands refused. */
-#include <stdint.h>
-#include <stddef.h>
-#include "rad/rad.h"
+** built-in !xform/!genbox lines allowed and shell commands refused; a
+** small scene that reads is then put in an octree as oconv would. */
+#include "octree/octree.h"
+#include "test/fuzz/fzutil.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     RadOptions opt = { 0 };
     RadScene *sc;
+    OctParams p;
+    OctTree *t = NULL;
     RcErr err;
     opt.max_depth = 8;
     opt.max_objects = 100000;
@@ -16,7 +18,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     sc = rad_scene_new(&opt);
     if (sc == NULL)
         return 0;
-    (void)rad_read_text(sc, "fuzz.rad", "/nonexistent", (const char *)data, size, &err);
-    rad_scene_free(sc);
+    if (rad_read_text(sc, "fuzz.rad", "/nonexistent", (const char *)data, size, &err) < 0
+        || sc->nobj > 2000) {
+        rad_scene_free(sc);
+        return 0;
+    }
+    oct_params_default(&p);
+    p.resolu = 1024;            /* as in fz_obj.c: keeps each run short */
+    if (oct_build(&t, sc, &p, &err) == 0)
+        oct_free(t);
     return 0;
 }

@@ -1,10 +1,15 @@
 #!/bin/sh
-# run.sh SECONDS fuzzer... — run each fuzz target for SECONDS on its seed
-# corpus (test/fuzz/corpus/<name>, seeded from the fixtures) plus the
-# regression inputs in test/fuzz/regress/<name>; fail on any crash.
+# run.sh SECONDS fuzzer... — for each fuzz target: replay its regression
+# inputs (test/fuzz/regress/<name>, must all pass), then fuzz it for
+# SECONDS from its corpus (build-fuzz/corpus/<name>, seeded from
+# test/fuzz/seeds/<name>).  Any crash, leak or timeout fails the run; the
+# input that caused it is left in build-fuzz/artifacts/.
 set -e
 secs=$1; shift
 root=$(cd "$(dirname "$0")/../.." && pwd)
+art=$root/build-fuzz/artifacts
+mkdir -p "$art"
+status=0
 for f in "$@"; do
     name=$(basename "$f" | sed 's/^fz_//')
     corpus=$root/build-fuzz/corpus/$name
@@ -13,11 +18,19 @@ for f in "$@"; do
     [ -d "$seeds" ] && cp -n "$seeds"/* "$corpus"/ 2>/dev/null || true
     regress=$root/test/fuzz/regress/$name
     if [ -d "$regress" ] && [ -n "$(ls "$regress")" ]; then
-        "$f" -runs=1 "$regress"/*
+        echo "== $name: $(ls "$regress" | wc -l) regression inputs"
+        "$f" -runs=1 -timeout=10 -rss_limit_mb=2048 "$regress"/* >"$art/$name.regress.log" 2>&1 \
+            || { echo "FAIL: $name regression (see $art/$name.regress.log)"; status=1; continue; }
     fi
+    [ "$secs" -gt 0 ] || continue
     echo "== fuzz $name for ${secs}s"
-    "$f" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-        -print_final_stats=1 "$corpus" 2>&1 | grep -E 'stat::number_of_executed_units|ERROR|SUMMARY|Done' || true
-    ls "$root"/crash-* "$root"/leak-* "$root"/timeout-* 2>/dev/null && exit 1
+    if ! "$f" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+            -artifact_prefix="$art/$name-" -print_final_stats=1 "$corpus" \
+            >"$art/$name.log" 2>&1; then
+        echo "FAIL: $name (see $art/$name.log)"
+        grep -E 'ERROR|SUMMARY|Test unit written' "$art/$name.log" | head -5
+        status=1
+    fi
+    grep -E 'stat::number_of_executed_units|Done [0-9]+ runs' "$art/$name.log" | tail -2
 done
-exit 0
+exit $status
