@@ -31,8 +31,10 @@ typedef struct CalFit {
     double alpha, beta;     /* eq 8 constants (seconds) */
     double r2;              /* coefficient of determination of the fit */
     double loo_mape;        /* leave-one-model-out mean abs. % error of spr */
-    double a_cells, b_tests;/* the measured-counts form: spr = a·cells + b·tests */
+    double a_cells, b_tests;/* the measured-counts form: spr = c + a·cells + b·tests */
+    double c_ray;           /* per-ray cost outside the walk (shading, setup) */
     double r2_counts;
+    double loo_mape_counts; /* leave-one-model-out error of the counts form */
     int    nruns;
 } CalFit;
 
@@ -67,7 +69,11 @@ void cal_probe_free(EstProbe *pr);
 typedef struct CalPrediction {
     EstRayPred rays;            /* rays by kind */
     double spr;                 /* CPU seconds per ray, eq 8 (0: uncalibrated) */
-    double cpu_seconds;         /* for the whole render */
+    double cpu_seconds;         /* for the whole render, eq 8 */
+    double cells[EST_NKINDS];   /* probe's cells and tests per ray, by kind */
+    double tests[EST_NKINDS];
+    double probe_cells, probe_tests;    /* per ray, weighted by predicted rays */
+    double cpu_seconds_counts;  /* for the whole render, counts form (probe) */
     double rel_err;             /* ± range, relative */
 } CalPrediction;
 

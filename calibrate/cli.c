@@ -202,8 +202,9 @@ static void print_text(const CalRun *r, int n, const CalFit *f, const char *save
     printf("R^2 = %.4f over %d runs; leave-one-model-out error %.1f %%\n", f->r2, f->nruns,
            f->loo_mape);
     if (f->a_cells > 0 || f->b_tests > 0)
-        printf("measured-counts form: %.4g s per cell + %.4g s per test (R^2 = %.4f)\n",
-               f->a_cells, f->b_tests, f->r2_counts);
+        printf("measured-counts form: %.4g s per ray + %.4g s per cell + %.4g s per test "
+               "(R^2 = %.4f, leave-one-model-out %.1f %%)\n", f->c_ray,
+               f->a_cells, f->b_tests, f->r2_counts, f->loo_mape_counts);
     if (saved)
         printf("saved to %s\n", saved);
 }
@@ -212,9 +213,11 @@ static void print_json(const CalRun *r, int n, const CalFit *f, const char *save
 {
     int i;
     printf("{\"alpha\": %.9g, \"beta\": %.9g, \"r2\": %.6f, \"loo_mape\": %.4f, "
-           "\"a_cells\": %.9g, \"b_tests\": %.9g, \"r2_counts\": %.6f, \"saved\": \"%s\", "
+           "\"a_cells\": %.9g, \"b_tests\": %.9g, \"c_ray\": %.9g, \"r2_counts\": %.6f, "
+           "\"loo_mape_counts\": %.4f, \"saved\": \"%s\", "
            "\"runs\": [", f->alpha, f->beta, f->r2, f->loo_mape == f->loo_mape ? f->loo_mape : -1,
-           f->a_cells, f->b_tests, f->r2_counts, saved ? saved : "");
+           f->a_cells, f->b_tests, f->c_ray, f->r2_counts,
+           f->loo_mape_counts == f->loo_mape_counts ? f->loo_mape_counts : -1, saved ? saved : "");
     for (i = 0; i < n; i++)
         printf("%s{\"model\": \"%s\", \"n\": %d, \"ab\": %d, \"Ct\": %.6g, \"tests_per_ray\": %.6g, "
                "\"cells_measured\": %.6g, \"tests_measured\": %.6g, \"rays\": %.0f, "

@@ -63,9 +63,48 @@ int cal_lsq2(const double *x1, const double *x2, const double *y, const double *
     return 0;
 }
 
+/* y = c + a·x1 + b·x2, weighted; by Cramer's rule on the normal
+** equations.  Falls back to c = 0 (cal_lsq2) when a term comes out
+** negative or the system is singular. */
+static int lsq3(const double *x1, const double *x2, const double *y, const double *w, int n,
+                double *a, double *b, double *c)
+{
+    double S[3][3] = { { 0 } }, R[3] = { 0 }, det, M[3][3], sol[3];
+    int i, j, k;
+    for (i = 0; i < n; i++) {
+        double v[3] = { 1, x1[i], x2[i] }, wi = w ? w[i] : 1;
+        for (j = 0; j < 3; j++) {
+            R[j] += wi * v[j] * y[i];
+            for (k = 0; k < 3; k++)
+                S[j][k] += wi * v[j] * v[k];
+        }
+    }
+#define DET3(m) ((m)[0][0]*((m)[1][1]*(m)[2][2]-(m)[1][2]*(m)[2][1]) \
+               - (m)[0][1]*((m)[1][0]*(m)[2][2]-(m)[1][2]*(m)[2][0]) \
+               + (m)[0][2]*((m)[1][0]*(m)[2][1]-(m)[1][1]*(m)[2][0]))
+    det = DET3(S);
+    if (n >= 4 && fabs(det) > 1e-300) {
+        for (k = 0; k < 3; k++) {
+            memcpy(M, S, sizeof M);
+            for (j = 0; j < 3; j++)
+                M[j][k] = R[j];
+            sol[k] = DET3(M) / det;
+        }
+        if (sol[0] >= 0 && sol[1] >= 0 && sol[2] >= 0) {
+            *c = sol[0];
+            *a = sol[1];
+            *b = sol[2];
+            return 0;
+        }
+    }
+#undef DET3
+    *c = 0;
+    return cal_lsq2(x1, x2, y, w, n, a, b);
+}
+
 /* Weighted fit over the runs selected by `use` (NULL = all). */
 static int fit_subset(const CalRun *r, int n, const char *skip_model,
-                      double *alpha, double *beta, int counts_form)
+                      double *alpha, double *beta, int counts_form, double *c)
 {
     double x1[4096], x2[4096], y[4096], w[4096];
     int i, m = 0;
@@ -82,10 +121,12 @@ static int fit_subset(const CalRun *r, int n, const char *skip_model,
     }
     if (m < 1)
         return -1;
+    if (c)
+        return lsq3(x1, x2, y, w, m, alpha, beta, c);
     return cal_lsq2(x1, x2, y, w, m, alpha, beta);
 }
 
-static double r_squared(const CalRun *r, int n, double a, double b, int counts_form)
+static double r_squared(const CalRun *r, int n, double a, double b, int counts_form, double c)
 {
     double mean = 0, ss_tot = 0, ss_res = 0;
     int i, m = 0;
@@ -99,7 +140,7 @@ static double r_squared(const CalRun *r, int n, double a, double b, int counts_f
         double p;
         if (!(r[i].spr > 0))
             continue;
-        p = counts_form ? a * r[i].cells + b * r[i].tests : a * r[i].ct + b * r[i].mct;
+        p = counts_form ? c + a * r[i].cells + b * r[i].tests : a * r[i].ct + b * r[i].mct;
         ss_res += (r[i].spr - p) * (r[i].spr - p);
         ss_tot += (r[i].spr - mean) * (r[i].spr - mean);
     }
@@ -115,9 +156,24 @@ static double loo_mape(const CalRun *r, int n)
         double a, b;
         if (!(r[i].spr > 0))
             continue;
-        if (fit_subset(r, n, r[i].model, &a, &b, 0) < 0)
+        if (fit_subset(r, n, r[i].model, &a, &b, 0, NULL) < 0)
             continue;           /* only one model: no out-of-sample figure */
         sum += fabs((a * r[i].ct + b * r[i].mct) - r[i].spr) / r[i].spr;
+        m++;
+    }
+    return m ? 100.0 * sum / m : NAN;
+}
+
+/* The same for the counts form (what a probe predicts with). */
+static double loo_mape_counts(const CalRun *r, int n)
+{
+    double sum = 0;
+    int i, m = 0;
+    for (i = 0; i < n; i++) {
+        double a, b, c;
+        if (!(r[i].spr > 0) || fit_subset(r, n, r[i].model, &a, &b, 1, &c) < 0)
+            continue;
+        sum += fabs((c + a * r[i].cells + b * r[i].tests) - r[i].spr) / r[i].spr;
         m++;
     }
     return m ? 100.0 * sum / m : NAN;
@@ -137,14 +193,17 @@ int cal_fit(CalRun *runs, int n, CalFit *fit, RcErr *err)
         if (runs[i].cells <= 0)
             have_counts = 0;
     }
-    if (fit_subset(runs, n, NULL, &fit->alpha, &fit->beta, 0) < 0)
+    if (fit_subset(runs, n, NULL, &fit->alpha, &fit->beta, 0, NULL) < 0)
         return rc_fail(err, NULL, 0, "runs do not determine alpha and beta");
     for (i = 0; i < n; i++)
         runs[i].pred_spr = fit->alpha * runs[i].ct + fit->beta * runs[i].mct;
-    fit->r2 = r_squared(runs, n, fit->alpha, fit->beta, 0);
+    fit->r2 = r_squared(runs, n, fit->alpha, fit->beta, 0, 0);
     fit->loo_mape = loo_mape(runs, n);
-    if (have_counts && fit_subset(runs, n, NULL, &fit->a_cells, &fit->b_tests, 1) == 0)
-        fit->r2_counts = r_squared(runs, n, fit->a_cells, fit->b_tests, 1);
+    if (have_counts &&
+        fit_subset(runs, n, NULL, &fit->a_cells, &fit->b_tests, 1, &fit->c_ray) == 0) {
+        fit->r2_counts = r_squared(runs, n, fit->a_cells, fit->b_tests, 1, fit->c_ray);
+        fit->loo_mape_counts = loo_mape_counts(runs, n);
+    }
     fit->nruns = n;
     return 0;
 }

@@ -38,12 +38,17 @@ int cal_measure_model(const CalMeasure *a, const char *name, int n, CalRun *run,
     EstResult er;
     TrcScene *ts = NULL;
     TrcStage *st = NULL;
-    TrcShadeParams sp = { a->ab, a->ad, a->lr, 2e-3 };
+    TrcShadeParams sp;
     TrcRenderParams rp;
     TrcImage img = { 0 };
     TrcRenderResult res;
     int rc = -1, k;
     memset(run, 0, sizeof *run);
+    memset(&sp, 0, sizeof sp);
+    sp.ab = a->ab;
+    sp.ad = a->ad;
+    sp.lr = a->lr;
+    sp.lw = 2e-3;
     if (mdl_stats(name, a->scale, 1, &ms, err) < 0 || mdl_generate(name, a->scale, 1, &txt, err) < 0)
         goto done;
     if (!(sc = rad_scene_new(NULL)) || rad_read_text(sc, name, ".", txt.s, txt.len, err) < 0)

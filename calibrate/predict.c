@@ -56,6 +56,20 @@ static void cosine_dir(const double n[3], uint64_t *g, double d[3])
 
 /* The specular or transmitted child of a primary hit, if its material
 ** spawns one (mirror, glass, shiny plastic or metal, trans). */
+/* Trace a probe ray of a kind and add its counts; 1 if it hit. */
+static int probe_ray(const TrcScene *ts, EstProbe *pr, int kind, const double o[3],
+                     const double d[3], TrcRay *r)
+{
+    TrcCount c = { 0, 0, 0 };
+    int hit;
+    trc_ray_init(r, o, d);
+    hit = trc_trace(ts, r, &c) && r->ro.oct != NULL;
+    pr->nrays[kind] += 1;
+    pr->cells[kind] += (double)c.cells;
+    pr->tests[kind] += (double)c.tests;
+    return hit;
+}
+
 static void probe_specular(const TrcScene *ts, const TrcRay *r0, const EstProbeHit *h,
                            EstProbe *pr)
 {
@@ -82,14 +96,34 @@ static void probe_specular(const TrcScene *ts, const TrcRay *r0, const EstProbeH
     for (k = 0; k < 3; k++)
         d[k] = through ? r0->dir[k] : r0->dir[k] - 2 * dn * h->n[k];
     pr->nspecular++;
-    trc_ray_init(&r, h->p, d);
-    if (trc_trace(ts, &r, &c) && r.ro.oct != NULL)
+    (void)c;
+    if (probe_ray(ts, pr, EST_K_SPECULAR, h->p, d, &r))
         record(&r, &pr->specular[pr->nspecular_hit++]);
+}
+
+/* One shadow ray from a primary hit toward a random light source. */
+static void probe_shadow(const TrcScene *ts, EstProbe *pr, const EstLight *l, int nl,
+                         const EstProbeHit *h, uint64_t *g)
+{
+    const EstLight *s;
+    double d[3];
+    int k;
+    TrcRay r;
+    if (nl == 0)
+        return;
+    s = &l[(int)(uni(g) * nl) % nl];
+    for (k = 0; k < 3; k++)
+        d[k] = s->distant ? s->p[k] : s->p[k] - h->p[k];
+    if (rc_normalize(d) == 0)
+        return;
+    probe_ray(ts, pr, EST_K_SHADOW, h->p, d, &r);
 }
 
 int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe *pr,
               RcErr *err)
 {
+    EstLight *lights = NULL;
+    int nl = 0;
     int nx = xres < PROBE_MAX ? xres : PROBE_MAX, ny = yres < PROBE_MAX ? yres : PROBE_MAX;
     int i, j;
     uint64_t g = 0x2545f4914f6cdd1dull;
@@ -103,6 +137,10 @@ int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe
         cal_probe_free(pr);
         return rc_fail(err, NULL, 0, "memory limit reached (probe)");
     }
+    if (est_light_points(trc_oct_tree(trc_scene_root(ts)), &lights, &nl, err) < 0) {
+        cal_probe_free(pr);
+        return -1;
+    }
     for (j = 0; j < ny; j++)
         for (i = 0; i < nx; i++) {
             int px = (int)((i + 0.5) * xres / nx), py = (int)((j + 0.5) * yres / ny);
@@ -113,18 +151,19 @@ int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe
             if (!trc_view_pixel_ray(v, xres, yres, px, py, o, d))
                 continue;
             pr->nprimary++;
-            trc_ray_init(&r, o, d);
-            if (!trc_trace(ts, &r, &c) || r.ro.oct == NULL)
+            (void)c;
+            if (!probe_ray(ts, pr, EST_K_PRIMARY, o, d, &r))
                 continue;
             h = &pr->primary[pr->nprimary_hit++];
             record(&r, h);
             probe_specular(ts, &r, h, pr);
+            probe_shadow(ts, pr, lights, nl, h, &g);
             cosine_dir(h->n, &g, d);
             pr->nsecondary++;
-            trc_ray_init(&r, h->p, d);
-            if (trc_trace(ts, &r, &c) && r.ro.oct != NULL)
+            if (probe_ray(ts, pr, EST_K_DIFFUSE, h->p, d, &r))
                 record(&r, &pr->secondary[pr->nsecondary_hit++]);
         }
+    rc_free(lights);
     return 0;
 }
 
@@ -152,8 +191,26 @@ int cal_predict(OctTree *t, const EstResult *er, const EstRender *rp, const TrcS
             cal_probe_free(&probe);
         return -1;
     }
-    if (have_probe)
+    if (have_probe) {
+        /* Walk counts per kind from the probe; a kind it did not sample
+        ** takes the primary rays' figures. */
+        for (k = 0; k < EST_NKINDS; k++) {
+            int src = probe.nrays[k] > 0 ? k : EST_K_PRIMARY;
+            double nr = probe.nrays[src] > 0 ? probe.nrays[src] : 1;
+            out->cells[k] = probe.cells[src] / nr;
+            out->tests[k] = probe.tests[src] / nr;
+            out->probe_cells += out->rays.rays[k] * out->cells[k];
+            out->probe_tests += out->rays.rays[k] * out->tests[k];
+        }
+        if (out->rays.total > 0) {
+            out->probe_cells /= out->rays.total;
+            out->probe_tests /= out->rays.total;
+        }
+        if (fit && (fit->a_cells > 0 || fit->b_tests > 0 || fit->c_ray > 0))
+            out->cpu_seconds_counts = out->rays.total *
+                (fit->c_ray + fit->a_cells * out->probe_cells + fit->b_tests * out->probe_tests);
         cal_probe_free(&probe);
+    }
     out->spr = fit && fit->nruns >= 0 && (fit->alpha > 0 || fit->beta > 0)
                ? fit->alpha * er->ct.ct + fit->beta * er->mct : 0;
     out->cpu_seconds = out->spr * out->rays.total;

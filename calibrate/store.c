@@ -64,6 +64,8 @@ int cal_save(const char *path, const CalFit *f, const char *machine, RcErr *err)
             f->alpha, f->beta, f->r2);
     fprintf(fp, "  \"loo_mape\": %.4f,\n  \"a_cells\": %.9g,\n  \"b_tests\": %.9g,\n",
             isnan(f->loo_mape) ? -1.0 : f->loo_mape, f->a_cells, f->b_tests);
+    fprintf(fp, "  \"c_ray\": %.9g,\n  \"loo_mape_counts\": %.4f,\n", f->c_ray,
+            isnan(f->loo_mape_counts) ? -1.0 : f->loo_mape_counts);
     fprintf(fp, "  \"r2_counts\": %.6f,\n  \"runs\": %d\n}\n", f->r2_counts, f->nruns);
     if (fclose(fp) != 0)
         return rc_fail(err, path, 0, "cannot write calibration: %s", strerror(errno));
@@ -108,6 +110,8 @@ int cal_load(const char *path, CalFit *f, RcErr *err)
     if (json_number(b.s, "a_cells", &v)) f->a_cells = v;
     if (json_number(b.s, "b_tests", &v)) f->b_tests = v;
     if (json_number(b.s, "runs", &v)) f->nruns = (int)v;
+    if (json_number(b.s, "c_ray", &v)) f->c_ray = v;
+    if (json_number(b.s, "loo_mape_counts", &v)) f->loo_mape_counts = v;
     rc_buf_free(&b);
     if (!ok || !(f->alpha >= 0) || !(f->beta >= 0))
         return rc_fail(err, path, 0, "damaged calibration file (needs numbers alpha, beta >= 0)");

@@ -578,6 +578,31 @@ static int probe_classes(const OctTree *t, const EstProbeHit *hit, int n, Class 
     return 0;
 }
 
+int est_light_points(const OctTree *t, EstLight **out, int *nout, RcErr *err)
+{
+    Light *l;
+    int n, i;
+    *out = NULL;
+    *nout = 0;
+    if (t->scene == NULL)
+        return 0;
+    if (find_lights(t->scene, &l, &n) < 0)
+        return rc_fail(err, NULL, 0, "memory limit reached");
+    if (n == 0)
+        return 0;
+    if (!(*out = rc_calloc((size_t)n, sizeof **out))) {
+        rc_free(l);
+        return rc_fail(err, NULL, 0, "memory limit reached");
+    }
+    for (i = 0; i < n; i++) {
+        (*out)[i].distant = l[i].shape == 2;
+        memcpy((*out)[i].p, l[i].shape == 2 ? l[i].n : l[i].c, sizeof l[i].c);
+    }
+    *nout = n;
+    rc_free(l);
+    return 0;
+}
+
 int est_ray_model(OctTree *t, const EstResult *r, const EstRender *p, const EstProbe *probe,
                   EstRayPred *out, RcErr *err)
 {
