@@ -140,6 +140,10 @@ static int split(OctBuild *b, uint32_t ni, const double org[3], double size, int
         return rc_fail(b->ctx.err, NULL, 0,
                        "octree deeper than %d levels (too many objects meet in one point;"
                        " lower -r)", OCT_MAXDEPTH);
+    if (t->nnode >= b->maxnodes)
+        return rc_fail(b->ctx.err, NULL, 0,
+                       "octree of more than %zu nodes: objects lie too close together for"
+                       " this -r and -n (lower -r or raise -n)", b->maxnodes);
     memcpy(mem, t->set + ref + 1, (size_t)n * sizeof *mem);
     for (j = 0; j < n; j++) {
         kind[j] = 0;
@@ -271,6 +275,11 @@ int oct_insert_objects(OctTree *t, int32_t start, const OctParams *p, int have_c
     b.ctx.err = err;
     b.ctx.mincusize = t->size / p->resolu - FTINY;
     b.objlim = p->objlim;
+    /* Coincident surfaces below FTINY-sized cells split without end (oconv
+    ** itself never stops); far above any real tree, give up with a reason. */
+    b.maxnodes = (size_t)1 << 25;
+    if ((size_t)sc->nobj * 64 > b.maxnodes)
+        b.maxnodes = (size_t)sc->nobj * 64;
     if (t->nnode == 0) {
         if (rc_grow((void **)&t->node, &t->capnode, 1, sizeof *t->node) < 0)
             return oom(err);

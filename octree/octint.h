@@ -98,6 +98,7 @@ typedef struct OctBuild {
     OctCtx   ctx;
     OctPool  pool;
     int      objlim;
+    size_t   maxnodes;          /* give up beyond this many nodes */
 } OctBuild;
 
 /* add(node, cube, obj) of §2.5 from node ni (cube org/size at depth). */
