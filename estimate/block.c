@@ -167,29 +167,117 @@ static int sweep_area(const EstRect *r, int m, EstScratch *scr, double *area, Rc
     return 0;
 }
 
+/* For a few rectangles (the usual leaf holds objlim = 6 or fewer) a
+** plainer method is quicker than the sweep: for each slab between two
+** successive distinct x edges, merge the y intervals of the rectangles
+** spanning it.  O(m³) in the worst case but with no sorting library calls
+** and no recursion; exact up to rounding like the sweep. */
+#define SLAB_MAX 16
+
+static void sort_doubles(double *v, int n)
+{
+    for (int i = 1; i < n; i++) {
+        double x = v[i];
+        int j = i;
+        for (; j > 0 && v[j - 1] > x; j--)
+            v[j] = v[j - 1];
+        v[j] = x;
+    }
+}
+
+static double slab_area(const EstRect *r, int m)
+{
+    double xs[2 * SLAB_MAX], y0[SLAB_MAX], y1[SLAB_MAX], a = 0.0;
+    int nx = 0, i, j;
+    for (i = 0; i < m; i++) {
+        xs[nx++] = r[i].x0;
+        xs[nx++] = r[i].x1;
+    }
+    sort_doubles(xs, nx);
+    for (j = 0; j + 1 < nx; j++) {
+        double lo = xs[j], hi = xs[j + 1], len = 0.0, top;
+        int ny = 0;
+        if (!(hi > lo))
+            continue;
+        for (i = 0; i < m; i++)         /* intervals sorted by y0 on entry */
+            if (r[i].x0 <= lo && r[i].x1 >= hi) {
+                int k = ny++;
+                for (; k > 0 && y0[k - 1] > r[i].y0; k--) {
+                    y0[k] = y0[k - 1];
+                    y1[k] = y1[k - 1];
+                }
+                y0[k] = r[i].y0;
+                y1[k] = r[i].y1;
+            }
+        if (ny == 0)
+            continue;
+        top = y0[0];
+        for (i = 0; i < ny; i++) {
+            double b = y0[i] > top ? y0[i] : top;
+            if (y1[i] > b) {
+                len += y1[i] - b;
+                top = y1[i];
+            }
+        }
+        a += (hi - lo) * len;
+    }
+    return a;
+}
+
+static int keep_with_area(const EstRect *r, int n, EstScratch *scr, RcErr *err)
+{
+    int m = 0;
+    if (n > 0 && (size_t)n > scr->caprect
+        && rc_grow((void **)&scr->rect, &scr->caprect, (size_t)n, sizeof *scr->rect) < 0)
+        return rc_fail(err, NULL, 0, "memory limit reached (blocking factor)");
+    /* Rectangles without area cover nothing; they would only be events. */
+    for (int i = 0; i < n; i++)
+        if (r[i].x1 > r[i].x0 && r[i].y1 > r[i].y0)
+            scr->rect[m++] = r[i];
+    return m;
+}
+
 int est_union_area(const EstRect *r, int n, EstScratch *scr, double *area, RcErr *err)
 {
-    EstRect *pos;
-    int m = 0, i;
-
-    if (n > 0 && (size_t)n > scr->caprect) {
-        if (rc_grow((void **)&scr->rect, &scr->caprect, (size_t)n, sizeof *scr->rect) < 0)
-            return rc_fail(err, NULL, 0, "memory limit reached (blocking factor)");
+    int m = keep_with_area(r, n, scr, err);
+    const EstRect *pos = scr->rect;
+    EstRect o;
+    if (m < 0)
+        return -1;
+    switch (m) {
+    case 0:
+        *area = 0.0;
+        return 0;
+    case 1:
+        *area = rect_area(&pos[0]);
+        return 0;
+    case 2:
+        o.x0 = pos[0].x0 > pos[1].x0 ? pos[0].x0 : pos[1].x0;
+        o.y0 = pos[0].y0 > pos[1].y0 ? pos[0].y0 : pos[1].y0;
+        o.x1 = pos[0].x1 < pos[1].x1 ? pos[0].x1 : pos[1].x1;
+        o.y1 = pos[0].y1 < pos[1].y1 ? pos[0].y1 : pos[1].y1;
+        *area = rect_area(&pos[0]) + rect_area(&pos[1]);
+        if (o.x1 > o.x0 && o.y1 > o.y0)
+            *area -= rect_area(&o);
+        return 0;
     }
-    pos = scr->rect;
-    /* Rectangles without area cover nothing; they would only be events. */
-    for (i = 0; i < n; i++)
-        if (r[i].x1 > r[i].x0 && r[i].y1 > r[i].y0)
-            pos[m++] = r[i];
+    if (m <= SLAB_MAX) {
+        *area = slab_area(pos, m);
+        return 0;
+    }
+    return sweep_area(pos, m, scr, area, err);
+}
+
+int est_union_area_sweep(const EstRect *r, int n, EstScratch *scr, double *area, RcErr *err)
+{
+    int m = keep_with_area(r, n, scr, err);
+    if (m < 0)
+        return -1;
     if (m == 0) {
         *area = 0.0;
         return 0;
     }
-    if (m == 1) {
-        *area = rect_area(&pos[0]);
-        return 0;
-    }
-    return sweep_area(pos, m, scr, area, err);
+    return sweep_area(scr->rect, m, scr, area, err);
 }
 
 /* ---- the paper's list algorithm ----------------------------------------- */

@@ -73,9 +73,12 @@ typedef struct EstScratch {
 void est_scratch_free(EstScratch *s);
 
 /* Exact area of the union of n rectangles: a sweep over x with a
-** segment tree over the compressed y coordinates, O(n log n).
+** segment tree over the compressed y coordinates, O(n log n); up to 16
+** rectangles a slab-by-slab merge that is quicker at that size.
 ** Returns -1 only when out of memory. */
 int est_union_area(const EstRect *r, int n, EstScratch *s, double *area, RcErr *err);
+/* The sweep alone, whatever n (for tests and comparisons). */
+int est_union_area_sweep(const EstRect *r, int n, EstScratch *s, double *area, RcErr *err);
 
 /* The paper's algorithm: a list of boxes and signed overlaps,
 ** inclusion–exclusion.  Exact too, but the list can grow as 2^n with
@@ -110,6 +113,16 @@ int est_object_boxes(OctTree *t, EstBox **out, RcErr *err);
 ** box gives the same p as eq 5.  See surface.c. */
 double est_object_surface_p(OctTree *t, int32_t i, const EstBox *box,
                             const double org[3], double size);
+/* The same in two steps, so a walk touches each object once: what the
+** object is and its whole surface (c·A), then its share in a cell. */
+enum { EST_S_NONE, EST_S_POLYGON, EST_S_SPHERE, EST_S_CONE, EST_S_RING, EST_S_BOX };
+typedef struct EstSurf {
+    double full;            /* c·A of the whole object */
+    int    kind;            /* EST_S_* */
+} EstSurf;
+int    est_object_surface(const OctTree *t, int32_t i, EstSurf *sf);   /* after rad_prepare */
+double est_surface_p(const OctTree *t, int32_t i, const EstSurf *sf, const EstBox *box,
+                     const double org[3], double size);
 
 /* ---- the machine constants of eq 8 ------------------------------------ */
 typedef struct EstMachine {
@@ -167,6 +180,7 @@ typedef struct EstResult {
     double  cray;           /* αCt + βm̄Ct (α = β = 1 when uncalibrated) */
     EstRays rays;
     double  seconds;        /* wall time of the estimate itself */
+    double  cpu_seconds;    /* its CPU time (a fairer figure on a busy machine) */
     double  read_seconds;   /* reading/building the tree (set by the caller) */
     double  cube_org[3], cube_size;
     char    source[512];    /* what was estimated */
@@ -180,6 +194,8 @@ int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
                   const EstOptions *o, EstResult *r, RcErr *err);
 /* Estimate tree t whose objects are in t->scene (boxes computed here). */
 int est_run(OctTree *t, const EstOptions *o, EstResult *r, RcErr *err);
+/* CPU seconds used by this process so far. */
+double est_cpu_now(void);
 /* Fill machine-dependent figures (Cray) once r->machine is set. */
 void est_apply_machine(EstResult *r);
 
@@ -187,6 +203,71 @@ void est_apply_machine(EstResult *r);
 void est_report_text(FILE *fp, const EstResult *r);
 /* One JSON object (keys listed in docs and issue 5) and a newline. */
 void est_report_json(RcBuf *b, const EstResult *r);
+
+/* ---- ray-count model (raymodel.c, issue 7) ------------------------------ */
+
+/* Ray kinds, in the order `raycost trace` reports them. */
+enum { EST_K_PRIMARY, EST_K_SHADOW, EST_K_DIFFUSE, EST_K_SPECULAR,
+       EST_K_TRANSMITTED, EST_NKINDS };
+/* Material classes of the area-weighted model. */
+enum { EST_RC_DIFFUSE, EST_RC_SPECULAR, EST_RC_TRANSMIT, EST_RC_LIGHT, EST_NRC };
+
+/* The render whose rays are predicted (raycost trace's options). */
+typedef struct EstRender {
+    int    xres, yres;          /* image size after the aspect rule */
+    int    ab, ad, lr;
+    double lw;
+    double hit_primary;         /* > 0: measured hit probabilities (a probe) */
+    double hit_secondary;       /*      instead of the paper's miss term */
+} EstRender;
+
+typedef struct EstRayPred {
+    double rays[EST_NKINDS];    /* predicted rays by kind */
+    double total;
+    double phit_primary;        /* probability a primary ray hits a surface */
+    double phit;                /* the same for secondary rays */
+    int    nsources;            /* light sources found */
+    double shadow_per_hit;      /* shadow rays per diffuse hit */
+    double frac[EST_NRC];       /* area fractions by material class */
+    int    probed;              /* 1 if a probe drove the figures */
+} EstRayPred;
+
+/* A probe: a few rays of the render actually traced (calibrate/predict.c
+** makes one), telling what fraction hit and what they hit: the surface's
+** scene and material, the hit point and the normal facing the ray. */
+typedef struct EstProbeHit {
+    const RadScene *sc;
+    int32_t mat;
+    double  p[3], n[3];
+} EstProbeHit;
+typedef struct EstProbe {
+    int nprimary, nprimary_hit;     /* primary probe rays, and hits */
+    EstProbeHit *primary;           /* nprimary_hit of them */
+    int nsecondary, nsecondary_hit; /* one diffuse ray per primary hit */
+    EstProbeHit *secondary;
+    int nspecular, nspecular_hit;   /* the mirror / straight-through ray of
+                                    ** each primary hit that spawns one */
+    EstProbeHit *specular;
+    /* measured walk counts of the probe rays, by kind (EST_K_*; shadow:
+    ** one ray from each primary hit to a random light source) */
+    double nrays[EST_NKINDS], cells[EST_NKINDS], tests[EST_NKINDS];
+} EstProbe;
+
+/* The light sources the tracer will find (light, illum, spotlight, glow
+** with a radius; spheres, polygons, rings, distant sources): a point on
+** each (centre), or its direction for a distant one.  rc_free(*out). */
+typedef struct EstLight {
+    int    distant;
+    double p[3];
+} EstLight;
+int est_light_points(const OctTree *t, EstLight **out, int *n, RcErr *err);
+
+/* Predict the rays of a `raycost trace` render of tree t (objects loaded)
+** whose estimate is r.  With a probe (may be NULL) the hit probabilities
+** and the material mix of the hits come from it; without, from the
+** paper's miss term and the surface areas. */
+int est_ray_model(OctTree *t, const EstResult *r, const EstRender *p, const EstProbe *probe,
+                  EstRayPred *out, RcErr *err);
 
 int cmd_estimate_main(int argc, char **argv);
 

@@ -140,6 +140,7 @@ void est_report_json(RcBuf *b, const EstResult *r)
     }
     jvariants(b, r);
     jkey(b, "seconds", r->seconds);
+    jkey(b, "cpu_seconds", r->cpu_seconds);
     jkey(b, "read_seconds", r->read_seconds);
     rc_buf_puts(b, "\n}\n");
 }
@@ -192,6 +193,6 @@ void est_report_text(FILE *fp, const EstResult *r)
                     method_name[m], v->p8, v->p4, v->ct8.ct, v->ct4.ct,
                     m == r->method ? "  <- used" : "");
     }
-    fprintf(fp, "  time               estimate %.3f s, reading/building %.3f s\n",
-            r->seconds, r->read_seconds);
+    fprintf(fp, "  time               estimate %.3f s (CPU %.3f s), reading/building %.3f s\n",
+            r->seconds, r->cpu_seconds, r->read_seconds);
 }

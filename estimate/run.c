@@ -9,6 +9,7 @@
 */
 #include <math.h>
 #include <string.h>
+#include <time.h>
 
 #include "estimate/estimate.h"
 
@@ -83,16 +84,25 @@ static int walk(const OctTree *t, int32_t nobj, LeafFn fn, void *ctx, RcErr *err
 
 /* ---- the per-leaf work -------------------------------------------------- */
 
+/* What the walk needs of an object, in one cache line: on a large scene
+** the leaves visit objects in spatial order, not memory order, and each
+** visit costs a cache miss or two; one line keeps it to one. */
+typedef struct Rec {
+    EstBox box;
+    double full;            /* EstSurf.full */
+    int    kind;            /* EstSurf.kind, -1 = not computed yet */
+    int    seen;            /* met in some leaf */
+} Rec;
+
 typedef struct Acc {
     OctTree       *t;
-    const EstBox  *boxes;
+    Rec           *rec;
     const EstOptions *o;
     EstResult     *r;
     EstMean        mean[EST_NMETH];
     EstScratch     scr;
     EstBox        *leafbox;
     size_t         capleafbox;
-    unsigned char *seen;        /* objects met in some leaf */
     int            surface;
 } Acc;
 
@@ -115,11 +125,12 @@ static int on_leaf(void *ctx, int h, const double org[3], double size,
             && rc_grow((void **)&a->leafbox, &a->capleafbox, (size_t)n, sizeof *a->leafbox) < 0)
             return rc_fail(err, NULL, 0, "memory limit reached (blocking factor)");
         for (int j = 0; j < n; j++) {
-            a->leafbox[j] = a->boxes[set[j]];
-            if (!a->seen[set[j]]) {
-                a->seen[set[j]] = 1;
+            Rec *o = &a->rec[set[j]];
+            if (!o->seen) {
+                o->seen = 1;
                 r->in_tree++;
             }
+            a->leafbox[j] = o->box;
         }
         if (est_block_boxes(a->leafbox, n, org, size, 0, &a->scr, &p, err) < 0)
             return -1;
@@ -128,8 +139,18 @@ static int on_leaf(void *ctx, int h, const double org[3], double size,
                                &a->scr, &pp, err) < 0)
             return -1;
         if (a->surface) {
-            for (int j = 0; j < n; j++)
-                ps += est_object_surface_p(a->t, set[j], &a->leafbox[j], org, size);
+            for (int j = 0; j < n; j++) {
+                Rec *o = &a->rec[set[j]];
+                EstSurf sf;
+                if (o->kind < 0) {
+                    est_object_surface(a->t, set[j], &sf);
+                    o->full = sf.full;
+                    o->kind = sf.kind;
+                }
+                sf.full = o->full;
+                sf.kind = o->kind;
+                ps += est_surface_p(a->t, set[j], &sf, &o->box, org, size);
+            }
             if (ps > 1.0)
                 ps = 1.0;
         }
@@ -170,6 +191,14 @@ static int finish(Acc *a, RcErr *err)
     return 0;
 }
 
+double est_cpu_now(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0)
+        return 0.0;
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 void est_options_default(EstOptions *o)
 {
     memset(o, 0, sizeof *o);
@@ -197,80 +226,93 @@ static void result_init(EstResult *r, const OctTree *t, int32_t nbox)
     r->cube_size = t->size;
 }
 
-int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
-                  const EstOptions *o, EstResult *r, RcErr *err)
+static int run_core(OctTree *t, Rec *rec, int32_t nrec,
+                    const EstOptions *o, EstResult *r, RcErr *err)
 {
     EstOptions def;
     Acc a;
-    double t0 = rc_now();
+    double t0 = rc_now(), c0 = est_cpu_now();
     int rc;
 
     if (o == NULL) {
         est_options_default(&def);
         o = &def;
     }
-    result_init(r, t, nbox);
+    result_init(r, t, nrec);
     memset(&a, 0, sizeof a);
     a.t = t;
-    a.boxes = boxes;
+    a.rec = rec;
     a.o = o;
     a.r = r;
     a.surface = (o->surface || o->blocking == EST_BLOCK_AREA) && t->scene != NULL;
     if (o->blocking == EST_BLOCK_AREA && t->scene == NULL)
         return rc_fail(err, NULL, 0, "--blocking=area needs the objects (a frozen "
                        "octree or the scene files)");
-    a.seen = rc_calloc((size_t)(nbox > 0 ? nbox : 1), 1);
-    if (a.seen == NULL)
-        return rc_fail(err, NULL, 0, "memory limit reached");
-    rc = walk(t, nbox, on_leaf, &a, err);
+    rc = walk(t, nrec, on_leaf, &a, err);
     if (rc == 0)
         rc = finish(&a, err);
     est_scratch_free(&a.scr);
     rc_free(a.leafbox);
-    rc_free(a.seen);
     r->seconds = rc_now() - t0;
+    r->cpu_seconds = est_cpu_now() - c0;
     return rc;
 }
 
-/* ---- boxes only for the objects that are in the tree -------------------- */
-
-static int mark(void *ctx, int h, const double org[3], double size,
-                const int32_t *set, int n, RcErr *err)
+static Rec *recs_new(int32_t n, RcErr *err)
 {
-    unsigned char *need = ctx;
-    (void)h; (void)org; (void)size; (void)err;
-    for (int j = 0; j < n; j++)
-        need[set[j]] = 1;
-    return 0;
+    Rec *rec = rc_alloc((size_t)(n > 0 ? n : 1) * sizeof *rec);
+    if (rec == NULL)
+        rc_fail(err, NULL, 0, "memory limit reached (%ld objects)", (long)n);
+    return rec;
 }
 
+int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
+                  const EstOptions *o, EstResult *r, RcErr *err)
+{
+    Rec *rec = recs_new(nbox, err);
+    int rc;
+    if (rec == NULL)
+        return -1;
+    for (int32_t i = 0; i < nbox; i++)
+        rec[i] = (Rec){ boxes[i], 0.0, -1, 0 };
+    rc = run_core(t, rec, nbox, o, r, err);
+    rc_free(rec);
+    return rc;
+}
+
+/* ---- the estimate of a scene's tree ------------------------------------ */
+
+/* The boxes (and surface records) are computed in index order, which
+** reads the objects in the order they lie in memory: much kinder to the
+** cache than the spatial order of the leaves on a large scene.  Objects
+** that are not in the tree cost little: modifiers are skipped by type,
+** rejected surfaces were rejected once already. */
 int est_run(OctTree *t, const EstOptions *o, EstResult *r, RcErr *err)
 {
     int32_t n = t->scene ? t->scene->nobj : 0;
-    double t0 = rc_now();
-    unsigned char *need;
-    EstBox *boxes;
-    int rc = -1;
+    double t0 = rc_now(), c0 = est_cpu_now();
+    int rc = -1, want_surf;
+    Rec *rec;
 
     if (t->scene == NULL)
         return rc_fail(err, NULL, 0, "the octree's objects are not loaded");
-    need = rc_calloc((size_t)(n > 0 ? n : 1), 1);
-    boxes = rc_alloc((size_t)(n > 0 ? n : 1) * sizeof *boxes);
-    if (need == NULL || boxes == NULL) {
-        rc_fail(err, NULL, 0, "memory limit reached (%ld object boxes)", (long)n);
-        goto done;
-    }
-    if (walk(t, n, mark, need, err) < 0)
-        goto done;
+    want_surf = o == NULL || o->surface || o->blocking == EST_BLOCK_AREA;
+    if ((rec = recs_new(n, err)) == NULL)
+        return -1;
     for (int32_t i = 0; i < n; i++) {
-        est_box_empty(&boxes[i]);
-        if (need[i] && est_object_box(t, i, &boxes[i], err) < 0)
+        EstSurf sf = { 0.0, EST_S_NONE };
+        if (est_object_box(t, i, &rec[i].box, err) < 0)
             goto done;
+        if (want_surf && !est_box_is_empty(&rec[i].box))
+            est_object_surface(t, i, &sf);
+        rec[i].full = sf.full;
+        rec[i].kind = sf.kind;
+        rec[i].seen = 0;
     }
-    rc = est_run_boxes(t, boxes, n, o, r, err);
+    rc = run_core(t, rec, n, o, r, err);
     r->seconds = rc_now() - t0;
+    r->cpu_seconds = est_cpu_now() - c0;
 done:
-    rc_free(need);
-    rc_free(boxes);
+    rc_free(rec);
     return rc;
 }

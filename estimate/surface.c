@@ -13,7 +13,8 @@
 **
 ** The part inside the cell: polygons are clipped exactly (Sutherland–
 ** Hodgman against the six faces).  Curved surfaces that cross the cell's
-** boundary are sampled at 512 fixed points spread evenly by area;
+** boundary are sampled at 512 fixed points spread evenly by area (a
+** sphere crossing it across one axis only is exact, by Archimedes);
 ** surfaces wholly inside or wholly outside need no sampling.
 ** Instances and meshes count the surface of their clipped bounding box.
 */
@@ -132,14 +133,50 @@ static double polygon_in_cell(const RadFace *f, const double org[3], double size
 
 /* ---- curved surfaces: sampled ------------------------------------------ */
 
-static double sphere_fraction(const double c[3], double r, const double org[3], double size)
+/* Fraction of the sphere inside the cell, by the lattice points.  The
+** cell is put in the unit sphere's frame once; the lattice's z runs along
+** a crossing axis, and since its points are spaced evenly in z (that is
+** what makes them even by area) the ones inside that axis's range are a
+** run of indices; only those are tested on the other two axes. */
+static double sphere_fraction(const double c[3], double r, const double org[3], double size,
+                              int axis)
 {
-    int hit = 0;
-    for (int j = 0; j < NSPH; j++) {
-        double p[3] = { c[0] + r * sph[j][0], c[1] + r * sph[j][1], c[2] + r * sph[j][2] };
-        hit += inside(p, org, size);
+    double lo[3], hi[3], jlo, jhi;
+    int u = (axis + 1) % 3, v = (axis + 2) % 3, hit = 0, j0, j1;
+    for (int k = 0; k < 3; k++) {
+        lo[k] = (org[k] - c[k]) / r;
+        hi[k] = (org[k] + size - c[k]) / r;
     }
+    /* z_j = 1 - (2j+1)/N lies in [lo, hi] for j in [jlo, jhi] */
+    jlo = ceil((NSPH * (1.0 - hi[axis]) - 1.0) * 0.5);
+    jhi = floor((NSPH * (1.0 - lo[axis]) - 1.0) * 0.5);
+    j0 = jlo < 0 ? 0 : jlo > NSPH ? NSPH : (int)jlo;
+    j1 = jhi >= NSPH ? NSPH - 1 : jhi < -1 ? -1 : (int)jhi;
+    for (int j = j0; j <= j1; j++)
+        hit += sph[j][0] >= lo[u] && sph[j][0] <= hi[u]
+            && sph[j][1] >= lo[v] && sph[j][1] <= hi[v];
     return (double)hit / NSPH;
+}
+
+/* The sphere's area inside the cell.  When it crosses the cell's
+** boundary across one axis only, Archimedes' hat-box theorem gives it
+** exactly: a zone between two parallel planes has area 2πr × its height.
+** Otherwise it is sampled. */
+static double sphere_in_cell(const double c[3], double r, const double org[3], double size)
+{
+    int ncross = 0, axis = 0;
+    for (int k = 0; k < 3; k++)
+        if (c[k] - r < org[k] || c[k] + r > org[k] + size) {
+            ncross++;
+            axis = k;
+        }
+    if (ncross == 1) {
+        double lo = c[axis] - r, hi = c[axis] + r;
+        if (lo < org[axis]) lo = org[axis];
+        if (hi > org[axis] + size) hi = org[axis] + size;
+        return hi > lo ? 2.0 * M_PI * r * (hi - lo) : 0.0;
+    }
+    return 4.0 * M_PI * r * r * sphere_fraction(c, r, org, size, axis);
 }
 
 static void basis(const double ad[3], double e1[3], double e2[3])
@@ -192,57 +229,93 @@ static double box_surface(const EstBox *b, const double org[3], double size)
 
 /* ---- public ------------------------------------------------------------- */
 
-double est_object_surface_p(OctTree *t, int32_t i, const EstBox *box,
-                            const double org[3], double size)
+int est_object_surface(const OctTree *t, int32_t i, EstSurf *sf)
 {
     const RadScene *sc = t->scene;
     const RadObj *o;
-    double area = 0.0, flat = 1.0, cell = 6.0 * size * size;
-    int where;
-
-    if (!tables_ready)
-        make_tables();
-    if (sc == NULL || i < 0 || i >= sc->nobj || !(cell > 0) || est_box_is_empty(box))
-        return 0.0;
-    where = box_vs_cell(box, org, size);
-    if (where < 0)
-        return 0.0;
+    sf->kind = EST_S_NONE;
+    sf->full = 0.0;
+    if (sc == NULL || i < 0 || i >= sc->nobj || sc->obj[i].geom == NULL)
+        goto other;
     o = &sc->obj[i];
     switch (o->type) {
     case RAD_POLYGON: {
         const RadFace *f = rad_face(sc, i);
-        if (f == NULL)
-            return 0.0;
-        flat = 2.0;
-        area = where ? f->area : polygon_in_cell(f, org, size);
-        break;
+        if (f) {
+            sf->kind = EST_S_POLYGON;
+            sf->full = 2.0 * f->area;
+        }
+        return sf->kind;
     }
     case RAD_SPHERE: case RAD_BUBBLE: {
         double r = fabs(o->fargs[3]);
-        area = 4.0 * M_PI * r * r;
-        if (!where)
-            area *= sphere_fraction(o->fargs, r, org, size);
-        break;
+        sf->kind = EST_S_SPHERE;
+        sf->full = 4.0 * M_PI * r * r;
+        return sf->kind;
     }
     case RAD_CONE: case RAD_CUP: case RAD_CYLINDER: case RAD_TUBE: case RAD_RING: {
         const RadCone *c = rad_cone(sc, i);
-        int ring = o->type == RAD_RING;
         if (c == NULL)
-            return 0.0;
-        if (ring) {
-            flat = 2.0;
-            area = M_PI * (c->r1 * c->r1 - c->r0 * c->r0);
-        } else
-            area = M_PI * (c->r0 + c->r1) * c->sl;
-        if (!where)
-            area *= cone_fraction(c, ring, org, size);
-        break;
+            return sf->kind;
+        if (o->type == RAD_RING) {
+            sf->kind = EST_S_RING;
+            sf->full = 2.0 * M_PI * (c->r1 * c->r1 - c->r0 * c->r0);
+        } else {
+            sf->kind = EST_S_CONE;
+            sf->full = M_PI * (c->r0 + c->r1) * c->sl;
+        }
+        return sf->kind;
     }
-    case RAD_INSTANCE: case RAD_MESH:
-        area = box_surface(box, org, size);
-        break;
-    default:
+    }
+other:
+    /* Instances and meshes have no geom record; they count by their box. */
+    if (sc && i >= 0 && i < sc->nobj
+        && (sc->obj[i].type == RAD_INSTANCE || sc->obj[i].type == RAD_MESH))
+        sf->kind = EST_S_BOX;
+    return sf->kind;
+}
+
+double est_surface_p(const OctTree *t, int32_t i, const EstSurf *sf, const EstBox *box,
+                     const double org[3], double size)
+{
+    const RadScene *sc = t->scene;
+    double cell = 6.0 * size * size, a;
+    int where;
+
+    if (sf->kind == EST_S_NONE || !(cell > 0) || est_box_is_empty(box))
         return 0.0;
+    where = box_vs_cell(box, org, size);
+    if (where < 0)
+        return 0.0;
+    if (sf->kind == EST_S_BOX)
+        return box_surface(box, org, size) / cell;
+    if (where)
+        return sf->full / cell;
+    if (!tables_ready)
+        make_tables();
+    switch (sf->kind) {
+    case EST_S_POLYGON:
+        a = 2.0 * polygon_in_cell(rad_face(sc, i), org, size);
+        break;
+    case EST_S_SPHERE: {
+        /* centre and radius from the box: the object stays out of the cache */
+        double c[3], r = (box->hi[0] - box->lo[0]) * 0.5;
+        for (int k = 0; k < 3; k++)
+            c[k] = (box->lo[k] + box->hi[k]) * 0.5;
+        a = sphere_in_cell(c, r, org, size);
+        break;
     }
-    return flat * area / cell;
+    default:                    /* EST_S_CONE, EST_S_RING */
+        a = sf->full * cone_fraction(rad_cone(sc, i), sf->kind == EST_S_RING, org, size);
+        break;
+    }
+    return a / cell;
+}
+
+double est_object_surface_p(OctTree *t, int32_t i, const EstBox *box,
+                            const double org[3], double size)
+{
+    EstSurf sf;
+    est_object_surface(t, i, &sf);
+    return est_surface_p(t, i, &sf, box, org, size);
 }

@@ -463,3 +463,356 @@ TEST(estimate_object_boxes)
     rc_set_warnings(1);
     rad_scene_free(tr.scene);
 }
+
+/* ---- the CLI on the fixtures -------------------------------------------- */
+
+/* A small JSON checker: is the text one valid value?  Enough grammar for
+** what we print (objects, arrays, strings, numbers, true/false/null). */
+static const char *jws(const char *p)
+{
+    while (*p == ' ' || *p == '\n' || *p == '\t' || *p == '\r')
+        p++;
+    return p;
+}
+
+static const char *jvalue(const char *p, int depth);
+
+static const char *jstring(const char *p)
+{
+    if (*p++ != '"')
+        return NULL;
+    while (*p && *p != '"') {
+        if ((unsigned char)*p < 0x20)
+            return NULL;
+        if (*p == '\\') {
+            p++;
+            if (*p == 'u') {
+                for (int i = 1; i <= 4; i++)
+                    if (!strchr("0123456789abcdefABCDEF", p[i]) || !p[i])
+                        return NULL;
+                p += 4;
+            } else if (!*p || !strchr("\"\\/bfnrt", *p))
+                return NULL;
+        }
+        p++;
+    }
+    return *p == '"' ? p + 1 : NULL;
+}
+
+static const char *jnumber(const char *p)
+{
+    const char *s = p;
+    if (*p == '-')
+        p++;
+    if (*p == '0')
+        p++;
+    else if (*p >= '1' && *p <= '9')
+        while (*p >= '0' && *p <= '9')
+            p++;
+    else
+        return NULL;
+    if (*p == '.') {
+        if (!(*++p >= '0' && *p <= '9'))
+            return NULL;
+        while (*p >= '0' && *p <= '9')
+            p++;
+    }
+    if (*p == 'e' || *p == 'E') {
+        p++;
+        if (*p == '+' || *p == '-')
+            p++;
+        if (!(*p >= '0' && *p <= '9'))
+            return NULL;
+        while (*p >= '0' && *p <= '9')
+            p++;
+    }
+    return p > s ? p : NULL;
+}
+
+static const char *jvalue(const char *p, int depth)
+{
+    p = jws(p);
+    if (depth > 20)
+        return NULL;
+    if (*p == '{' || *p == '[') {
+        char close = *p == '{' ? '}' : ']';
+        int obj = *p == '{';
+        p = jws(p + 1);
+        if (*p == close)
+            return p + 1;
+        for (;;) {
+            if (obj) {
+                if ((p = jstring(jws(p))) == NULL)
+                    return NULL;
+                p = jws(p);
+                if (*p++ != ':')
+                    return NULL;
+            }
+            if ((p = jvalue(p, depth + 1)) == NULL)
+                return NULL;
+            p = jws(p);
+            if (*p == close)
+                return p + 1;
+            if (*p++ != ',')
+                return NULL;
+        }
+    }
+    if (*p == '"')
+        return jstring(p);
+    if (!strncmp(p, "true", 4) || !strncmp(p, "null", 4))
+        return p + 4;
+    if (!strncmp(p, "false", 5))
+        return p + 5;
+    return jnumber(p);
+}
+
+static int json_ok(const char *s)
+{
+    const char *e = jvalue(s, 0);
+    return e != NULL && *jws(e) == '\0';
+}
+
+/* The number under a top-level key (our output has one key per line). */
+static int json_get(const char *s, const char *key, double *v)
+{
+    char pat[80];
+    const char *p;
+    char *end;
+    snprintf(pat, sizeof pat, "\n  \"%s\": ", key);
+    if ((p = strstr(s, pat)) == NULL)
+        return 0;
+    p += strlen(pat);
+    if (jnumber(p) == NULL)
+        return 0;
+    *v = strtod(p, &end);
+    return 1;
+}
+
+static const char *const json_keys[] = {
+    "objects", "leaves", "full_leaves", "depth_avg", "blocking_avg",
+    "blocking_avg_area", "Ct", "objects_per_leaf", "objects_per_full_leaf",
+    "tests_per_ray", "Cray", "seconds", NULL
+};
+
+/* Run estimate on `what` (in directory dir) as text and as JSON; check the
+** interface keys and that the figures hang together.  Fills *js (JSON
+** text, malloc'ed) if js != NULL. */
+static void cli_case(Tst *t, const char *dir, const char *what, char **js)
+{
+    char cmd[4096], *out = NULL, *err = NULL;
+    double v[16];
+    int rc;
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' estimate -w %s", dir, tst_raycost(), what);
+    rc = tst_run(cmd, &out, NULL, &err);
+    if (rc != 0 || out == NULL || !strstr(out, "Ct = ") || !strstr(out, "tests per ray"))
+        FAILF("%s: exit %d, text report:\n%s\n%s", what, rc, out ? out : "", err ? err : "");
+    free(out);
+    free(err);
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' estimate -w --json %s", dir, tst_raycost(), what);
+    rc = tst_run(cmd, &out, NULL, &err);
+    if (rc != 0 || out == NULL || !json_ok(out)) {
+        FAILF("%s: exit %d, not one JSON object:\n%s\n%s", what, rc, out ? out : "",
+              err ? err : "");
+        free(out);
+        free(err);
+        return;
+    }
+    for (int k = 0; json_keys[k]; k++)
+        if (!json_get(out, json_keys[k], &v[k]))
+            FAILF("%s: JSON key '%s' missing or not a number", what, json_keys[k]);
+    /* objects leaves full depth p p4 Ct m mfull mCt Cray seconds */
+    if (!(v[2] <= v[1] && v[1] >= 1 && v[3] >= 0 && v[4] >= 0 && v[4] <= 1
+          && v[5] >= 0 && v[5] <= 1 && v[6] > 0 && v[7] >= 0 && v[8] >= v[7]
+          && fabs(v[9] - v[7] * v[6]) <= 1e-9 * (1 + v[9]) && v[11] >= 0))
+        FAILF("%s: figures do not hang together:\n%s", what, out);
+    if (js)
+        *js = out;
+    else
+        free(out);
+    free(err);
+}
+
+static const char *const scenes[] = {
+    "prims", "office", "balls", "cmds", "chair", "inst", "terrain", NULL
+};
+
+/* The directory of fixture file rel (static storage), NULL if absent. */
+static const char *fixture_dir(const char *rel)
+{
+    static char dir[4096];
+    const char *p = tst_fixture(rel);
+    if (p == NULL)
+        return NULL;
+    snprintf(dir, sizeof dir, "%s", p);
+    *strrchr(dir, '/') = '\0';
+    return dir;
+}
+
+TEST(estimate_cli_scenes)
+{
+    char name[64];
+    const char *dir;
+    int ran = 0;
+    for (int i = 0; scenes[i]; i++) {
+        snprintf(name, sizeof name, "scenes/%s.rad", scenes[i]);
+        if ((dir = fixture_dir(name)) == NULL) {
+            tst_note(t, "skipped %s (absent)", name);
+            continue;
+        }
+        snprintf(name, sizeof name, "%s.rad", scenes[i]);
+        cli_case(t, dir, name, NULL);
+        ran++;
+    }
+    /* meshes.rad needs its .rtm files beside it */
+    if ((dir = fixture_dir("meshes/land.rtm")) != NULL) {
+        cli_case(t, dir, "meshes.rad", NULL);
+        ran++;
+    } else
+        tst_note(t, "skipped meshes/meshes.rad (meshes/land.rtm absent)");
+    if (!ran)
+        tst_skip(t, "no fixture scenes");
+}
+
+/* Every fixture octree.  Each runs in the directory of its scene: the
+** unfrozen ones re-read their scene files, inst's instances name
+** chair.oct, both relative to the current directory. */
+TEST(estimate_cli_octrees)
+{
+    static const char *const suffix[] = { "", ".n2", ".n4", ".n10", ".n16", ".unfrozen", NULL };
+    char name[128], path[4200], dir[4096];
+    const char *p, *d;
+    int ran = 0;
+    for (int i = 0; scenes[i]; i++)
+        for (int j = 0; suffix[j]; j++) {
+            snprintf(name, sizeof name, "octrees/%s%s.oct", scenes[i], suffix[j]);
+            if ((p = tst_fixture(name)) == NULL)
+                continue;
+            snprintf(path, sizeof path, "'%s'", p);
+            snprintf(name, sizeof name, "scenes/%s.rad", scenes[i]);
+            if ((d = fixture_dir(name)) == NULL) {
+                tst_note(t, "skipped %s (its scene %s is absent)", path, name);
+                continue;
+            }
+            snprintf(dir, sizeof dir, "%s", d);
+            cli_case(t, dir, path, NULL);
+            ran++;
+        }
+    for (int j = 0; suffix[j]; j++) {
+        snprintf(name, sizeof name, "meshes/meshes%s.oct", suffix[j]);
+        if ((p = tst_fixture(name)) == NULL)
+            continue;
+        snprintf(path, sizeof path, "'%s'", p);     /* before p is reused */
+        if ((d = fixture_dir("meshes/land.rtm")) == NULL) {
+            tst_note(t, "skipped %s (meshes/land.rtm absent)", name);
+            continue;
+        }
+        snprintf(dir, sizeof dir, "%s", d);
+        cli_case(t, dir, path, NULL);
+        ran++;
+    }
+    if (!ran)
+        tst_skip(t, "no fixture octrees");
+    else
+        tst_note(t, "%d octrees estimated", ran);
+}
+
+/* The tree built in memory must give the same estimate as real oconv's
+** octree of the same scene (the fixture), figure for figure. */
+TEST(estimate_cli_built_matches_fixture)
+{
+    static const char *const keys[] = { "leaves", "full_leaves", "depth_avg",
+                                        "blocking_avg", "Ct", "tests_per_ray", NULL };
+    const char *names[] = { "prims", "chair", "cmds", "inst", NULL };
+    char dir[4096], rad[128], oct[4200];
+    const char *p;
+    int ran = 0;
+    for (int i = 0; names[i]; i++) {
+        char *a = NULL, *b = NULL, n[128];
+        snprintf(n, sizeof n, "octrees/%s.oct", names[i]);
+        if ((p = tst_fixture(n)) == NULL)
+            continue;
+        snprintf(oct, sizeof oct, "'%s'", p);
+        snprintf(n, sizeof n, "scenes/%s.rad", names[i]);
+        if ((p = tst_fixture(n)) == NULL)
+            continue;
+        snprintf(dir, sizeof dir, "%s", p);
+        *strrchr(dir, '/') = '\0';
+        snprintf(rad, sizeof rad, "%s.rad", names[i]);
+        cli_case(t, dir, rad, &a);
+        cli_case(t, dir, oct, &b);
+        if (a && b)
+            for (int k = 0; keys[k]; k++) {
+                double x = -1, y = -2;
+                json_get(a, keys[k], &x);
+                json_get(b, keys[k], &y);
+                if (!(fabs(x - y) <= 1e-9 * (1 + fabs(y))))
+                    FAILF("%s: %s built %.12g, from oconv's octree %.12g",
+                          names[i], keys[k], x, y);
+            }
+        free(a);
+        free(b);
+        ran++;
+    }
+    if (!ran)
+        tst_skip(t, "no scene with its fixture octree");
+}
+
+/* Options: -n changes the tree; --blocking=paper agrees with the sweep;
+** bad options and inputs are refused with a message. */
+TEST(estimate_cli_options)
+{
+    const char *p = tst_fixture("scenes/prims.rad");
+    char dir[4096], cmd[8192], *a = NULL, *b = NULL, *e = NULL;
+    double x, y;
+    if (p == NULL) {
+        tst_skip(t, "scenes/prims.rad absent");
+        return;
+    }
+    snprintf(dir, sizeof dir, "%s", p);
+    *strrchr(dir, '/') = '\0';
+    cli_case(t, dir, "-n 2 prims.rad", &a);
+    cli_case(t, dir, "-n 2 --blocking=paper prims.rad", &b);
+    if (a && b && json_get(a, "blocking_avg", &x) && json_get(b, "blocking_avg", &y))
+        CHECK_NEAR(x, y, 1e-12);
+    free(a);
+    free(b);
+    a = b = NULL;
+    cli_case(t, dir, "--blocking=area prims.rad", &a);
+    if (a)
+        CHECK(strstr(a, "\"blocking\": \"area\"") != NULL);
+    free(a);
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' estimate -h", dir, tst_raycost());
+    CHECK(tst_run(cmd, NULL, NULL, NULL) == 0);
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' estimate --bogus prims.rad", dir, tst_raycost());
+    CHECK(tst_run(cmd, NULL, NULL, &e) == 2 && e && strstr(e, "unknown option"));
+    free(e);
+    e = NULL;
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' estimate no-such-file.rad", dir, tst_raycost());
+    CHECK(tst_run(cmd, NULL, NULL, &e) == 1 && e && strstr(e, "no-such-file"));
+    free(e);
+    e = NULL;
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' estimate -n", dir, tst_raycost());
+    CHECK(tst_run(cmd, NULL, NULL, &e) == 2);
+    free(e);
+}
+
+/* --model NAME: the generated scene is estimated (skipped if models/ is
+** not built in). */
+TEST(estimate_cli_model)
+{
+    char cmd[4096], *out = NULL, *err = NULL;
+    double v;
+    int rc;
+    snprintf(cmd, sizeof cmd, "'%s' estimate -w --json --model balls --scale 0.2", tst_raycost());
+    rc = tst_run(cmd, &out, NULL, &err);
+    if (rc != 0 && err && strstr(err, "not built in")) {
+        tst_skip(t, "models/ not built in");
+    } else if (rc != 0 || !out || !json_ok(out)) {
+        FAILF("--model balls: exit %d\n%s\n%s", rc, out ? out : "", err ? err : "");
+    } else {
+        CHECK(json_get(out, "objects", &v) && v > 10);
+        CHECK(strstr(out, "\"model\": \"balls\"") != NULL);
+    }
+    free(out);
+    free(err);
+}
