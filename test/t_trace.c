@@ -838,3 +838,32 @@ TEST(trace_cli_errors)
     snprintf(cmd, sizeof cmd, "'%s' trace -q", tst_raycost());
     CHECK(tst_run(cmd, NULL, NULL, NULL) != 0);
 }
+
+/* -dt culls light sources as Radiance does: fewer shadow rays, about the
+** same picture (the untested sources count with the tested ones' ratio). */
+TEST(trace_render_office_dt)
+{
+    Render r;
+    TrcView v;
+    double mean[2] = { 0, 0 };
+    int64_t shadow[2] = { 0, 0 };
+    if (fixture_view(t, "office", &v) < 0 || load_scene(t, &r, "office", 0, 1) < 0)
+        return;
+    for (int k = 0; k < 2; k++) {
+        trc_stage_set_dt(r.st, k ? 0.05 : 0);
+        if (do_render(t, &r, &v, 32, 32, 0, 9) < 0)
+            break;
+        for (int i = 0; i < r.img.xres * r.img.yres; i++) {
+            double l = lum(r.img.pix + 3*i);
+            mean[k] += l < 1 ? l : 1;       /* lamps themselves left out */
+        }
+        mean[k] /= r.img.xres * r.img.yres;
+        shadow[k] = r.res.cnt.k[TRC_K_SHADOW].rays;
+    }
+    tst_note(t, "office %dx%d: shadow rays %lld (one per source) vs %lld (-dt 0.05); "
+             "mean %.4g vs %.4g", r.img.xres, r.img.yres, (long long)shadow[0],
+             (long long)shadow[1], mean[0], mean[1]);
+    CHECK(shadow[1] > 0 && shadow[1] < 0.8 * shadow[0]);
+    CHECK(fabs(mean[1] - mean[0]) < 0.1 * mean[0]);
+    render_free(&r);
+}

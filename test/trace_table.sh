@@ -6,8 +6,8 @@ RC=${1:-./raycost}
 FX=${2:-../shared/fixtures}
 RC=$(cd "$(dirname "$RC")" && pwd)/$(basename "$RC")
 FX=$(cd "$FX" && pwd)
-echo "| octree | -ab | rays R / ours | cells/ray R / ours | tests/ray R / ours | non-primary cells/ray R* / ours | non-primary tests/ray R* / ours | ours shadow rays |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|"
+echo "| octree | -ab | rays R / ours | cells/ray R / ours | tests/ray R / ours | non-primary cells/ray R* / ours | non-primary tests/ray R* / ours | ours shadow rays | -dt 0.05: rays | cells/ray | tests/ray |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for rc in "$FX/render-counts.txt" "$FX/meshes/render-counts.txt"; do
   dir=$(dirname "$rc")
   [ "$dir" = "$FX" ] && dir="$FX/octrees"
@@ -18,17 +18,19 @@ for rc in "$FX/render-counts.txt" "$FX/meshes/render-counts.txt"; do
     [ -f "$dir/$oct" ] || continue
     sd="$FX/scenes"; [ "$name" = meshes ] && sd="$FX/meshes"
     js=$(cd "$sd" && "$RC" trace -q -w --json $view -x 48 -y 48 -ab "$ab" -ad 64 -lr 6 "$dir/$oct" 2>/dev/null) || { echo "| $oct | $ab | $rays | (failed) |"; continue; }
-    echo "$js" | python3 -c '
+    jd=$(cd "$sd" && "$RC" trace -q -w --json $view -x 48 -y 48 -ab "$ab" -ad 64 -lr 6 -dt 0.05 "$dir/$oct" 2>/dev/null)
+    printf '%s\n%s\n' "$js" "$jd" | python3 -c '
 import json,sys
-j=json.load(sys.stdin); k=j["by_kind"]; p=k["primary"]
+lines=sys.stdin.read().split("\n{")
+j=json.loads(lines[0]); d=json.loads("{"+lines[1]); k=j["by_kind"]; p=k["primary"]
 oct,ab,rays,cpr,tpr=sys.argv[1:6]
 rays=int(rays); cpr=float(cpr); tpr=float(tpr)
 def np(tot,n,pt,pn):
     return (tot-pt)/(n-pn) if n>pn else float("nan")
 rc=np(cpr*rays,rays,p["cells"],p["rays"]); rt=np(tpr*rays,rays,p["tests"],p["rays"])
 oc=np(j["cells"],j["rays"],p["cells"],p["rays"]); ot=np(j["tests"],j["rays"],p["tests"],p["rays"])
-print("| %s | %s | %d / %d | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %d %% |" % (oct,ab,rays,j["rays"],cpr,j["cells_per_ray"],tpr,j["tests_per_ray"],
-  rc,oc,rt,ot,round(100.0*k["shadow"]["rays"]/max(1,j["rays"]))))
+print("| %s | %s | %d / %d | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %d %% | %d | %.2f | %.2f |" % (oct,ab,rays,j["rays"],cpr,j["cells_per_ray"],tpr,j["tests_per_ray"],
+  rc,oc,rt,ot,round(100.0*k["shadow"]["rays"]/max(1,j["rays"])),d["rays"],d["cells_per_ray"],d["tests_per_ray"]))
 ' "$oct" "$ab" "$rays" "$cpr" "$tpr"
   done
 done

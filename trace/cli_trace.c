@@ -27,6 +27,9 @@ static const char usage_text[] =
 "-ab N  diffuse bounces (default 0)      -ad N  rays per diffuse hit (default 512)\n"
 "-lr N  ray depth limit (default 7; 0 = none, capped at 64)\n"
 "-lw W  do not spawn rays of weight below W (default 0.002)\n"
+"-dt F  cull light sources as Radiance's -dt does (brightest first, stop when\n"
+"       the rest is below F/weight; 0.05 is rpict's default); default 0: one\n"
+"       shadow ray to every source at every hit\n"
 "-s N   random seed (default 1): the same seed gives the same image and\n"
 "       counts for any thread count\n"
 "-t N   threads (default: all cores)     -q  no progress line\n"
@@ -39,7 +42,7 @@ static const char usage_text[] =
 typedef struct Opts {
     TrcView view;
     int    xres, yres, ab, ad, lr, nthreads, quiet, json;
-    double lw;
+    double lw, dt;
     uint64_t seed;
     const char *scene, *out;
 } Opts;
@@ -115,6 +118,13 @@ static int parse(Opts *o, int argc, char **argv, RcErr *err)
             o->lw = strtod(argv[++i], &end);
             if (*end || !(o->lw >= 0 && o->lw < 1))
                 return rc_fail(err, NULL, 0, "trace: -lw %s: want a number in [0, 1)", argv[i]);
+        } else if (!strcmp(a, "-dt")) {
+            char *end;
+            if (i + 1 >= argc)
+                return rc_fail(err, NULL, 0, "trace: -dt needs a number");
+            o->dt = strtod(argv[++i], &end);
+            if (*end || !(o->dt >= 0 && o->dt <= 1))
+                return rc_fail(err, NULL, 0, "trace: -dt %s: want a number in [0, 1]", argv[i]);
         } else if (!strcmp(a, "-o")) {
             if (i + 1 >= argc)
                 return rc_fail(err, NULL, 0, "trace: -o needs a file name");
@@ -288,6 +298,7 @@ static int run(const Opts *o, int argc, char **argv, RcErr *err)
         return -1;
     if (!(ts = trc_scene_new(t, err)) || !(st = trc_stage_new(ts, &sp, err)))
         goto done;
+    trc_stage_set_dt(st, o->dt);
     if (trc_mpi_render) {           /* the MPI build; rank 0 alone reports */
         int root;
         if (trc_mpi_render(st, &rp, &img, &res, &root, err) < 0)

@@ -93,6 +93,9 @@ typedef struct TrcStage TrcStage;
 TrcStage *trc_stage_new(const TrcScene *ts, const TrcShadeParams *p, RcErr *err);
 void      trc_stage_free(TrcStage *st);     /* not the TrcScene */
 int       trc_stage_nsources(const TrcStage *st);
+/* -dt: Radiance-like source culling (0, the default, tests every source:
+** one shadow ray each).  Set before rendering. */
+void      trc_stage_set_dt(TrcStage *st, double dt);
 
 /* Per-thread state: the random stream of the current pixel and counters. */
 typedef struct TrcShader {

@@ -47,6 +47,7 @@ struct TrcStage {
     const TrcScene *ts;
     const TrcOct   *root;
     TrcShadeParams  p;
+    double          dt;     /* -dt, 0 = off */
     Source         *src;
     int             nsrc;
     int32_t        *srcof;  /* root object -> source index, -1 */
@@ -295,6 +296,11 @@ int trc_stage_nsources(const TrcStage *st)
     return st->nsrc;
 }
 
+void trc_stage_set_dt(TrcStage *st, double dt)
+{
+    st->dt = dt > 0 ? dt : 0;
+}
+
 /* ---- tracing one ray ---------------------------------------------------- */
 
 /* Where a ray is in its path: what it may still spawn. */
@@ -304,6 +310,8 @@ typedef struct Path {
     int    amb;             /* a diffuse sample's path: sources are already
                             ** counted by the direct calculation */
     double weight;          /* product of the coefficients so far */
+    double dweight;         /* the same with diffuse samples shared by -ad:
+                            ** Radiance's ray weight, for -dt culling */
 } Path;
 
 static int trace(TrcShader *sh, int kind, const double org[3], const double dir[3],
@@ -536,35 +544,108 @@ static double ward(const double n[3], const double v[3], const double l[3],
     return exp(-t2 / a2) / (4*PI*a2*sqrt(ci*cr));
 }
 
-static void direct(TrcShader *sh, const TrcRay *r, const double n[3], const Surf *s,
-                   double col[3])
+/* One light source sample as the direct calculation sees it. */
+typedef struct Cand {
+    const Source *src;
+    double l[3], ci, omega, f[3];
+    double pot;             /* brightness of its unshadowed contribution */
+    double rest;            /* pot of this and all dimmer ones (-dt) */
+} Cand;
+
+#define MAXCAND 128         /* sources sorted together for -dt */
+
+static double bright(const double c[3])
+{
+    return 0.265*c[0] + 0.670*c[1] + 0.065*c[2];
+}
+
+static void add_source(TrcShader *sh, const TrcRay *r, const Cand *c, double col[3],
+                       double *got)
+{
+    double T[3], add[3];
+    shadow(sh, r->rop, c->l, c->src->shape == SRC_DISTANT ? -1 : c->src->obj, T);
+    for (int i = 0; i < 3; i++) {
+        add[i] = c->src->col[i] * T[i] * c->omega * c->ci * c->f[i];
+        col[i] += add[i];
+    }
+    *got = bright(add);
+}
+
+/* Sources k0..k1-1: sample each, then test them all (one shadow ray each),
+** or with -dt as Radiance does: brightest first, until the potential of the
+** next sqrt(n) (Radiance's look-ahead with -dc 0.5) is below dt/weight of
+** what was found; the untested ones count with the visibility ratio of the
+** tested ones. */
+static void direct_block(TrcShader *sh, const TrcRay *r, const double n[3], const Surf *s,
+                         const Path *pa, int k0, int k1, double col[3])
 {
     const TrcStage *st = sh->st;
-    double v[3] = { -r->dir[0], -r->dir[1], -r->dir[2] };
-    int back = cmax(s->td) > 0;
-    for (int k = 0; k < st->nsrc; k++) {
-        const Source *src = &st->src[k];
-        double l[3], dist = 0, omega = 0, ci, f[3], T[3];
-        if (!sample_source(sh, src, r->rop, l, &dist, &omega) ||
-            !source_reaches(src, l, dist))
+    double v[3] = { -r->dir[0], -r->dir[1], -r->dir[2] }, got, acc = 0, pot = 0;
+    int back = cmax(s->td) > 0, nc = 0, i;
+    Cand c[MAXCAND];
+    for (int k = k0; k < k1; k++) {
+        Cand *x = &c[nc];
+        double dist = 0, p[3];
+        x->src = &st->src[k];
+        if (!sample_source(sh, x->src, r->rop, x->l, &dist, &x->omega) ||
+            !source_reaches(x->src, x->l, dist))
             continue;
-        ci = rc_dot(l, n);
-        if (ci > 0) {
-            double w = ward(n, v, l, ci, s->rough);
-            for (int i = 0; i < 3; i++)
-                f[i] = s->rd[i] / PI + s->rs[i] * w;
-        } else if (back && ci < 0) {
-            ci = -ci;
-            cscale(f, s->td, 1.0 / PI);
+        x->ci = rc_dot(x->l, n);
+        if (x->ci > 0) {
+            double w = ward(n, v, x->l, x->ci, s->rough);
+            for (i = 0; i < 3; i++)
+                x->f[i] = s->rd[i] / PI + s->rs[i] * w;
+        } else if (back && x->ci < 0) {
+            x->ci = -x->ci;
+            cscale(x->f, s->td, 1.0 / PI);
         } else {
             continue;
         }
-        if (cmax(f) <= 0)
+        if (cmax(x->f) <= 0)
             continue;
-        shadow(sh, r->rop, l, src->shape == SRC_DISTANT ? -1 : src->obj, T);
-        for (int i = 0; i < 3; i++)
-            col[i] += src->col[i] * T[i] * omega * ci * f[i];
+        for (i = 0; i < 3; i++)
+            p[i] = x->src->col[i] * x->omega * x->ci * x->f[i];
+        x->pot = bright(p);
+        nc++;
     }
+    if (st->dt <= 0) {
+        for (i = 0; i < nc; i++)
+            add_source(sh, r, &c[i], col, &got);
+        return;
+    }
+    for (i = 1; i < nc; i++) {                  /* brightest first */
+        Cand x = c[i];
+        int j = i;
+        for (; j > 0 && c[j-1].pot < x.pot; j--)
+            c[j] = c[j-1];
+        c[j] = x;
+    }
+    /* Radiance's test looks ahead nc^dc sources (-dc 0.5, its default) */
+    double thresh = st->dt / (pa->dweight > 0 ? pa->dweight : 1.0);
+    int ahead = (int)(sqrt((double)nc) + 0.5);
+    if (nc > 0)
+        c[nc-1].rest = c[nc-1].pot;
+    for (i = nc - 2; i >= 0; i--)
+        c[i].rest = c[i].pot + c[i+1].rest;
+    for (i = 0; i < nc; i++) {
+        double next = c[i].rest - (i + ahead < nc ? c[i + ahead].rest : 0);
+        if (i > 0 && next < thresh * acc)
+            break;
+        add_source(sh, r, &c[i], col, &got);
+        acc += got;
+        pot += c[i].pot;
+    }
+    for (double ratio = pot > 0 ? acc / pot : 0; i < nc; i++)
+        for (int j = 0; j < 3; j++)
+            col[j] += c[i].src->col[j] * c[i].omega * c[i].ci * c[i].f[j] * ratio;
+}
+
+static void direct(TrcShader *sh, const TrcRay *r, const double n[3], const Surf *s,
+                   const Path *pa, double col[3])
+{
+    for (int k0 = 0; k0 < sh->st->nsrc; k0 += MAXCAND)
+        direct_block(sh, r, n, s, pa, k0, k0 + MAXCAND < sh->st->nsrc ?
+                     k0 + MAXCAND : sh->st->nsrc, col);
 }
 
 /* -ad cosine-weighted samples about n, stratified in the first variable. */
@@ -573,8 +654,9 @@ static void ambient(TrcShader *sh, const TrcRay *r, const double n[3], const dou
 {
     const TrcStage *st = sh->st;
     double u[3], v[3], sum[3] = { 0, 0, 0 }, d[3], s[3];
-    Path ch = { pa->depth + 1, pa->adepth + 1, 1, pa->weight * cmax(c) };
     int nd = st->p.ad;
+    Path ch = { pa->depth + 1, pa->adepth + 1, 1, pa->weight * cmax(c),
+                pa->dweight * cmax(c) / nd };
     if (ch.weight < st->p.lw || ch.depth > st->p.lr)
         return;
     basis(n, u, v);
@@ -596,7 +678,8 @@ static void child(TrcShader *sh, int kind, const TrcRay *r, const double d[3],
                   const double c[3], const Path *pa, int amb, double col[3])
 {
     double s[3];
-    Path ch = { pa->depth + 1, pa->adepth, amb, pa->weight * cmax(c) };
+    Path ch = { pa->depth + 1, pa->adepth, amb, pa->weight * cmax(c),
+                pa->dweight * cmax(c) };
     if (cmax(c) <= 0 || ch.weight < sh->st->p.lw || ch.depth > sh->st->p.lr)
         return;
     trace_path(sh, kind, r->rop, d, &ch, s);
@@ -627,7 +710,7 @@ static void surface(TrcShader *sh, const TrcRay *r, const double n[3], const Sur
 {
     const TrcStage *st = sh->st;
     double d[3], mn[3] = { -n[0], -n[1], -n[2] };
-    direct(sh, r, n, s, col);
+    direct(sh, r, n, s, pa, col);
     if (pa->adepth < st->p.ab) {
         if (cmax(s->rd) > 0)
             ambient(sh, r, n, s->rd, pa, col);
@@ -827,6 +910,6 @@ static void trace_path(TrcShader *sh, int kind, const double org[3], const doubl
 void trc_shade_primary(TrcShader *sh, const double org[3], const double dir[3],
                        double col[3])
 {
-    Path pa = { 0, 0, 0, 1.0 };
+    Path pa = { 0, 0, 0, 1.0, 1.0 };
     trace_path(sh, TRC_K_PRIMARY, org, dir, &pa, col);
 }
