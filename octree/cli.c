@@ -154,6 +154,16 @@ int cmd_oconv_main(int argc, char **argv)
     memset(&err, 0, sizeof err);
     if (a.old && oconv_old(&a, &opt, &t, &err) < 0)
         return fail("oconv", &err);
+    {
+        int names = t ? t->nfiles : 0;
+        for (int i = a.first; i < argc; i++)
+            names += strcmp(argv[i], "-") != 0;
+        if (names > MAXNAMES) {
+            oct_free(t);
+            rc_fail(&err, NULL, 0, "too many scene files (%d, at most %d)", names, MAXNAMES);
+            return fail("oconv", &err);
+        }
+    }
     if ((cmdline = command_line(argc, argv)) == NULL) {
         oct_free(t);
         fputs("raycost oconv: memory limit reached\n", stderr);

@@ -926,3 +926,28 @@ TEST(octree_prepare_rewrites)
     rc_set_warnings(1);
     oct_free(tr);
 }
+
+TEST(octree_stdin_and_limits)
+{
+    const char *d = tst_tmpdir();
+    char path[1024], args[4096];
+    size_t len, blen;
+    int st;
+    snprintf(path, sizeof path, "%s/st.rad", d);
+    write_text(path, "void plastic red 0 0 5 .5 .1 .1 0 0\nred sphere s1 0 0 4 0 0 0 1\n");
+    /* '-' reads standard input and freezes the output: no names, type table */
+    char *out = run_oconv(t, d, "- < st.rad", &len, &st);
+    CHECK_EQ_INT(st, 0);
+    CHECK(out && !strncmp(out, "#?RADIANCE\noconv -\nFORMAT=Radiance_octree\n\n", 43));
+    const unsigned char *b = out ? body_of(out, len, &blen) : NULL;
+    CHECK(b && memmem(b, blen, "2.00002\0\0", 9) && memmem(b, blen, "polygon\0cone\0", 13));
+    free(out);
+    /* at most 255 scene file names */
+    size_t n = snprintf(args, sizeof args, "st.rad");
+    for (int i = 0; i < 255; i++)
+        n += snprintf(args + n, sizeof args - n, " st.rad");
+    snprintf(args + n, sizeof args - n, " 2>&1");
+    out = run_oconv(t, d, args, &len, &st);
+    CHECK(st != 0 && out && strstr(out, "too many scene files"));
+    free(out);
+}
