@@ -407,7 +407,9 @@ static int run_line(Reader *r, const char *cmd, int line)
     int rc;
     rad_cmd_origin(r->src->at_file ? r->src->at_file : r->src->name,
                    r->src->at_file ? r->src->at_line : line);
-    rc = rad_run_command(&r->sc->opt, r->src->dir, cmd + 1, NULL, 0, &out,
+    /* a scene's command gets empty input, never the process's stdin (which
+    ** may be a terminal, or the scene itself when it was read from "-") */
+    rc = rad_run_command(&r->sc->opt, r->src->dir, cmd + 1, "", 0, &out,
                          r->src->depth + 1, r->err);
     rad_cmd_origin(NULL, 0);
     if (rc < 0) {
