@@ -50,13 +50,19 @@ static size_t parse_size(const char *s)
     return *e || v > 1e18 ? 0 : (size_t)v;
 }
 
+/* Options may come anywhere ("--" ends them); the scene inputs are
+** gathered, in order, at the front of argv. */
 static int parse(Opts *o, int argc, char **argv)
 {
-    int i;
+    int i, nin = 0, opts = 1;
     memset(o, 0, sizeof *o);
     for (i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+        char *a = argv[i];
+        if (!opts || a[0] != '-' || a[1] == '\0') {
+            argv[1 + nin++] = a;
+        } else if (!strcmp(a, "--")) {
+            opts = 0;
+        } else if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             fputs(usage_text, stdout);
             return 0;
         } else if (!strcmp(a, "--json")) {
@@ -68,15 +74,13 @@ static int parse(Opts *o, int argc, char **argv)
             o->ro.max_depth = atoi(argv[++i]);
         } else if (!strcmp(a, "-M") && i + 1 < argc && parse_size(argv[i + 1]) > 0) {
             rc_set_mem_limit(parse_size(argv[++i]));
-        } else if (a[0] == '-' && a[1] != '\0') {
+        } else {
             fprintf(stderr, "raycost check: unknown option '%s'\n%s", a, usage_text);
             return 2;
-        } else {
-            break;
         }
     }
-    o->in = argv + i;
-    o->nin = argc - i;
+    o->in = argv + 1;
+    o->nin = nin;
     if (o->nin == 0) {
         fprintf(stderr, "raycost check: no scene files\n%s", usage_text);
         return 2;

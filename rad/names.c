@@ -69,13 +69,10 @@ static Slot *find_slot(const RadScene *sc, const char *name)
 static int grow_table(RadScene *sc)
 {
     RadNames *t = sc->names;
-    size_t n = t->nslot ? t->nslot * 2 : 256, i;
-    Slot *old = t->slot, *nw = rc_alloc(n * sizeof(Slot));
-    size_t oldn = t->nslot;
-    if (nw == NULL || n > SIZE_MAX / 2 / sizeof(Slot)) {
-        rc_free(nw);
+    size_t n = t->nslot ? t->nslot * 2 : 256, i, oldn = t->nslot;
+    Slot *old = t->slot, *nw;
+    if (n > SIZE_MAX / 2 / sizeof(Slot) || (nw = rc_alloc(n * sizeof(Slot))) == NULL)
         return -1;
-    }
     for (i = 0; i < n; i++)
         nw[i].cur = nw[i].last = -1;
     t->slot = nw;
