@@ -213,6 +213,10 @@ int cal_read_runs_csv(const char *path, CalRun **out, int *nout, RcErr *err)
                 r.ab = (int)v;
             if (c_n >= 0 && parse_num(f[c_n], &v))
                 r.n = (int)v;
+            else {              /* NAME.nK.oct is oconv -n K; NAME.oct the default 6 */
+                const char *dn = strstr(r.path, ".n");
+                r.n = dn && isdigit((unsigned char)dn[2]) ? atoi(dn + 2) : 6;
+            }
             if (c_cells >= 0)
                 parse_num(f[c_cells], &r.cells);
             if (c_tests >= 0)
