@@ -300,11 +300,25 @@ int rc_buf_read_file(RcBuf *b, const char *path, RcErr *err)
 {
     FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
     char chunk[65536];
-    size_t n;
+    size_t n, total = 0;
+    const char *nul = NULL;
     if (fp == NULL)
         return rc_fail(err, path, 0, "cannot open: %s", strerror(errno));
-    while ((n = fread(chunk, 1, sizeof chunk, fp)) > 0)
+    /* Every caller reads text: stop at the first NUL byte (binary data,
+    ** /dev/zero) or once memory runs out, rather than read on forever. */
+    while (!b->oom && (n = fread(chunk, 1, sizeof chunk, fp)) > 0) {
+        if ((nul = memchr(chunk, 0, n)) != NULL) {
+            total += (size_t)(nul - chunk);
+            break;
+        }
         rc_buf_add(b, chunk, n);
+        total += n;
+    }
+    if (nul) {
+        if (fp != stdin)
+            fclose(fp);
+        return rc_fail(err, path, 0, "not a text file (NUL byte at offset %zu)", total);
+    }
     if (ferror(fp)) {
         if (fp != stdin)
             fclose(fp);
