@@ -34,27 +34,12 @@ typedef struct Opts {
     char **in;
 } Opts;
 
-/* "500M", "2G", "100000" -> bytes; 0 if malformed. */
-static size_t parse_size(const char *s)
-{
-    char *e;
-    double v = strtod(s, &e);
-    if (e == s || v <= 0)
-        return 0;
-    switch (*e) {
-    case 'k': case 'K': v *= 1024; e++; break;
-    case 'm': case 'M': v *= 1024.0 * 1024; e++; break;
-    case 'g': case 'G': v *= 1024.0 * 1024 * 1024; e++; break;
-    default: break;
-    }
-    return *e || v > 1e18 ? 0 : (size_t)v;
-}
-
 /* Options may come anywhere ("--" ends them); the scene inputs are
 ** gathered, in order, at the front of argv. */
 static int parse(Opts *o, int argc, char **argv)
 {
     int i, nin = 0, opts = 1;
+    size_t sz;
     memset(o, 0, sizeof *o);
     for (i = 1; i < argc; i++) {
         char *a = argv[i];
@@ -72,8 +57,10 @@ static int parse(Opts *o, int argc, char **argv)
         } else if (!strcmp(a, "--max-depth") && i + 1 < argc && rc_is_int_word(argv[i + 1])
                    && atoi(argv[i + 1]) > 0) {
             o->ro.max_depth = atoi(argv[++i]);
-        } else if (!strcmp(a, "-M") && i + 1 < argc && parse_size(argv[i + 1]) > 0) {
-            rc_set_mem_limit(parse_size(argv[++i]));
+        } else if (!strcmp(a, "-M") && i + 1 < argc && rc_parse_size(argv[i + 1], &sz) == 0
+                   && sz > 0) {
+            rc_set_mem_limit(sz);
+            i++;
         } else {
             fprintf(stderr, "raycost check: unknown option '%s'\n%s", a, usage_text);
             return 2;
