@@ -13,8 +13,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FILE *fp;
     rc_set_warnings(0);
     rc_set_mem_limit(256u << 20);
-    if (!path[0])
-        snprintf(path, sizeof path, "%s/fz_obj.%d.rtm", fz_dir(), (int)getpid());
+    if (!path[0])                       /* scratch name, removed at exit */
+        snprintf(path, sizeof path, "%s", fz_tmpfile("obj", NULL, 0));
     mesh_build_init(&mb);
     /* -r 1024, not 16384: coincident triangles split down to the
     ** resolution, work growing as its square (as in Radiance); 16384

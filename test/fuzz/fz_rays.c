@@ -23,6 +23,12 @@ static const char inner_rad[] =
 
 static char inner[128], outer[128];
 
+static void cleanup(void)
+{
+    unlink(inner);
+    unlink(outer);
+}
+
 /* Build scene text into a frozen octree file; 0 on success. */
 static int make_oct(const char *text, const char *path)
 {
@@ -33,14 +39,17 @@ static int make_oct(const char *text, const char *path)
     FILE *fp;
     int rc;
     if (!sc || rad_read_text(sc, "fuzz.rad", ".", text, strlen(text), &err) < 0) {
+        fprintf(stderr, "fz_rays: %s\n", err.msg);
         rad_scene_free(sc);
         return -1;
     }
     oct_params_default(&p);
     p.frozen = 1;
     p.objlim = 2;
-    if (oct_build(&t, sc, &p, &err) < 0)
+    if (oct_build(&t, sc, &p, &err) < 0) {
+        fprintf(stderr, "fz_rays: %s\n", err.msg);
         return -1;
+    }
     if ((fp = fopen(path, "wb")) == NULL) {
         oct_free(t);
         return -1;
@@ -57,13 +66,14 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     snprintf(inner, sizeof inner, "%s/fz_rays_in.%d.oct", fz_dir(), (int)getpid());
     snprintf(outer, sizeof outer, "%s/fz_rays.%d.oct", fz_dir(), (int)getpid());
     snprintf(text, sizeof text, "%s"
-             "void instance i1 4 %s -t 6 0 0 0 0\n"
-             "void instance i2 6 %s -rz 45 -s .5 0 0\n",
+             "void instance i1 5 %s -t 6 0 0 0 0\n"
+             "void instance i2 5 %s -rz 45 -s .5 0 0\n",
              inner_rad, inner, inner);
     if (make_oct(inner_rad, inner) || make_oct(text, outer)) {
         fprintf(stderr, "fz_rays: cannot build the test octrees\n");
         return 1;
     }
+    atexit(cleanup);
     return 0;
 }
 
