@@ -6,6 +6,7 @@
 */
 #include "trace/mini.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -155,26 +156,39 @@ static int scan_view_words(TrcView *v, int n, char **w, const char *path, int li
 #define VF_MAXLINE 8192
 #define VF_MAXWORDS 256
 
+/* One line into buf (NUL-terminated, newline dropped); 0 at the end,
+** -1 if longer than the buffer or not text. */
+static int get_line(FILE *fp, char *buf, size_t n)
+{
+    size_t k = 0;
+    int c;
+    while ((c = getc(fp)) != EOF && c != '\n') {
+        if (c == '\0' || k + 1 >= n)
+            return -1;
+        buf[k++] = (char)c;
+    }
+    buf[k] = '\0';
+    return c == EOF && k == 0 ? 0 : 1;
+}
+
 int trc_view_file(TrcView *v, const char *path, RcErr *err)
 {
-    RcBuf b = { 0 };
-    char *line, *next, *w[VF_MAXWORDS];
-    int lineno = 0, found = 0, n, picture;
-    if (rc_buf_read_file(&b, path, err) < 0)
-        return -1;
-    /* a picture (or octree): only its information header is text */
-    picture = b.s && !strncmp(b.s, "#?", 2);
-    for (line = b.s; line && *line; line = next) {
-        next = strchr(line, '\n');
-        if (next)
-            *next++ = '\0';
-        lineno++;
-        if (picture && !*line)
+    char *buf, *line, *w[VF_MAXWORDS];
+    int lineno = 0, found = 0, n, k, rc = -1, picture = 0;
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return rc_fail(err, path, 0, "view: cannot open view file: %s", strerror(errno));
+    if (!(buf = rc_alloc(VF_MAXLINE + 2))) {
+        fclose(fp);
+        return rc_fail(err, path, 0, "memory limit reached");
+    }
+    while ((k = get_line(fp, buf, VF_MAXLINE + 2)) > 0) {
+        if (++lineno == 1)
+            picture = !strncmp(buf, "#?", 2);
+        /* a picture (or octree): only its information header is text */
+        if (picture && !*buf)
             break;
-        if (strlen(line) > VF_MAXLINE) {
-            rc_buf_free(&b);
-            return rc_fail(err, path, lineno, "view: line too long in view file");
-        }
+        line = buf;
         if (!strncmp(line, "VIEW=", 5)) {
             line += 5;
             n = split_words(line, w, VF_MAXWORDS);
@@ -184,20 +198,27 @@ int trc_view_file(TrcView *v, const char *path, RcErr *err)
                 continue;
         }
         if (n < 0) {
-            rc_buf_free(&b);
-            return rc_fail(err, path, lineno, "view: too many words in view line");
+            rc_fail(err, path, lineno, "view: too many words in view line");
+            goto done;
         }
-        if (scan_view_words(v, n, w, path, lineno, err) < 0) {
-            rc_buf_free(&b);
-            return -1;
-        }
+        if (scan_view_words(v, n, w, path, lineno, err) < 0)
+            goto done;
         found = 1;
     }
-    rc_buf_free(&b);
-    if (!found)
-        return rc_fail(err, path, 0, "view: no view in file (need a VIEW= line or "
-                       "an rpict/rview command line)");
-    return 0;
+    if (k < 0 && !found) {
+        rc_fail(err, path, lineno + 1, "view: line too long or not text in view file");
+        goto done;
+    }
+    if (!found) {
+        rc_fail(err, path, 0, "view: no view in file (need a VIEW= line or an "
+                "rpict/rview command line)");
+        goto done;
+    }
+    rc = 0;
+done:
+    rc_free(buf);
+    fclose(fp);
+    return rc;
 }
 
 static void cross(double a[3], const double b[3], const double c[3])
