@@ -121,6 +121,8 @@ typedef struct EstSurf {
     int    kind;            /* EST_S_* */
 } EstSurf;
 int    est_object_surface(const OctTree *t, int32_t i, EstSurf *sf);   /* after rad_prepare */
+/* The sample tables, made once; call before using est_surface_p from threads. */
+void   est_surface_init(void);
 double est_surface_p(const OctTree *t, int32_t i, const EstSurf *sf, const EstBox *box,
                      const double org[3], double size);
 

@@ -8,6 +8,7 @@
 ** together by hand, must give an error, not a crash or a loop.
 */
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 #include <time.h>
 
@@ -103,15 +104,35 @@ typedef struct Acc {
     EstScratch     scr;
     EstBox        *leafbox;
     size_t         capleafbox;
-    int            surface;
+    int            surface;     /* compute the surface reading ... */
+    int            surface_here;/* ... in this walk (else in a thread of its own) */
 } Acc;
+
+/* The surface reading of one leaf (the records' kinds are filled in
+** before the walk: this may run in a second thread, reading only). */
+static int surface_leaf(void *ctx, int h, const double org[3], double size,
+                        const int32_t *set, int n, RcErr *err)
+{
+    Acc *a = ctx;
+    double ps = 0.0;
+    (void)err;
+    for (int j = 0; j < n; j++) {
+        const Rec *o = &a->rec[set[j]];
+        EstSurf sf = { o->full, o->kind };
+        ps += est_surface_p(a->t, set[j], &sf, &o->box, org, size);
+    }
+    if (ps > 1.0)
+        ps = 1.0;
+    est_mean_add(&a->mean[EST_M_SURFACE], h, ps);
+    return 0;
+}
 
 static int on_leaf(void *ctx, int h, const double org[3], double size,
                    const int32_t *set, int n, RcErr *err)
 {
     Acc *a = ctx;
     EstResult *r = a->r;
-    double p = 0.0, ps = 0.0, pp = 0.0;
+    double p = 0.0, pp = 0.0;
 
     r->leaves++;
     r->hist[h]++;
@@ -138,27 +159,12 @@ static int on_leaf(void *ctx, int h, const double org[3], double size,
             && est_block_boxes(a->leafbox, n, org, size, a->o->paper_maxlist,
                                &a->scr, &pp, err) < 0)
             return -1;
-        if (a->surface) {
-            for (int j = 0; j < n; j++) {
-                Rec *o = &a->rec[set[j]];
-                EstSurf sf;
-                if (o->kind < 0) {
-                    est_object_surface(a->t, set[j], &sf);
-                    o->full = sf.full;
-                    o->kind = sf.kind;
-                }
-                sf.full = o->full;
-                sf.kind = o->kind;
-                ps += est_surface_p(a->t, set[j], &sf, &o->box, org, size);
-            }
-            if (ps > 1.0)
-                ps = 1.0;
-        }
     } else
         r->empty++;
     est_mean_add(&a->mean[EST_M_BOX], h, p);
-    est_mean_add(&a->mean[EST_M_SURFACE], h, ps);
     est_mean_add(&a->mean[EST_M_PAPER], h, pp);
+    if (a->surface_here)
+        surface_leaf(a, h, org, size, set, n, err);
     return 0;
 }
 
@@ -226,13 +232,34 @@ static void result_init(EstResult *r, const OctTree *t, int32_t nbox)
     r->cube_size = t->size;
 }
 
+/* The surface reading walks the tree a second time in a thread of its
+** own when the tree is large enough to be worth it: both walks visit the
+** leaves in the same order and each keeps its own sums, so the figures are
+** the same as from one walk. */
+#define EST_THREAD_MINNODES 20000
+
+typedef struct SurfaceJob {
+    Acc     acc;
+    int32_t nrec;
+    int     rc;
+    RcErr   err;
+} SurfaceJob;
+
+static void *surface_job(void *v)
+{
+    SurfaceJob *j = v;
+    j->rc = walk(j->acc.t, j->nrec, surface_leaf, &j->acc, &j->err);
+    return NULL;
+}
+
 static int run_core(OctTree *t, Rec *rec, int32_t nrec,
                     const EstOptions *o, EstResult *r, RcErr *err)
 {
     EstOptions def;
     Acc a;
-    double t0 = rc_now(), c0 = est_cpu_now();
-    int rc;
+    SurfaceJob job;
+    pthread_t tid;
+    int rc, threaded = 0;
 
     if (o == NULL) {
         est_options_default(&def);
@@ -248,13 +275,37 @@ static int run_core(OctTree *t, Rec *rec, int32_t nrec,
     if (o->blocking == EST_BLOCK_AREA && t->scene == NULL)
         return rc_fail(err, NULL, 0, "--blocking=area needs the objects (a frozen "
                        "octree or the scene files)");
+    if (a.surface) {
+        est_surface_init();
+        for (int32_t i = 0; i < nrec; i++)
+            if (rec[i].kind < 0) {
+                EstSurf sf;
+                est_object_surface(t, i, &sf);
+                rec[i].full = sf.full;
+                rec[i].kind = sf.kind;
+            }
+        a.surface_here = 1;
+        if (t->nnode >= EST_THREAD_MINNODES) {
+            memset(&job, 0, sizeof job);
+            job.acc = a;
+            job.nrec = nrec;
+            threaded = pthread_create(&tid, NULL, surface_job, &job) == 0;
+            a.surface_here = !threaded;
+        }
+    }
     rc = walk(t, nrec, on_leaf, &a, err);
+    if (threaded) {
+        pthread_join(tid, NULL);
+        a.mean[EST_M_SURFACE] = job.acc.mean[EST_M_SURFACE];
+        if (rc == 0 && job.rc < 0) {
+            *err = job.err;
+            rc = -1;
+        }
+    }
     if (rc == 0)
         rc = finish(&a, err);
     est_scratch_free(&a.scr);
     rc_free(a.leafbox);
-    r->seconds = rc_now() - t0;
-    r->cpu_seconds = est_cpu_now() - c0;
     return rc;
 }
 
@@ -269,6 +320,7 @@ static Rec *recs_new(int32_t n, RcErr *err)
 int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
                   const EstOptions *o, EstResult *r, RcErr *err)
 {
+    double t0 = rc_now(), c0 = est_cpu_now();
     Rec *rec = recs_new(nbox, err);
     int rc;
     if (rec == NULL)
@@ -277,6 +329,8 @@ int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
         rec[i] = (Rec){ boxes[i], 0.0, -1, 0 };
     rc = run_core(t, rec, nbox, o, r, err);
     rc_free(rec);
+    r->seconds = rc_now() - t0;
+    r->cpu_seconds = est_cpu_now() - c0;
     return rc;
 }
 

@@ -30,6 +30,13 @@
 static double sph[NSPH][3];
 static double cth[NTH], sth[NTH];
 static int    tables_ready;
+static void   make_tables(void);
+
+void est_surface_init(void)
+{
+    if (!tables_ready)
+        make_tables();
+}
 
 static void make_tables(void)
 {
