@@ -60,6 +60,10 @@ check:
 bench: $(BUILD)/raycost
 	test/bench.sh $(BUILD)/raycost
 
+# the validation study (issue 9): docs/study/, about 5-8 minutes on 2 cores
+study: raycost
+	./raycost study -o docs/study
+
 install: raycost
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 raycost $(DESTDIR)$(PREFIX)/bin/raycost
@@ -67,7 +71,7 @@ install: raycost
 clean:
 	rm -rf build build-check build-fuzz raycost
 
-.PHONY: all test check bench install clean
+.PHONY: all test check bench study install clean
 
 # == fuzzing (clang's libFuzzer): make fuzz FUZZ_TIME=60 =====================
 FUZZ_TIME ?= 60
