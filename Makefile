@@ -95,3 +95,9 @@ fuzz: $(FUZZERS)
 
 .PRECIOUS: build-fuzz/obj/%.o
 .PHONY: fuzz
+
+# == valgrind: the CLI on a representative set of commands, zero errors and leaks
+valgrind: $(BUILD)/raycost
+	test/valgrind.sh $(BUILD)/raycost
+
+.PHONY: valgrind
