@@ -720,7 +720,7 @@ TEST(estimate_cli_octrees)
 ** octree of the same scene (the fixture), figure for figure. */
 TEST(estimate_cli_built_matches_fixture)
 {
-    static const char *const keys[] = { "leaves", "full_leaves", "depth_avg",
+    static const char *const keys[] = { "objects", "leaves", "full_leaves", "depth_avg",
                                         "blocking_avg", "Ct", "tests_per_ray", NULL };
     const char *names[] = { "prims", "chair", "cmds", "inst", NULL };
     char dir[4096], rad[128], oct[4200];
@@ -815,4 +815,54 @@ TEST(estimate_cli_model)
     }
     free(out);
     free(err);
+}
+
+/* The calibration file calibrate/ writes: α and β are read from it and
+** Cray = αCt + βm̄Ct; a file without them is refused; no file at the
+** default place is "none" and α = β = 1. */
+TEST(estimate_calibration)
+{
+    char path[4096], bad[4096], cmd[8192], *out = NULL;
+    const char *p = tst_fixture("scenes/prims.rad");
+    EstMachine m;
+    RcErr err;
+    FILE *fp;
+    double ct, mct, cray;
+    snprintf(path, sizeof path, "%s/calib.json", tst_tmpdir());
+    snprintf(bad, sizeof bad, "%s/bad.json", tst_tmpdir());
+    fp = fopen(path, "w");
+    fprintf(fp, "{\n  \"machine\": \"x\",\n  \"alpha\": 2.5e-07,\n  \"beta\": 4e-08,\n  \"r2\": 0.9\n}\n");
+    fclose(fp);
+    fp = fopen(bad, "w");
+    fprintf(fp, "{ \"alpha\": 1 }\n");
+    fclose(fp);
+    CHECK(est_load_calibration(path, &m, &err) == 1 && m.have);
+    CHECK(m.alpha == 2.5e-07 && m.beta == 4e-08);
+    CHECK(est_load_calibration(bad, &m, &err) < 0 && !m.have);
+    snprintf(cmd, sizeof cmd, "%s/none.json", tst_tmpdir());
+    CHECK(est_load_calibration(cmd, &m, &err) < 0);     /* named but absent: an error */
+    if (p == NULL) {
+        tst_skip(t, "scenes/prims.rad absent");
+        return;
+    }
+    snprintf(cmd, sizeof cmd, "'%s' estimate -w --json -c '%s' '%s'", tst_raycost(), path, p);
+    if (tst_run(cmd, &out, NULL, NULL) != 0 || out == NULL || !json_ok(out)) {
+        FAILF("estimate -c: %s", out ? out : "");
+    } else if (json_get(out, "Ct", &ct) && json_get(out, "tests_per_ray", &mct)
+               && json_get(out, "Cray", &cray)) {
+        CHECK_NEAR(cray, 2.5e-07 * ct + 4e-08 * mct, 1e-12 * cray);
+        CHECK(strstr(out, "\"calibrated\": true") != NULL);
+    } else
+        FAILF("estimate -c: keys missing\n%s", out);
+    free(out);
+    out = NULL;
+    snprintf(cmd, sizeof cmd, "RAYCOST_CALIB='%s/none.json' '%s' estimate -w --json '%s'",
+             tst_tmpdir(), tst_raycost(), p);
+    if (tst_run(cmd, &out, NULL, NULL) == 0 && out && json_get(out, "Ct", &ct)
+        && json_get(out, "tests_per_ray", &mct) && json_get(out, "Cray", &cray)) {
+        CHECK_NEAR(cray, ct + mct, 1e-12 * cray);
+        CHECK(strstr(out, "\"calibrated\": false") != NULL);
+    } else
+        FAILF("estimate without calibration failed");
+    free(out);
 }
