@@ -15,6 +15,20 @@
 
 #define MAXTHREADS 256
 
+const char *const trc_kind_name[TRC_NKINDS] = {
+    "primary", "shadow", "diffuse", "specular", "transmitted"
+};
+
+void trc_counts_add(TrcCounts *into, const TrcCounts *c)
+{
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        into->k[k].rays += c->k[k].rays;
+        into->k[k].cells += c->k[k].cells;
+        into->k[k].fullcells += c->k[k].fullcells;
+        into->k[k].tests += c->k[k].tests;
+    }
+}
+
 /* ---- random numbers: xoshiro256**, seeded by splitmix64 ------------------ */
 
 static uint64_t splitmix(uint64_t *x)

@@ -16,68 +16,17 @@
 ** (as in Radiance); one shadow ray per source per hit, no source
 ** subdivision (-ds) and no source culling (-dt, -dc); no ambient cache.
 */
-#include "trace/mini.h"
+#include "trace/light.h"
 
 #include <math.h>
 #include <string.h>
 
-#define PI       3.14159265358979323846
+#define PI       TRC_PI
 #define MAXPASS  16         /* transparent surfaces a shadow ray crosses */
-#define MAXDEPTH 64         /* hard limit when -lr 0 (no limit) is asked */
 #define SPECTHRESH 0.15     /* Radiance's -st: sample rough specular above */
-
-enum { SRC_SPHERE, SRC_POLY, SRC_RING, SRC_DISTANT };
-
-typedef struct Source {
-    int32_t obj;            /* object index in the root octree */
-    int     shape;          /* SRC_* */
-    int     mtype;          /* RAD_LIGHT, RAD_ILLUM, RAD_GLOW, RAD_SPOTLIGHT */
-    double  col[3];         /* emitted radiance */
-    double  maxrad;         /* glow: a source only within this distance */
-    double  spotcos, spotdir[3];    /* spotlight cone (cos of half angle) */
-    /* shape */
-    double  c[3], r;        /* sphere */
-    const RadFace *face;    /* polygon */
-    double *cdf;            /* polygon: fan triangle areas, cumulative */
-    double  n[3], u[3], v[3], r0, r1;   /* ring */
-    double  dir[3], cosmax, omega;      /* distant */
-} Source;
-
-struct TrcStage {
-    const TrcScene *ts;
-    const TrcOct   *root;
-    TrcShadeParams  p;
-    double          dt;     /* -dt, 0 = off */
-    Source         *src;
-    int             nsrc;
-    int32_t        *srcof;  /* root object -> source index, -1 */
-    int32_t         nroot;
-};
-
-const char *const trc_kind_name[TRC_NKINDS] = {
-    "primary", "shadow", "diffuse", "specular", "transmitted"
-};
-
-void trc_counts_add(TrcCounts *into, const TrcCounts *c)
-{
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        into->k[k].rays += c->k[k].rays;
-        into->k[k].cells += c->k[k].cells;
-        into->k[k].fullcells += c->k[k].fullcells;
-        into->k[k].tests += c->k[k].tests;
-    }
-}
 
 /* ---- small vector helpers ----------------------------------------------- */
 
-static void vsub(double a[3], const double b[3], const double c[3])
-{ a[0] = b[0]-c[0]; a[1] = b[1]-c[1]; a[2] = b[2]-c[2]; }
-static void vcross(double a[3], const double b[3], const double c[3])
-{
-    a[0] = b[1]*c[2] - b[2]*c[1];
-    a[1] = b[2]*c[0] - b[0]*c[2];
-    a[2] = b[0]*c[1] - b[1]*c[0];
-}
 static double cmax(const double c[3])
 { return c[0] > c[1] ? (c[0] > c[2] ? c[0] : c[2]) : (c[1] > c[2] ? c[1] : c[2]); }
 static void cset(double c[3], double r, double g, double b)
@@ -86,18 +35,6 @@ static void cscale(double c[3], const double a[3], double s)
 { c[0] = a[0]*s; c[1] = a[1]*s; c[2] = a[2]*s; }
 static void caddmul(double c[3], const double a[3], const double b[3], double s)
 { c[0] += a[0]*b[0]*s; c[1] += a[1]*b[1]*s; c[2] += a[2]*b[2]*s; }
-
-/* u, v completing w (unit) to an orthonormal basis. */
-static void basis(const double w[3], double u[3], double v[3])
-{
-    double a[3] = { 0, 0, 0 };
-    if (fabs(w[0]) < 0.6) a[0] = 1;
-    else if (fabs(w[1]) < 0.6) a[1] = 1;
-    else a[2] = 1;
-    vcross(u, a, w);
-    rc_normalize(u);
-    vcross(v, w, u);
-}
 
 static void reflect(double out[3], const double d[3], const double n[3])
 {
@@ -113,192 +50,6 @@ static double fresnel(double ci, double ct, double eta)
     double rs = (eta*ci - ct) / (eta*ci + ct);
     double rp = (ci - eta*ct) / (ci + eta*ct);
     return 0.5 * (rs*rs + rp*rp);
-}
-
-/* ---- light sources ------------------------------------------------------ */
-
-static double farg(const RadObj *o, int i, double dflt)
-{
-    return i < o->nfargs ? o->fargs[i] : dflt;
-}
-
-static int poly_source(Source *s, const RadScene *sc, int32_t i)
-{
-    const RadFace *f = rad_face(sc, i);
-    double a[3], b[3], x[3], sum = 0;
-    if (!f || f->nv < 3 || f->area <= 0)
-        return 0;
-    s->cdf = rc_alloc(sizeof(double) * (size_t)(f->nv - 2));
-    if (!s->cdf)
-        return -1;
-    for (int k = 1; k + 1 < f->nv; k++) {
-        vsub(a, f->v + 3*k, f->v);
-        vsub(b, f->v + 3*(k+1), f->v);
-        vcross(x, a, b);
-        sum += 0.5 * sqrt(rc_dot(x, x));
-        s->cdf[k-1] = sum;
-    }
-    s->face = f;
-    s->shape = SRC_POLY;
-    return 1;
-}
-
-static int ring_source(Source *s, const RadScene *sc, int32_t i)
-{
-    const RadCone *c = rad_cone(sc, i);
-    if (!c || c->r1 <= c->r0)
-        return 0;
-    memcpy(s->c, c->p0, sizeof s->c);
-    memcpy(s->n, c->ad, sizeof s->n);
-    basis(s->n, s->u, s->v);
-    s->r0 = c->r0;
-    s->r1 = c->r1;
-    s->shape = SRC_RING;
-    return 1;
-}
-
-/* Fill s for object i with material m; 1 = a source, 0 = not, -1 = OOM. */
-static int make_source(Source *s, const RadScene *sc, int32_t i, const RadObj *m,
-                       int *warned)
-{
-    const RadObj *o = &sc->obj[i];
-    memset(s, 0, sizeof *s);
-    s->obj = i;
-    s->mtype = m->type;
-    cset(s->col, farg(m, 0, 0), farg(m, 1, 0), farg(m, 2, 0));
-    if (m->type == RAD_GLOW) {
-        s->maxrad = farg(m, 3, 0);
-        if (s->maxrad <= RC_FTINY)
-            return 0;               /* glow without radius: not a source */
-    }
-    if (m->type == RAD_SPOTLIGHT) {
-        double d[3] = { farg(m, 4, 0), farg(m, 5, 0), farg(m, 6, -1) };
-        if (rc_normalize(d) == 0)
-            return 0;
-        memcpy(s->spotdir, d, sizeof d);
-        s->spotcos = cos(farg(m, 3, 180) * (PI / 360.0));
-    }
-    switch (o->type) {
-    case RAD_SPHERE:
-        if (o->nfargs != 4 || fabs(o->fargs[3]) <= RC_FTINY)
-            return 0;
-        memcpy(s->c, o->fargs, sizeof s->c);
-        s->r = fabs(o->fargs[3]);
-        s->shape = SRC_SPHERE;
-        return 1;
-    case RAD_POLYGON:
-        return poly_source(s, sc, i);
-    case RAD_RING:
-        return ring_source(s, sc, i);
-    case RAD_SOURCE: {
-        double d[3] = { farg(o, 0, 0), farg(o, 1, 0), farg(o, 2, 0) };
-        if (o->nfargs != 4 || rc_normalize(d) == 0 || o->fargs[3] <= 0)
-            return 0;
-        memcpy(s->dir, d, sizeof d);
-        s->cosmax = cos(o->fargs[3] * (PI / 360.0));
-        s->omega = 2.0 * PI * (1.0 - s->cosmax);
-        s->shape = SRC_DISTANT;
-        return 1;
-    }
-    }
-    if (o->type >= 0 && o->type < RAD_NTYPES && !warned[o->type]++)
-        rc_warn(o->file, o->line, "%s '%s' has a light material but a %s is not a light "
-                "source here: it glows but casts no light (warned once per type)",
-                rad_type_name(o->type), o->id, rad_type_name(o->type));
-    return 0;
-}
-
-static int is_emitter(int type)
-{
-    return type == RAD_LIGHT || type == RAD_ILLUM || type == RAD_GLOW ||
-           type == RAD_SPOTLIGHT;
-}
-
-static int is_shaded_type(int type)
-{
-    switch (type) {
-    case RAD_PLASTIC: case RAD_METAL: case RAD_GLASS: case RAD_TRANS:
-    case RAD_DIELECTRIC: case RAD_MIRROR: case RAD_LIGHT: case RAD_ILLUM:
-    case RAD_GLOW: case RAD_SPOTLIGHT: case RAD_ANTIMATTER: case RAD_MIST:
-    case RAD_INTERFACE:
-        return 1;
-    }
-    return 0;
-}
-
-static int find_sources(TrcStage *st, RcErr *err)
-{
-    const RadScene *sc = trc_oct_scene(st->root);
-    size_t cap = 0;
-    int warned[RAD_NTYPES] = { 0 }, shape_warned[RAD_NTYPES] = { 0 };
-    st->nroot = sc->nobj;
-    st->srcof = rc_alloc(sizeof(int32_t) * (size_t)(sc->nobj ? sc->nobj : 1));
-    if (!st->srcof)
-        return rc_fail(err, NULL, 0, "memory limit reached (light sources)");
-    for (int32_t i = 0; i < sc->nobj; i++) {
-        const RadObj *o = &sc->obj[i];
-        int32_t m;
-        st->srcof[i] = -1;
-        if (rad_is_modifier(o->type)) {
-            if (rad_type_class(o->type) == RAD_C_MATERIAL && !is_shaded_type(o->type) &&
-                !warned[o->type]++)
-                rc_warn(o->file, o->line, "material type %s is shaded as grey "
-                        "diffuse by raycost trace", rad_type_name(o->type));
-            continue;
-        }
-        if ((m = rad_material(sc, i)) == RAD_VOID || !is_emitter(sc->obj[m].type))
-            continue;
-        if (rc_grow((void **)&st->src, &cap, (size_t)st->nsrc + 1, sizeof *st->src) < 0)
-            return rc_fail(err, NULL, 0, "memory limit reached (light sources)");
-        int k = make_source(&st->src[st->nsrc], sc, i, &sc->obj[m], shape_warned);
-        if (k < 0)
-            return rc_fail(err, NULL, 0, "memory limit reached (light sources)");
-        if (k > 0)
-            st->srcof[i] = st->nsrc++;
-    }
-    return 0;
-}
-
-TrcStage *trc_stage_new(const TrcScene *ts, const TrcShadeParams *p, RcErr *err)
-{
-    TrcStage *st = rc_calloc(1, sizeof *st);
-    if (!st) {
-        rc_fail(err, NULL, 0, "memory limit reached");
-        return NULL;
-    }
-    st->ts = ts;
-    st->root = trc_scene_root(ts);
-    st->p = *p;
-    if (st->p.lr <= 0 || st->p.lr > MAXDEPTH)
-        st->p.lr = MAXDEPTH;
-    if (st->p.ad < 1)
-        st->p.ad = 1;
-    if (find_sources(st, err) < 0) {
-        trc_stage_free(st);
-        return NULL;
-    }
-    return st;
-}
-
-void trc_stage_free(TrcStage *st)
-{
-    if (!st)
-        return;
-    for (int i = 0; i < st->nsrc; i++)
-        rc_free(st->src[i].cdf);
-    rc_free(st->src);
-    rc_free(st->srcof);
-    rc_free(st);
-}
-
-int trc_stage_nsources(const TrcStage *st)
-{
-    return st->nsrc;
-}
-
-void trc_stage_set_dt(TrcStage *st, double dt)
-{
-    st->dt = dt > 0 ? dt : 0;
 }
 
 /* ---- tracing one ray ---------------------------------------------------- */
@@ -358,7 +109,7 @@ static int mesh_material(const TrcShader *sh, TrcRay *r, const RadObj **m,
 /* Thin glass pane transmission (per channel) at incidence cosine ci. */
 static void glass_coefs(const RadObj *m, double ci, double tr[3], double *refl)
 {
-    double n = farg(m, 3, 1.52), ct, R, R0;
+    double n = trc_farg(m, 3, 1.52), ct, R, R0;
     if (n <= 1.0)
         n = 1.52;
     ct = sqrt(1.0 - (1.0 - ci*ci) / (n*n));
@@ -366,7 +117,7 @@ static void glass_coefs(const RadObj *m, double ci, double tr[3], double *refl)
     R0 = (n - 1) / (n + 1);
     R0 *= R0;
     for (int i = 0; i < 3; i++)
-        tr[i] = farg(m, i, 0) * ((1.0 - R) / (1.0 + R)) / ((1.0 - R0) / (1.0 + R0));
+        tr[i] = trc_farg(m, i, 0) * ((1.0 - R) / (1.0 + R)) / ((1.0 - R0) / (1.0 + R0));
     *refl = 2.0 * R / (1.0 + R);
 }
 
@@ -401,12 +152,12 @@ static void shadow(TrcShader *sh, const double org[3], const double dir[3],
             glass_coefs(m, fabs(r.rod), tr, &refl);
             break;
         case RAD_DIELECTRIC: case RAD_INTERFACE:
-            cset(tr, farg(m, 0, 0), farg(m, 1, 0), farg(m, 2, 0));
+            cset(tr, trc_farg(m, 0, 0), trc_farg(m, 1, 0), trc_farg(m, 2, 0));
             break;
         case RAD_TRANS: {
-            double spec = farg(m, 3, 0), t = farg(m, 5, 0), ts = farg(m, 6, 0);
+            double spec = trc_farg(m, 3, 0), t = trc_farg(m, 5, 0), ts = trc_farg(m, 6, 0);
             double k = (1.0 - spec) * t * ts;
-            cset(tr, farg(m, 0, 0)*k, farg(m, 1, 0)*k, farg(m, 2, 0)*k);
+            cset(tr, trc_farg(m, 0, 0)*k, trc_farg(m, 1, 0)*k, trc_farg(m, 2, 0)*k);
             break;
         }
         case RAD_ILLUM: case RAD_ANTIMATTER: case RAD_MIST:
@@ -425,93 +176,6 @@ static void shadow(TrcShader *sh, const double org[3], const double dir[3],
         memcpy(o, r.rop, sizeof o);
     }
     cset(T, 0, 0, 0);
-}
-
-/* A random point on source s seen from p: direction l (unit), distance
-** (FHUGE for distant), solid angle.  0 if s cannot light p. */
-static int sample_source(TrcShader *sh, const Source *s, const double p[3],
-                         double l[3], double *dist, double *omega)
-{
-    TrcRng *g = &sh->rng;
-    double q[3], u1 = trc_rng_uniform(g), u2 = trc_rng_uniform(g), phi = 2*PI*u2;
-    double cs = 1.0, area = 0.0;
-    int i;
-    switch (s->shape) {
-    case SRC_DISTANT: {
-        double u[3], v[3], ct = 1.0 - u1*(1.0 - s->cosmax), st = sqrt(1.0 - ct*ct);
-        basis(s->dir, u, v);
-        for (i = 0; i < 3; i++)
-            l[i] = ct*s->dir[i] + st*(cos(phi)*u[i] + sin(phi)*v[i]);
-        rc_normalize(l);
-        *dist = RC_FHUGE;
-        *omega = s->omega;
-        return 1;
-    }
-    case SRC_SPHERE: {
-        double w[3], u[3], v[3], dc, rr = s->r * sqrt(u1), x;
-        vsub(w, s->c, p);
-        dc = rc_normalize(w);
-        if (dc <= s->r * (1 + 1e-9))
-            return 0;
-        basis(w, u, v);
-        for (i = 0; i < 3; i++)
-            q[i] = s->c[i] + rr*(cos(phi)*u[i] + sin(phi)*v[i]);
-        x = s->r / dc;
-        *omega = 2*PI*(1.0 - sqrt(1.0 - x*x));
-        break;
-    }
-    case SRC_POLY: {
-        const RadFace *f = s->face;
-        int nt = f->nv - 2, k = 0, tries;
-        for (tries = 0; tries < 4; tries++) {
-            double pick = trc_rng_uniform(g) * s->cdf[nt - 1], a, b, sa;
-            for (k = 0; k < nt - 1 && s->cdf[k] < pick; k++)
-                ;
-            a = trc_rng_uniform(g);
-            b = trc_rng_uniform(g);
-            sa = sqrt(a);
-            for (i = 0; i < 3; i++)
-                q[i] = (1 - sa)*f->v[i] + sa*(1 - b)*f->v[3*(k+1) + i] + sa*b*f->v[3*(k+2) + i];
-            if (f->nv == 3 || rad_inside_face(f, q))
-                break;
-        }
-        if (tries == 4)
-            return 0;
-        area = f->area;
-        break;
-    }
-    default: {                                  /* ring */
-        double rr = sqrt(s->r0*s->r0 + u1*(s->r1*s->r1 - s->r0*s->r0));
-        for (i = 0; i < 3; i++)
-            q[i] = s->c[i] + rr*(cos(phi)*s->u[i] + sin(phi)*s->v[i]);
-        area = PI * (s->r1*s->r1 - s->r0*s->r0);
-        break;
-    }
-    }
-    vsub(l, q, p);
-    *dist = rc_normalize(l);
-    if (*dist <= RC_FTINY)
-        return 0;
-    if (s->shape != SRC_SPHERE) {
-        const double *n = s->shape == SRC_POLY ? s->face->norm : s->n;
-        cs = -rc_dot(l, n);
-        if (cs <= 0)
-            return 0;               /* light is emitted from the front only */
-        *omega = area * cs / (*dist * *dist);
-        if (*omega > 2*PI)
-            *omega = 2*PI;
-    }
-    return 1;
-}
-
-/* Radiance of light leaving source s towards direction -l at distance dist. */
-static int source_reaches(const Source *s, const double l[3], double dist)
-{
-    if (s->mtype == RAD_GLOW && dist > s->maxrad)
-        return 0;
-    if (s->mtype == RAD_SPOTLIGHT && -rc_dot(l, s->spotdir) < s->spotcos)
-        return 0;
-    return 1;
 }
 
 static void trace_path(TrcShader *sh, int kind, const double org[3], const double dir[3],
@@ -546,7 +210,7 @@ static double ward(const double n[3], const double v[3], const double l[3],
 
 /* One light source sample as the direct calculation sees it. */
 typedef struct Cand {
-    const Source *src;
+    const TrcSource *src;
     double l[3], ci, omega, f[3];
     double pot;             /* brightness of its unshadowed contribution */
     double rest;            /* pot of this and all dimmer ones (-dt) */
@@ -563,7 +227,7 @@ static void add_source(TrcShader *sh, const TrcRay *r, const Cand *c, double col
                        double *got)
 {
     double T[3], add[3];
-    shadow(sh, r->rop, c->l, c->src->shape == SRC_DISTANT ? -1 : c->src->obj, T);
+    shadow(sh, r->rop, c->l, c->src->shape == TRC_SRC_DISTANT ? -1 : c->src->obj, T);
     for (int i = 0; i < 3; i++) {
         add[i] = c->src->col[i] * T[i] * c->omega * c->ci * c->f[i];
         col[i] += add[i];
@@ -587,8 +251,8 @@ static void direct_block(TrcShader *sh, const TrcRay *r, const double n[3], cons
         Cand *x = &c[nc];
         double dist = 0, p[3];
         x->src = &st->src[k];
-        if (!sample_source(sh, x->src, r->rop, x->l, &dist, &x->omega) ||
-            !source_reaches(x->src, x->l, dist))
+        if (!trc_light_sample(&sh->rng, x->src, r->rop, x->l, &dist, &x->omega) ||
+            !trc_light_reaches(x->src, x->l, dist))
             continue;
         x->ci = rc_dot(x->l, n);
         if (x->ci > 0) {
@@ -659,7 +323,7 @@ static void ambient(TrcShader *sh, const TrcRay *r, const double n[3], const dou
                 pa->dweight * cmax(c) / nd };
     if (ch.weight < st->p.lw || ch.depth > st->p.lr)
         return;
-    basis(n, u, v);
+    trc_basis(n, u, v);
     for (int j = 0; j < nd; j++) {
         double u1 = (j + trc_rng_uniform(&sh->rng)) / nd, phi = 2*PI*trc_rng_uniform(&sh->rng);
         double sr = sqrt(u1), cz = sqrt(1.0 - u1);
@@ -691,7 +355,7 @@ static void rough_dir(TrcShader *sh, const double d[3], const double n[3], doubl
                       double out[3])
 {
     double u[3], v[3], h[3];
-    basis(n, u, v);
+    trc_basis(n, u, v);
     for (int tries = 0; tries < 8; tries++) {
         double x = trc_rng_uniform(&sh->rng), phi = 2*PI*trc_rng_uniform(&sh->rng);
         double tn = rough * sqrt(-log(1.0 - x));
@@ -732,34 +396,34 @@ static void surface(TrcShader *sh, const TrcRay *r, const double n[3], const Sur
 
 static void plastic_metal(const RadObj *m, Surf *s)
 {
-    double spec = farg(m, 3, 0);
+    double spec = trc_farg(m, 3, 0);
     memset(s, 0, sizeof *s);
     for (int i = 0; i < 3; i++) {
-        double c = farg(m, i, 0.5);
+        double c = trc_farg(m, i, 0.5);
         s->rd[i] = c * (1.0 - spec);
         s->rs[i] = m->type == RAD_METAL ? c * spec : spec;
     }
-    s->rough = farg(m, 4, 0);
+    s->rough = trc_farg(m, 4, 0);
 }
 
 static void trans_surf(const RadObj *m, Surf *s)
 {
-    double spec = farg(m, 3, 0), t = farg(m, 5, 0), tsp = farg(m, 6, 0);
+    double spec = trc_farg(m, 3, 0), t = trc_farg(m, 5, 0), tsp = trc_farg(m, 6, 0);
     memset(s, 0, sizeof *s);
     for (int i = 0; i < 3; i++) {
-        double c = farg(m, i, 0.5);
+        double c = trc_farg(m, i, 0.5);
         s->rd[i] = c * (1.0 - spec) * (1.0 - t);
         s->td[i] = c * (1.0 - spec) * t * (1.0 - tsp);
         s->ts[i] = c * (1.0 - spec) * t * tsp;
         s->rs[i] = spec;
     }
-    s->rough = farg(m, 4, 0);
+    s->rough = trc_farg(m, 4, 0);
 }
 
 static void dielectric(TrcShader *sh, const TrcRay *r, const RadObj *m, const Path *pa,
                        double col[3])
 {
-    double n = m->type == RAD_INTERFACE ? farg(m, 7, 1) / farg(m, 3, 1) : farg(m, 3, 1.33);
+    double n = m->type == RAD_INTERFACE ? trc_farg(m, 7, 1) / trc_farg(m, 3, 1) : trc_farg(m, 3, 1.33);
     double nn[3], eta, ci, k, ct, R, d[3], c[3];
     int entering = r->rod > 0;
     if (!(n > 0))
@@ -781,7 +445,7 @@ static void dielectric(TrcShader *sh, const TrcRay *r, const RadObj *m, const Pa
     child(sh, TRC_K_SPECULAR, r, d, c, pa, pa->amb, col);
     for (int i = 0; i < 3; i++) {
         d[i] = eta*r->dir[i] + (eta*ci - ct)*nn[i];
-        c[i] = farg(m, i, 1) * (1.0 - R);
+        c[i] = trc_farg(m, i, 1) * (1.0 - R);
     }
     rc_normalize(d);
     child(sh, TRC_K_TRANSMITTED, r, d, c, pa, pa->amb, col);
@@ -798,19 +462,19 @@ static void emission(const TrcShader *sh, const TrcRay *r, const RadObj *m,
     if (r->surf.oct == st->root && r->surf.idx >= 0 && r->surf.idx < st->nroot)
         src = st->srcof[r->surf.idx];
     if (pa->amb) {
-        if (m->type == RAD_GLOW && farg(m, 3, 0) < -RC_FTINY)
+        if (m->type == RAD_GLOW && trc_farg(m, 3, 0) < -RC_FTINY)
             return;
         if (src >= 0 && !(m->type == RAD_GLOW && r->rot > st->src[src].maxrad))
             return;                             /* counted by the direct part */
     }
     if (m->type == RAD_SPOTLIGHT) {
-        double d[3] = { farg(m, 4, 0), farg(m, 5, 0), farg(m, 6, -1) };
-        if (rc_normalize(d) > 0 && -rc_dot(r->dir, d) < cos(farg(m, 3, 180) * (PI / 360.0)))
+        double d[3] = { trc_farg(m, 4, 0), trc_farg(m, 5, 0), trc_farg(m, 6, -1) };
+        if (rc_normalize(d) > 0 && -rc_dot(r->dir, d) < cos(trc_farg(m, 3, 180) * (PI / 360.0)))
             return;
     }
-    col[0] += farg(m, 0, 0);
-    col[1] += farg(m, 1, 0);
-    col[2] += farg(m, 2, 0);
+    col[0] += trc_farg(m, 0, 0);
+    col[1] += trc_farg(m, 1, 0);
+    col[2] += trc_farg(m, 2, 0);
 }
 
 /* Rays that see no surface see the distant sources in their direction. */
@@ -820,8 +484,8 @@ static void sky(const TrcShader *sh, const double dir[3], const Path *pa, double
     if (pa->amb)
         return;
     for (int k = 0; k < st->nsrc; k++) {
-        const Source *s = &st->src[k];
-        if (s->shape == SRC_DISTANT && rc_dot(dir, s->dir) >= s->cosmax)
+        const TrcSource *s = &st->src[k];
+        if (s->shape == TRC_SRC_DISTANT && rc_dot(dir, s->dir) >= s->cosmax)
             for (int i = 0; i < 3; i++)
                 col[i] += s->col[i];
     }
@@ -859,7 +523,7 @@ static void shade_material(TrcShader *sh, int kind, const TrcRay *r, const RadOb
         return;
     }
     case RAD_MIRROR: {
-        double d[3], c[3] = { farg(m, 0, 0), farg(m, 1, 0), farg(m, 2, 0) };
+        double d[3], c[3] = { trc_farg(m, 0, 0), trc_farg(m, 1, 0), trc_farg(m, 2, 0) };
         reflect(d, r->dir, n);
         child(sh, TRC_K_SPECULAR, r, d, c, pa, pa->amb, col);
         return;
