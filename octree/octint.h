@@ -155,7 +155,8 @@ void oct_mesh_free(struct RtmMesh *m) __attribute__((weak));
 ** line, FORMAT, blank line. */
 int oct_write_header(FILE *fp, const char *lines, const char *cmdline, RcErr *err);
 int oct_write_body(const OctTree *t, FILE *fp, RcErr *err);
-/* The raw header text up to and including the blank line (getinfo). */
+/* The raw header text up to and including the blank line, any FORMAT
+** (getinfo shows the header of any Radiance file). */
 int oct_read_header_text(FILE *fp, const char *name, RcBuf *out, RcErr *err);
 
 /* ---- misc --------------------------------------------------------------- */

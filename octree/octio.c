@@ -273,7 +273,7 @@ static int in_real(In *in, double *x)
 /* ---- header ---------------------------------------------------------------- */
 
 /* Header lines (without FORMAT lines) into *lines; checks FORMAT. */
-static int in_header(In *in, RcBuf *keep, RcBuf *raw)
+static int in_header(In *in, RcBuf *keep, RcBuf *raw, int any_format)
 {
     RcBuf line = { 0 };
     size_t total = 0;
@@ -312,7 +312,7 @@ static int in_header(In *in, RcBuf *keep, RcBuf *raw)
         }
         if (line.len == 0 || (line.len == 1 && line.s[0] == '\r'))
             break;
-        if (!strncmp(line.s, "FORMAT=", 7)) {
+        if (!strncmp(line.s, "FORMAT=", 7) && !any_format) {
             char *v = line.s + 7, *e = line.s + line.len;
             while (*v && isspace((unsigned char)*v))
                 v++;
@@ -342,7 +342,7 @@ int oct_read_header_text(FILE *fp, const char *name, RcBuf *out, RcErr *err)
     in->fp = fp;
     in->path = name;
     in->err = err;
-    rc = in_header(in, NULL, out);
+    rc = in_header(in, NULL, out, 1);       /* getinfo shows any header */
     rc_free(in);
     return rc;
 }
@@ -573,7 +573,7 @@ static int read_body(In *in, OctTree *t, int load, const RadOptions *opt)
     RcBuf hdr = { 0 };
     size_t capfiles = 0;
 
-    if (in_header(in, &hdr, NULL) < 0) {
+    if (in_header(in, &hdr, NULL, 0) < 0) {
         rc_buf_free(&hdr);
         return -1;
     }
