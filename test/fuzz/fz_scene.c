@@ -24,7 +24,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     }
     oct_params_default(&p);
-    p.resolu = 1024;            /* as in fz_obj.c: keeps each run short */
+    p.resolu = 256;             /* as in fz_obj.c: keeps each run short */
     if (oct_build(&t, sc, &p, &err) == 0)
         oct_free(t);
     return 0;
