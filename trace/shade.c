@@ -13,8 +13,9 @@
 ** the top-level sphere, polygon, ring and `source` objects whose material
 ** is light, illum, glow (maxrad > 0) or spotlight — other shapes glow when
 ** seen but cast no light, and sources inside instances are not sources
-** (as in Radiance); one shadow ray per source per hit, no source
-** subdivision (-ds) and no source culling (-dt, -dc); no ambient cache.
+** (as in Radiance); one shadow ray per source per hit unless -dt asks for
+** Radiance-like culling; no source subdivision (-ds), no virtual sources
+** (-dr), no ambient cache.
 */
 #include "trace/light.h"
 
