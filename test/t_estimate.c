@@ -292,8 +292,14 @@ TEST(estimate_sweep_vs_paper)
             double x0 = coord(), x1 = coord(), y0 = coord(), y1 = coord();
             r[i] = (EstRect){ fmin(x0, x1), fmin(y0, y1), fmax(x0, x1), fmax(y0, y1) };
         }
-        if (est_union_area(r, n, &s, &a, &err) < 0) {
-            FAILF("sweep failed");
+        double c;
+        if (est_union_area(r, n, &s, &a, &err) < 0
+            || est_union_area_sweep(r, n, &s, &c, &err) < 0) {
+            FAILF("union area failed");
+            break;
+        }
+        if (!(fabs(a - c) <= 1e-12 * (1 + fabs(a)))) {
+            FAILF("trial %d, %d rects: slabs %.17g sweep %.17g", trial, n, a, c);
             break;
         }
         if (est_union_area_paper(r, n, EST_PAPER_MAXLIST, &b, &err) < 0)
@@ -324,7 +330,8 @@ TEST(estimate_sweep_vs_paper)
 }
 
 /* Many boxes in one cell: the sweep stays exact (a checkerboard of
-** disjoint squares and a copy shifted onto itself). */
+** disjoint squares and a copy of it on top), and agrees with the slab
+** method on random sets of up to 16 (the largest the slabs take). */
 TEST(estimate_sweep_many)
 {
     EstScratch s = { 0 };
@@ -339,6 +346,20 @@ TEST(estimate_sweep_many)
     memcpy(r + n, r, (size_t)n * sizeof *r);
     CHECK(est_union_area(r, 2 * n, &s, &a, &err) == 0);
     CHECK_NEAR(a, 0.5, 1e-15);
+    for (int trial = 0; trial < 500; trial++) {
+        double b, c;
+        n = 3 + (int)(rnd() * 14);
+        for (int i = 0; i < n; i++) {
+            double x0 = coord(), x1 = coord(), y0 = coord(), y1 = coord();
+            r[i] = (EstRect){ fmin(x0, x1), fmin(y0, y1), fmax(x0, x1), fmax(y0, y1) };
+        }
+        CHECK(est_union_area(r, n, &s, &b, &err) == 0);
+        CHECK(est_union_area_sweep(r, n, &s, &c, &err) == 0);
+        if (!(fabs(b - c) <= 1e-12)) {
+            FAILF("trial %d: slabs %.17g, sweep %.17g", trial, b, c);
+            break;
+        }
+    }
     est_scratch_free(&s);
 }
 
