@@ -120,6 +120,26 @@ int study_fig4(const StudyCfg *c, const StudySrc *src, int nsrc, RcBuf *md, RcEr
 int study_views(const StudyCfg *c, const StudySrc *src, int nsrc, RcBuf *md, RcErr *err);
 int study_prediction(const StudyCfg *c, RcBuf *md, RcErr *err);
 
+/* What the parts found, for the README's summary (filled as they run). */
+typedef struct StudySummary {
+    int    have3, have4, havev, havep;
+    /* figure 3: MAPE of each variant against the render, all rays */
+    double mape_cells[SV_N], mape_tests[SV_N], r2_cells[SV_N], r2_tests[SV_N];
+    double mape_cells_rp[SV_N], mape_tests_rp[SV_N];       /* against Radiance */
+    int    best_cells, best_tests, best_cells_rp, best_tests_rp;
+    /* per source: mean signed error of the headline estimate (%) */
+    char   name[STUDY_MAXSRC][32];
+    double err_cells[STUDY_MAXSRC], err_tests[STUDY_MAXSRC];
+    int    nsrc;
+    /* figure 4 */
+    double light_slope, light_r2, spec_slope, mixed_slope, spec_r2, mixed_r2;
+    /* views: mean and variance of cells/ray, all rays */
+    double vmean[2], vvar[2];
+    /* prediction */
+    int    ok_rays, ok8, okc, ncases;
+} StudySummary;
+StudySummary *study_summary(void);
+
 /* The README's summary of what was found (study_doc.c). */
 void study_findings(const StudyCfg *c, RcBuf *md);
 

@@ -185,6 +185,7 @@ static void score(const StudyRow *rows, int nrows, int v, int ms, int tests, dou
 
 static void variant_table(const StudyRow *rows, int nrows, RcBuf *md, int tests)
 {
+    StudySummary *sum = study_summary();
     int v, ms, np;
     rc_buf_printf(md, "\n| %s variant | ", tests ? "tests/ray (m̄Ct)" : "cells/ray (Ct)");
     for (ms = 0; ms < MS_N; ms++)
@@ -199,12 +200,47 @@ static void variant_table(const StudyRow *rows, int nrows, RcBuf *md, int tests)
         for (ms = 0; ms < MS_N; ms++) {
             double mape, r2;
             score(rows, nrows, v, ms, tests, &mape, &r2, &np);
+            if (ms == MS_RENDER || ms == MS_RADIANCE) {
+                double *mp = ms == MS_RENDER ? (tests ? sum->mape_tests : sum->mape_cells)
+                                             : (tests ? sum->mape_tests_rp : sum->mape_cells_rp);
+                int *best = ms == MS_RENDER ? (tests ? &sum->best_tests : &sum->best_cells)
+                                            : (tests ? &sum->best_tests_rp : &sum->best_cells_rp);
+                mp[v] = np ? mape : NAN;
+                if (ms == MS_RENDER)
+                    (tests ? sum->r2_tests : sum->r2_cells)[v] = r2;
+                if (np && (v == 0 || !(mp[*best] <= mape)))
+                    *best = v;
+            }
             if (np == 0)
                 rc_buf_puts(md, "– | – | ");
             else
                 rc_buf_printf(md, "%.1f %% | %.3f | ", mape, r2);
         }
         rc_buf_putc(md, '\n');
+    }
+}
+
+/* Per source, the mean signed error of the headline estimate. */
+static void source_table(const StudyRow *rows, int nrows, RcBuf *md)
+{
+    StudySummary *sum = study_summary();
+    int i = 0, j;
+    rc_buf_puts(md, "\n| scene | mean error, cells/ray | mean error, tests/ray |\n|---|---:|---:|\n");
+    sum->nsrc = 0;
+    while (i < nrows && sum->nsrc < STUDY_MAXSRC) {
+        double ec = 0, et = 0;
+        int m = 0;
+        for (j = i; j < nrows && !strcmp(rows[j].name, rows[i].name); j++, m++) {
+            ec += (rows[j].ct8_box - rows[j].tr_cells) / rows[j].tr_cells;
+            et += (rows[j].m_all * rows[j].ct8_box - rows[j].tr_tests) / rows[j].tr_tests;
+        }
+        snprintf(sum->name[sum->nsrc], sizeof sum->name[0], "%s", rows[i].name);
+        sum->err_cells[sum->nsrc] = 100 * ec / m;
+        sum->err_tests[sum->nsrc] = 100 * et / m;
+        rc_buf_printf(md, "| %s | %+.0f %% | %+.0f %% |\n", rows[i].name, 100 * ec / m,
+                      100 * et / m);
+        sum->nsrc++;
+        i = j;
     }
 }
 
@@ -242,6 +278,10 @@ int study_fig3(const StudyCfg *c, const StudyRow *rows, int nrows, RcBuf *md, Rc
                     "*ranks* octrees even when its scale is off).\n");
     variant_table(rows, nrows, md, 0);
     variant_table(rows, nrows, md, 1);
+    rc_buf_puts(md, "\n### Where it fails: mean signed error per scene over its -n values "
+                    "(headline estimate against the render)\n");
+    source_table(rows, nrows, md);
+    study_summary()->have3 = 1;
     rc_buf_puts(md, "\n### Every point (headline estimate: box blocking, 8^-h, m̄ over all "
                     "leaves; measured: the -ab 1 render, all rays)\n");
     scene_table(rows, nrows, md);

@@ -118,6 +118,8 @@ static int fig_lights(const StudyCfg *c, const StudySrc *s, RcBuf *md, RcErr *er
         rc_buf_printf(md, "| %d | %d | %.0f | %.0f | %.2f |\n", k, ns, y[k - 1], ysh[k - 1], cpu);
     }
     r2 = study_r2_line(x, y, MAXLIGHTS, &a, &b);
+    study_summary()->light_slope = b;
+    study_summary()->light_r2 = r2;
     rc_buf_printf(md, "\nLeast squares: rays = %.0f + %.0f × lights, R² = %.5f.\n", a, b, r2);
     ser[0] = (CalSeries){ "all rays", x, y, MAXLIGHTS };
     ser[1] = (CalSeries){ "shadow rays", x, ysh, MAXLIGHTS };
@@ -179,6 +181,8 @@ static int fig_materials(const StudyCfg *c, const StudySrc *s, RcBuf *md, RcErr 
     }
     for (m = 0; m < 2; m++) {
         double r2 = study_r2_line(x[m], y[m], nf, &a, &b);
+        *(m ? &study_summary()->mixed_slope : &study_summary()->spec_slope) = b;
+        *(m ? &study_summary()->mixed_r2 : &study_summary()->spec_r2) = r2;
         rc_buf_printf(md, "\n%s: rays = %.0f + %.0f × fraction, R² = %.4f.", m ? "Mixed" : "Specular",
                       a, b, r2);
     }
@@ -198,7 +202,8 @@ int study_fig4(const StudyCfg *c, const StudySrc *src, int nsrc, RcBuf *md, RcEr
     const StudySrc *crate = find(src, nsrc, "crate"), *balls = find(src, nsrc, "balls");
     if (!crate || !balls)
         return rc_fail(err, NULL, 0, "study: figure 4 needs the crate and balls models");
-    if (fig_lights(c, crate, md, err) < 0)
+    if (fig_lights(c, crate, md, err) < 0 || fig_materials(c, balls, md, err) < 0)
         return -1;
-    return fig_materials(c, balls, md, err);
+    study_summary()->have4 = 1;
+    return 0;
 }

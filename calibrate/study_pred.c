@@ -162,6 +162,11 @@ int study_prediction(const StudyCfg *c, RcBuf *md, RcErr *err)
     }
     rc_buf_printf(&t, "\nWithin target: rays %d of %d cases (±15 %%); CPU seconds, eq 8: %d of %d; "
                   "counts form: %d of %d (±20 %%).\n", ok_rays, total, ok8, total, okc, total);
+    study_summary()->ok_rays = ok_rays;
+    study_summary()->ok8 = ok8;
+    study_summary()->okc = okc;
+    study_summary()->ncases = total;
+    study_summary()->havep = 1;
     if (study_write_file(c, "prediction.md", &t, err) < 0)
         goto done;
     rc_buf_puts(md, "\n#");

@@ -45,10 +45,11 @@ void study_radiance_counts(const StudySrc *s, int n, double *cells, double *test
     *cells = *tests = -1;
     if (s->is_model)
         return;
+    /* s->file is NAME.rad: the octrees are NAME.oct (-n 6) and NAME.nK.oct */
     if (n == 6)
-        snprintf(want, sizeof want, "%s.oct", s->name);
+        snprintf(want, sizeof want, "%.*s.oct", (int)strlen(s->file) - 4, s->file);
     else
-        snprintf(want, sizeof want, "%s.n%d.oct", s->name, n);
+        snprintf(want, sizeof want, "%.*s.n%d.oct", (int)strlen(s->file) - 4, s->file, n);
     snprintf(path, sizeof path, "%s/../render-counts.txt", s->dir);
     if (!(fp = fopen(path, "r")))
         return;

@@ -74,7 +74,7 @@ static int add_fixture(const StudyCfg *c, const char *name, StudySrc *s)
         if (len >= (int)sizeof abs || !exists(abs, file))
             continue;
         memset(s, 0, sizeof *s);
-        snprintf(s->name, sizeof s->name, "%s", name);
+        snprintf(s->name, sizeof s->name, "%s.rad", name);   /* apart from the models */
         snprintf(s->dir, sizeof s->dir, "%s", abs);
         snprintf(s->file, sizeof s->file, "%s", file);
         if (!fixture_view(abs, name, s->view, sizeof s->view))

@@ -113,6 +113,9 @@ int study_views(const StudyCfg *c, const StudySrc *src, int nsrc, RcBuf *md, RcE
         double ma, va, mp, vpv;
         mean_var(vs[m].all, vs[m].n, &ma, &va);
         mean_var(vs[m].prim, vs[m].n, &mp, &vpv);
+        study_summary()->vmean[m] = ma;
+        study_summary()->vvar[m] = va;
+        study_summary()->havev = 1;
         rc_buf_printf(md, "| %s | %d | %.2f | %.2f | %.3f | %.2f | %.3f | %.2f | %.3f |\n",
                       names[m], vs[m].n, vs[m].ct, ma, va, mp, vpv, paper_mean[m], paper_var[m]);
     }

@@ -13,6 +13,7 @@
 static const char *palette[] = {
     "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
     "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22",
+    "#000000", "#6b8e23", "#00008b", "#ff1493",       /* 12+ series (the study) */
 };
 #define NPAL (sizeof palette / sizeof palette[0])
 
