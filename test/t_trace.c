@@ -816,10 +816,11 @@ TEST(trace_cli_errors)
     char oct[PATH_MAX], cmd[2 * PATH_MAX], *out = NULL, *err = NULL;
     size_t len;
     const char *bad[] = { "-vtx", "-vp 1 2", "-vh wide", "-vth", "-vd 0 0 0", "-x 0",
-                          "-ab -1", "-vf /nonexistent.vf", "-bogus" };
+                          "-ab -1", "-vf /nonexistent.vf", "-bogus", "-o x.jpg", "-dt 2" };
     const char *msg[] = { "view: bad option", "view: bad option", "view: bad option",
                           "view: bad option", "view: zero view direction", "-x",
-                          "-ab", "nonexistent.vf", "unknown option" };
+                          "-ab", "nonexistent.vf", "unknown option", "unknown image type",
+                          "-dt" };
     snprintf(cmd, sizeof cmd, "'%s' trace -h", tst_raycost());
     CHECK_EQ_INT(tst_run(cmd, &out, &len, &err), 0);
     CHECK(out && strstr(out, "usage: raycost trace"));

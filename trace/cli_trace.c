@@ -141,6 +141,8 @@ static int parse(Opts *o, int argc, char **argv, RcErr *err)
     }
     if (!o->scene)
         return rc_fail(err, NULL, 0, "trace: no scene given (try -h)");
+    if (o->out && !trc_image_type_known(o->out))
+        return rc_fail(err, o->out, 0, "unknown image type (use .hdr, .pic, .unf or .ppm)");
     return 0;
 }
 

@@ -149,12 +149,18 @@ static int has_ext(const char *path, const char *ext)
     return n > k && !strcasecmp(path + n - k, ext);
 }
 
+int trc_image_type_known(const char *path)
+{
+    return has_ext(path, ".ppm") || has_ext(path, ".hdr") || has_ext(path, ".pic") ||
+           has_ext(path, ".unf");
+}
+
 int trc_image_write(const TrcImage *img, const char *path, const TrcView *v,
                     const char *cmdline, int flat, RcErr *err)
 {
     int ppm = has_ext(path, ".ppm"), rc;
     FILE *fp;
-    if (!ppm && !has_ext(path, ".hdr") && !has_ext(path, ".pic") && !has_ext(path, ".unf"))
+    if (!trc_image_type_known(path))
         return rc_fail(err, path, 0, "unknown image type (use .hdr, .pic, .unf or .ppm)");
     if (!(fp = fopen(path, "wb")))
         return rc_fail(err, path, 0, "cannot write: %s", strerror(errno));

@@ -139,6 +139,8 @@ void trc_image_free(TrcImage *img);
 ** .ppm (P6, tone-mapped).  `cmdline` goes in the header. */
 int  trc_image_write(const TrcImage *img, const char *path, const TrcView *v,
                      const char *cmdline, int flat, RcErr *err);
+/* 0 if trc_image_write does not know the file type of path, else non-zero. */
+int  trc_image_type_known(const char *path);
 int  trc_hdr_write(const TrcImage *img, FILE *fp, const TrcView *v,
                    const char *cmdline, int flat);
 int  trc_ppm_write(const TrcImage *img, FILE *fp);
