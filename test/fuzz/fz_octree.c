@@ -1,7 +1,9 @@
 /* fz_octree.c — libFuzzer target: bytes as a .oct file (tree and frozen
 ** objects loaded; instance files resolve nowhere), then, if it loads, the
-** walk's scene made from it and a few rays traced through it. */
+** walk's scene made from it and a few rays traced through it, and the
+** estimate of it made. */
 #include "trace/trace.h"
+#include "estimate/estimate.h"
 #include "test/fuzz/fzutil.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -20,6 +22,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if ((ts = trc_scene_new(t, &err)) != NULL) {
             fz_trace_cube(ts, t->org, t->size);
             trc_scene_free(ts);
+        }
+        if (t->nnode < 100000) {
+            EstOptions eo;
+            EstResult *r = calloc(1, sizeof *r);
+            est_options_default(&eo);
+            if (r)
+                (void)est_run(t, &eo, r, &err);
+            free(r);
         }
         oct_free(t);
     }
