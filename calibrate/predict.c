@@ -101,19 +101,23 @@ static void probe_specular(const TrcScene *ts, const TrcRay *r0, const EstProbeH
         record(&r, &pr->specular[pr->nspecular_hit++]);
 }
 
-/* One shadow ray from a primary hit toward a random light source. */
+/* One shadow ray from a hit toward a random one of the light sources
+** the tracer would send a shadow ray to from there. */
 static void probe_shadow(const TrcScene *ts, EstProbe *pr, const EstLight *l, int nl,
                          const EstProbeHit *h, uint64_t *g)
 {
-    const EstLight *s;
+    int seen[256], ns = 0, k;
     double d[3];
-    int k;
+    const EstLight *s;
     TrcRay r;
-    if (nl == 0)
+    for (k = 0; k < nl && ns < 256; k++)
+        if (est_light_sees(&l[k], h->p, h->n))
+            seen[ns++] = k;
+    if (ns == 0)
         return;
-    s = &l[(int)(uni(g) * nl) % nl];
+    s = &l[seen[(int)(uni(g) * ns) % ns]];
     for (k = 0; k < 3; k++)
-        d[k] = s->distant ? s->p[k] : s->p[k] - h->p[k];
+        d[k] = s->shape == 2 ? s->n[k] : s->c[k] - h->p[k];
     if (rc_normalize(d) == 0)
         return;
     probe_ray(ts, pr, EST_K_SHADOW, h->p, d, &r);
@@ -160,8 +164,11 @@ int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe
             probe_shadow(ts, pr, lights, nl, h, &g);
             cosine_dir(h->n, &g, d);
             pr->nsecondary++;
-            if (probe_ray(ts, pr, EST_K_DIFFUSE, h->p, d, &r))
-                record(&r, &pr->secondary[pr->nsecondary_hit++]);
+            if (probe_ray(ts, pr, EST_K_DIFFUSE, h->p, d, &r)) {
+                EstProbeHit *h2 = &pr->secondary[pr->nsecondary_hit++];
+                record(&r, h2);
+                probe_shadow(ts, pr, lights, nl, h2, &g);   /* most shadow rays start here */
+            }
         }
     rc_free(lights);
     return 0;
@@ -217,6 +224,8 @@ int cal_predict(OctTree *t, const EstResult *er, const EstRender *rp, const TrcS
     /* The range: the leave-one-model-out error of the calibration when it
     ** is known, else the ±20 % the issue holds us to. */
     out->rel_err = fit && fit->loo_mape > 0 ? fit->loo_mape / 100.0 : 0.20;
+    if (out->cpu_seconds_counts > 0)
+        out->rel_err = fit->loo_mape_counts > 0 ? fit->loo_mape_counts / 100.0 : 0.20;
     if (out->rel_err < 0.10)
         out->rel_err = 0.10;
     for (k = 0; k < EST_NKINDS; k++)

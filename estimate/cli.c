@@ -13,6 +13,7 @@
 
 #include "estimate/estimate.h"
 #include "estimate/costmap.h"    /* --cost-map, --partition (issue 11) */
+#include "estimate/render.h"     /* -x -y -ab ... : the render prediction (issue 7) */
 
 /* The models engineer's generator; weak so estimate links without it. */
 #if defined(__has_include)
@@ -38,6 +39,7 @@ typedef struct Args {
     char      **inputs;
     int         ninputs;
     EstCostOpts cost;       /* issue 11: costcli.c */
+    EstRenderOpts render;   /* issue 7: render.c */
 } Args;
 
 static int usage(FILE *fp)
@@ -62,7 +64,15 @@ static int usage(FILE *fp)
 "  --model NAME              estimate a built-in model (--scale S, --seed N)\n"
 "  --cost-map FILE           per-cell predicted share of the work (.json or CSV)\n"
 "  --cost-depth D            cost map rows are the subtrees at depth D\n"
-"  --partition P             print a balanced split of the octree into P parts\n");
+"  --partition P             print a balanced split of the octree into P parts\n"
+"\n"
+"Render prediction (issue 7): with any of these, also predict the rays of a\n"
+"`raycost trace` render by kind and its time on this machine:\n"
+"  -x X -y Y -ab N -ad N -lr N -lw W   the render's options (trace's defaults)\n"
+"  -vp -vd -vu -vh -vv -vt -vf ...     its view (a built-in model has its own);\n"
+"                                      with a view, a probe of a few hundred of its\n"
+"                                      rays measures what they hit\n"
+"  -t N                                threads the render will use (default: all)\n");
     return fp == stdout ? 0 : 2;
 }
 
@@ -146,6 +156,10 @@ static int parse(Args *a, int argc, char **argv)
             } else
                 a->seed = (unsigned)v;
             i++;
+        } else if ((k = est_render_parse(&a->render, argc, argv, i)) != 0) {
+            if (k < 0)
+                return 2;
+            i += k - 1;
         } else if ((k = est_costopts_parse(&a->cost, argc, argv, i)) != 0) {
             if (k < 0)
                 return 2;
@@ -248,6 +262,7 @@ int cmd_estimate_main(int argc, char **argv)
     oct_params_default(&a.op);
     est_options_default(&a.eo);
     est_costopts_default(&a.cost);
+    est_render_default(&a.render);
     a.scale = 1.0;
     a.seed = 1;
     a.inputs = rc_alloc((size_t)(argc > 0 ? argc : 1) * sizeof *a.inputs);
@@ -266,6 +281,8 @@ int cmd_estimate_main(int argc, char **argv)
         goto fail;
     r.read_seconds = rc_now() - t0;
     rc = est_run(t, &a.eo, &r, &err);
+    if (rc == 0 && a.render.on)
+        rc = est_render_predict(&a.render, t, &r, a.model, a.calib, &err);
     if (rc == 0 && (a.cost.map || a.cost.parts))
         rc = est_costmap_run(&a.cost, t, a.json, &err) < 0 ? -1 : 0;
     oct_free(t);
@@ -274,6 +291,8 @@ int cmd_estimate_main(int argc, char **argv)
     if (a.json) {
         RcBuf b = { 0 };
         est_report_json(&b, &r);
+        if (a.render.on)
+            est_render_json(&b, &a.render);
         if (b.oom) {
             rc_buf_free(&b);
             rc_fail(&err, NULL, 0, "memory limit reached (report)");
@@ -281,8 +300,11 @@ int cmd_estimate_main(int argc, char **argv)
         }
         fwrite(b.s, 1, b.len, stdout);
         rc_buf_free(&b);
-    } else
+    } else {
         est_report_text(stdout, &r);
+        if (a.render.on)
+            est_render_text(stdout, &a.render, &r);
+    }
     rc_free(a.inputs);
     return fflush(stdout) == 0 ? 0 : 1;
 fail:

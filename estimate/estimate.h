@@ -256,12 +256,15 @@ typedef struct EstProbe {
 } EstProbe;
 
 /* The light sources the tracer will find (light, illum, spotlight, glow
-** with a radius; spheres, polygons, rings, distant sources): a point on
-** each (centre), or its direction for a distant one.  rc_free(*out). */
+** with a radius; spheres, polygons, rings, distant sources).  rc_free(*out). */
 typedef struct EstLight {
-    int    distant;
-    double p[3];
+    int    shape;               /* 0 sphere, 1 flat (polygon/ring), 2 distant */
+    double c[3], n[3], r;       /* centre, normal (flat) or direction (distant), radius */
+    double maxrad;              /* glow reach (0 = unlimited) */
+    double spotdir[3], spotcos; /* spotlight cone (spotcos < -1: none) */
 } EstLight;
+/* Would the tracer send a shadow ray to l from point p with normal n? */
+int est_light_sees(const EstLight *l, const double p[3], const double n[3]);
 int est_light_points(const OctTree *t, EstLight **out, int *n, RcErr *err);
 
 /* Predict the rays of a `raycost trace` render of tree t (objects loaded)

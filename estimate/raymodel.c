@@ -224,12 +224,7 @@ static int collect(OctTree *t, Mix *mx, double scale2, int32_t override,
 
 /* ---- light sources and the shadow rays a surface point sends ----------- */
 
-typedef struct Light {
-    int    shape;               /* 0 sphere, 1 flat (polygon/ring), 2 distant */
-    double c[3], n[3], r;       /* centre, normal (flat), radius (sphere) */
-    double maxrad;              /* glow reach (0 = unlimited) */
-    double spotdir[3], spotcos; /* spotlight cone (spotcos < -1: none) */
-} Light;
+typedef EstLight Light;     /* estimate.h */
 
 static int find_lights(const RadScene *sc, Light **out, int *nout)
 {
@@ -357,6 +352,24 @@ static int sample_point(const Surface *s, uint64_t *g, double p[3], double n[3])
     }
 }
 
+int est_light_sees(const EstLight *l, const double p[3], const double n[3])
+{
+    double d[3], dist;
+    if (l->shape == 2)
+        return rc_dot(l->n, n) > 0;
+    d[0] = l->c[0] - p[0]; d[1] = l->c[1] - p[1]; d[2] = l->c[2] - p[2];
+    dist = rc_normalize(d);
+    if (dist <= RC_FTINY || (l->shape == 0 && dist <= l->r))
+        return 0;
+    if (l->shape == 1 && -rc_dot(d, l->n) <= 0)
+        return 0;               /* behind a flat emitter */
+    if (l->maxrad > 0 && dist > l->maxrad)
+        return 0;
+    if (l->spotcos > -1.5 && -rc_dot(d, l->spotdir) < l->spotcos)
+        return 0;
+    return rc_dot(d, n) > 0 || (l->shape == 0 && rc_dot(d, n) > -l->r / dist);
+}
+
 /* Sources that would get a shadow ray from point p with normal n (front
 ** side = the side facing `centre`, where a viewer inside the scene is). */
 static int lights_seen(const Light *l, int nl, const double p[3], double n[3],
@@ -366,26 +379,8 @@ static int lights_seen(const Light *l, int nl, const double p[3], double n[3],
     int k, cnt = 0;
     if (rc_dot(tc, n) < 0)
         n[0] = -n[0], n[1] = -n[1], n[2] = -n[2];
-    for (k = 0; k < nl; k++) {
-        double d[3], dist;
-        if (l[k].shape == 2) {
-            if (rc_dot(l[k].n, n) > 0)
-                cnt++;
-            continue;
-        }
-        d[0] = l[k].c[0] - p[0]; d[1] = l[k].c[1] - p[1]; d[2] = l[k].c[2] - p[2];
-        dist = rc_normalize(d);
-        if (dist <= RC_FTINY || (l[k].shape == 0 && dist <= l[k].r))
-            continue;
-        if (l[k].shape == 1 && -rc_dot(d, l[k].n) <= 0)
-            continue;           /* behind a flat emitter */
-        if (l[k].maxrad > 0 && dist > l[k].maxrad)
-            continue;
-        if (l[k].spotcos > -1.5 && -rc_dot(d, l[k].spotdir) < l[k].spotcos)
-            continue;
-        if (rc_dot(d, n) > 0 || (l[k].shape == 0 && rc_dot(d, n) > -l[k].r / dist))
-            cnt++;
-    }
+    for (k = 0; k < nl; k++)
+        cnt += est_light_sees(&l[k], p, n);
     return cnt;
 }
 
@@ -580,26 +575,12 @@ static int probe_classes(const OctTree *t, const EstProbeHit *hit, int n, Class 
 
 int est_light_points(const OctTree *t, EstLight **out, int *nout, RcErr *err)
 {
-    Light *l;
-    int n, i;
     *out = NULL;
     *nout = 0;
     if (t->scene == NULL)
         return 0;
-    if (find_lights(t->scene, &l, &n) < 0)
+    if (find_lights(t->scene, out, nout) < 0)
         return rc_fail(err, NULL, 0, "memory limit reached");
-    if (n == 0)
-        return 0;
-    if (!(*out = rc_calloc((size_t)n, sizeof **out))) {
-        rc_free(l);
-        return rc_fail(err, NULL, 0, "memory limit reached");
-    }
-    for (i = 0; i < n; i++) {
-        (*out)[i].distant = l[i].shape == 2;
-        memcpy((*out)[i].p, l[i].shape == 2 ? l[i].n : l[i].c, sizeof l[i].c);
-    }
-    *nout = n;
-    rc_free(l);
     return 0;
 }
 
