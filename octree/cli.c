@@ -109,7 +109,8 @@ static int parse_args(int argc, char **argv, OconvArgs *a)
 /* -i: the old octree, its objects re-read, tree ready for insertion. */
 static int oconv_old(const OconvArgs *a, const RadOptions *opt, OctTree **t, RcErr *err)
 {
-    if (oct_read(t, a->old, 2, opt, err) < 0)
+    /* everything of the old tree; of its instances only the cubes */
+    if (oct_read_shared(t, a->old, 2, 0, opt, NULL, err) < 0)
         return -1;
     if ((*t)->frozen && !a->p.frozen)
         rc_warn(a->old, 0, "frozen octree");

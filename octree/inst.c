@@ -176,7 +176,7 @@ static int file_load(OctTree *t, OctFile *f, size_t fi, int mesh, int load,
         rc = oct_mesh_load(f, path, load, err);
     } else {
         OctTree *ot = NULL;
-        rc = oct_read_shared(&ot, path, load, &t->scene->opt, fs, err);
+        rc = oct_read_shared(&ot, path, load, load, &t->scene->opt, fs, err);
         f = &fs->f[fi];             /* the table may have moved */
         if (rc == 0) {
             OctTree *old = f->oct;

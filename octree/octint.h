@@ -139,8 +139,11 @@ void oct_cache_free(struct OctCache *c);
 /* Load every instance/mesh the tree's objects name (load as in oct_read). */
 int  oct_load_instances(OctTree *t, int load, RcErr *err);
 
-/* Reader with a shared file table (for nested instances). */
-int  oct_read_shared(OctTree **out, const char *path, int load, const RadOptions *opt,
+/* Reader with a shared file table (for nested instances).  With load 2
+** the instances and meshes its objects name are loaded at inst_load
+** (oconv -i needs only their cubes: 0). */
+int  oct_read_shared(OctTree **out, const char *path, int load, int inst_load,
+                     const RadOptions *opt,
                      OctFiles *shared, RcErr *err);
 
 /* Mesh hook: the mesh code (octree/mesh*.c) defines this to load the

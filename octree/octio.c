@@ -628,7 +628,8 @@ static int read_body(In *in, OctTree *t, int load, const RadOptions *opt)
     return 0;
 }
 
-int oct_read_shared(OctTree **out, const char *path, int load, const RadOptions *opt,
+int oct_read_shared(OctTree **out, const char *path, int load, int inst_load,
+                    const RadOptions *opt,
                     OctFiles *shared, RcErr *err)
 {
     OctTree *t;
@@ -657,7 +658,7 @@ int oct_read_shared(OctTree **out, const char *path, int load, const RadOptions 
     rc_free(in);
     if (rc == 0 && shared && oct_cache_attach(t, shared, err) < 0)
         rc = -1;
-    if (rc == 0 && load >= 2 && oct_load_instances(t, load, err) < 0)
+    if (rc == 0 && load >= 2 && oct_load_instances(t, inst_load, err) < 0)
         rc = -1;
     if (rc < 0) {
         oct_free(t);
@@ -669,5 +670,5 @@ int oct_read_shared(OctTree **out, const char *path, int load, const RadOptions 
 
 int oct_read(OctTree **out, const char *path, int load, const RadOptions *opt, RcErr *err)
 {
-    return oct_read_shared(out, path, load, opt, NULL, err);
+    return oct_read_shared(out, path, load, load, opt, NULL, err);
 }
