@@ -384,10 +384,22 @@ TEST(hardening_ray_lines)
     check_run(t, "long ray line", st, err, "stdin:1");
     CHECK(st != 0 && err && strstr(err, "too long"));
     free(err);
-    write_file(in, "nan nan nan 1 0 0\n0 0 0 inf 0 0\n1e308 1e308 1e308 -1 -1 -1\n"
-               "0 0 0 0 0 0\n0x10 0 0 -1 0 0\n");
+    /* nan and inf are refused (they would give nonsense, not an error) */
+    write_file(in, "0 0 10 0 0 -1\nnan 0 0 1 0 0\n");
+    st = run_argv(argv, in, NULL, NULL, &err);
+    check_run(t, "nan ray", st, err, "stdin:2");
+    CHECK(st != 0 && err && strstr(err, "finite"));
+    free(err);
+    write_file(in, "0 0 0 -inf 0 0\n");
+    st = run_argv(argv, in, NULL, NULL, &err);
+    CHECK(st != 0 && err && strstr(err, "stdin:1"));
+    free(err);
+    /* huge, zero and overflowing directions: misses, with a warning */
+    write_file(in, "1e308 1e308 1e308 -1 -1 -1\n0 0 0 0 0 0\n0 0 0 1e200 1e200 0\n"
+               "0x10 0 0 -1 0 0\n");
     st = run_argv(argv, in, NULL, NULL, &err);
     check_run(t, "odd numbers", st, err, "stdin");
+    CHECK(st == 0 && err && strstr(err, "2 rays with zero direction"));
     free(err);
 }
 

@@ -5,6 +5,7 @@
 ** printed in input order.
 */
 #include <errno.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -52,7 +53,8 @@ static void trace_range(Job *j)
         Res *o = &b->out[i];
         memset(&o->c, 0, sizeof o->c);
         o->name = "*";
-        if (trc_ray_init(&r, b->in[i], b->in[i] + 3) == 0.0) {
+        double len = trc_ray_init(&r, b->in[i], b->in[i] + 3);
+        if (len == 0.0 || !isfinite(len)) {     /* inf: |d|^2 overflowed */
             j->zero++;
             o->dist = RC_FHUGE;
             continue;
@@ -111,8 +113,8 @@ static int parse_line(char *s, double v[6])
     for (int i = 0; i < 6; i++) {
         errno = 0;
         v[i] = strtod(p, &e);
-        if (e == p || (*e && !strchr(" \t\r\n", *e)))
-            return -1;
+        if (e == p || (*e && !strchr(" \t\r\n", *e)) || !isfinite(v[i]))
+            return -1;          /* nan/inf would give nonsense, not an error */
         p = e;
     }
     while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')
@@ -197,7 +199,7 @@ static int run_rays(const TrcScene *sc, FILE *fp, int names, int nthr, RcErr *er
             int k = parse_line(line, in[b.n]);
             if (k < 0) {
                 rc = rc_fail(err, "stdin", (int)lineno,
-                             "expected six numbers 'ox oy oz dx dy dz'");
+                             "expected six finite numbers 'ox oy oz dx dy dz'");
                 goto done;
             }
             if (k == 0)
@@ -217,7 +219,8 @@ static int run_rays(const TrcScene *sc, FILE *fp, int names, int nthr, RcErr *er
     if (fflush(stdout) != 0 || ferror(stdout))
         rc = rc_fail(err, NULL, 0, "cannot write the output");
     if (zero)
-        rc_warn(NULL, 0, "%ld rays with zero direction (counted as misses)", zero);
+        rc_warn(NULL, 0, "%ld rays with zero direction (or too long to normalise; "
+                "counted as misses)", zero);
     double dt = ttrace, n = nray ? (double)nray : 1.0;
     fprintf(stderr, "raycost rays: %zu rays, %.3f cells/ray, %.3f full cells/ray, "
             "%.3f tests/ray, %.0f rays/s tracing (%d thread%s)\n", nray, tot.cells / n,
