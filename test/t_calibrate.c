@@ -3,6 +3,7 @@
 #include "calibrate/calibrate.h"
 #include <math.h>
 #include <stdio.h>
+#include <math.h>
 #include <string.h>
 #include <stdlib.h>
 
@@ -115,4 +116,66 @@ TEST(calibrate_svg_scatter)
     CHECK_EQ_INT(count(svg, "<circle"), 3 + 2 + 2);
     CHECK(strstr(svg, "office") && strstr(svg, "MAPE="));
     free(svg);
+}
+
+/* Number after "key": in a JSON text (first occurrence after `from`). */
+static double json_num(const char *s, const char *key)
+{
+    char pat[64];
+    const char *p;
+    snprintf(pat, sizeof pat, "\"%s\": ", key);
+    p = s ? strstr(s, pat) : NULL;
+    return p ? atof(p + strlen(pat)) : -1;
+}
+
+/* The ray-count model against the tracer it models: the rays `raycost
+** estimate -x -y -ab -ad` predicts for a model's view and what `raycost
+** trace` then spawns on the same octree must agree within the issue's
+** 15 %.  (Both come from our code, but the prediction never runs the
+** render: it is the model being checked, not a copy of the count.) */
+TEST(calibrate_ray_model_predicts_trace)
+{
+    static const char *const models[] = { "office", "balls", "crate", "teapot" };
+    char cmd[4096], *out = NULL, *view = NULL, *p;
+    size_t k;
+    for (k = 0; k < sizeof models / sizeof models[0]; k++) {
+        double pred, meas;
+        int ab;
+        snprintf(cmd, sizeof cmd, "%s model %s -s 0.25 --view", tst_raycost(), models[k]);
+        if (tst_run(cmd, &view, NULL, NULL) != 0 || !view) {
+            FAILF("%s: no view", models[k]);
+            free(view);
+            continue;
+        }
+        if ((p = strchr(view, '\n')))
+            *p = '\0';
+        snprintf(cmd, sizeof cmd, "cd %s && %s model %s -s 0.25 > m.rad && %s oconv -f m.rad > m.oct",
+                 tst_tmpdir(), tst_raycost(), models[k], tst_raycost());
+        CHECK(tst_run(cmd, NULL, NULL, NULL) == 0);
+        for (ab = 0; ab <= 1; ab++) {
+            snprintf(cmd, sizeof cmd, "cd %s && RAYCOST_CALIB=none.json %s estimate m.oct %s -x 40 -y 40 -ab %d -ad 8 "
+                     "--json", tst_tmpdir(), tst_raycost(), view, ab);
+            if (tst_run(cmd, &out, NULL, NULL) != 0) {
+                FAILF("%s: %s failed", models[k], cmd);
+                free(out);
+                continue;
+            }
+            pred = json_num(strstr(out, "\"render\""), "rays");
+            free(out);
+            snprintf(cmd, sizeof cmd, "cd %s && %s trace m.oct %s -x 40 -y 40 -ab %d -ad 8 "
+                     "--json -q -t 1", tst_tmpdir(), tst_raycost(), view, ab);
+            if (tst_run(cmd, &out, NULL, NULL) != 0) {
+                FAILF("%s: %s failed", models[k], cmd);
+                free(out);
+                continue;
+            }
+            meas = json_num(out, "rays");
+            free(out);
+            tst_note(t, "%s -ab %d: predicted %.0f rays, traced %.0f (%+.1f %%)", models[k], ab,
+                     pred, meas, 100 * (pred - meas) / meas);
+            if (!(meas > 0 && fabs(pred - meas) <= 0.15 * meas))
+                FAILF("%s -ab %d: predicted %.0f rays, traced %.0f", models[k], ab, pred, meas);
+        }
+        free(view);
+    }
 }
