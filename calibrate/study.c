@@ -139,7 +139,8 @@ static void intro(const StudyCfg *c, const StudySrc *src, int nsrc, RcBuf *md)
                   "(rpict 48x48 -ab 1 -ad 64, fixtures' render-counts.txt).\n\n"
                   "Files: `data.csv` (one row per scene and -n), `fig3-traversal.svg`, "
                   "`fig3-tests.svg` (estimate vs the render), `fig3-traversal-random.svg`, "
-                  "`fig3-tests-random.svg` (estimate vs random rays), `fig4-lights.svg`, "
+                  "`fig3-tests-random.svg` (estimate vs random rays), `fig3-traversal-4h.svg`, "
+                  "`fig3-tests-4h.svg` (the 4^-h variants), `fig4-lights.svg`, "
                   "`fig4-materials.svg`, `prediction.md`.\n",
                   c->tr_res, c->tr_res, c->tr_ad, c->nrandom);
 }

@@ -81,6 +81,7 @@ typedef struct StudyRow {
     double p8_box, p4_box, p8_area, p4_area;
     double ct8_box, ct4_box, ct8_area, ct4_area;
     double m_all, m_full;
+    double m4_all, m4_full;     /* m̄ weighted 4^-h (leaf surface), all / full leaves */
     double est_cpu;
     /* the low-resolution render, all rays and primary rays alone */
     double tr_rays, tr_cells, tr_tests, tr_pcells, tr_ptests, tr_cpu;
@@ -100,7 +101,9 @@ void study_radiance_counts(const StudySrc *s, int n, double *cells, double *test
 
 /* Estimated figures of a row by variant (figure 3 and the variant table). */
 enum { SV_BOX8_ALL, SV_BOX4_ALL, SV_AREA8_ALL, SV_AREA4_ALL,
-       SV_BOX8_FULL, SV_BOX4_FULL, SV_AREA8_FULL, SV_AREA4_FULL, SV_N };
+       SV_BOX8_FULL, SV_BOX4_FULL, SV_AREA8_FULL, SV_AREA4_FULL,
+       SV_BOX8_ALL4, SV_BOX4_ALL4, SV_AREA8_ALL4, SV_AREA4_ALL4,
+       SV_BOX8_FULL4, SV_BOX4_FULL4, SV_AREA8_FULL4, SV_AREA4_FULL4, SV_N };
 extern const char *const study_variant_name[SV_N];
 double study_est_cells(const StudyRow *r, int v);
 double study_est_tests(const StudyRow *r, int v);

@@ -20,7 +20,8 @@ static const char *cells_name(int v)
 {
     static char buf[SV_N][32];
     const char *nm = study_variant_name[v];
-    snprintf(buf[v], sizeof buf[v], "%.*s", (int)(strstr(nm, ", m ") - nm), nm);
+    const char *m = strstr(nm, ", m");
+    snprintf(buf[v], sizeof buf[v], "%.*s", m ? (int)(m - nm) : (int)strlen(nm), nm);
     return buf[v];
 }
 
@@ -108,12 +109,19 @@ static void fig3_text(const StudySummary *s, RcBuf *md)
                           s->name[i], s->err_cells[i], s->err_tests[i]);
     rc_buf_puts(md, n ? ".\n" : " none.\n");
     balls_text(s, md);
-    rc_buf_puts(md,
-        "- **A better estimator?** The data point to one: count an object once per ray "
-        "(a checked-set correction of m̄, e.g. weighting each leaf's objects by how many "
-        "leaves each object occupies) and weight p̄ by 4^-h.  We did not add it to "
-        "estimate/ in this round; the variant table below shows 4^-h with m̄ over all "
-        "leaves as the best of the paper's readings.\n");
+    rc_buf_printf(md,
+        "- **A better estimator falls out of the data.**  The paper averages m̄ over "
+        "leaves unweighted, while eq 4 weighs a leaf by 4^-h, how often a ray spread "
+        "uniformly enters it.  Weighting m̄ the same way (m̄₄ = Σ n 4^-h / Σ 4^-h over all "
+        "leaves; column m4_all) and p̄ by 4^-h gives a mean absolute error in tests per ray "
+        "of %.0f %% against the render (paper's reading: %.0f %%) and %.0f %% against "
+        "Radiance (paper's reading: %.0f %%): the small, "
+        "crowded leaves round surfaces no longer dominate m̄, which is also what the "
+        "checked set does to the real count.  Plots: fig3-traversal-4h.svg, "
+        "fig3-tests-4h.svg.  It is computed in the study (calibrate/study_row.c); it is "
+        "not yet an option of `raycost estimate`.\n",
+        s->mape_tests[SV_BOX4_ALL4], s->mape_tests[SV_BOX8_ALL],
+        s->mape_tests_rp[SV_BOX4_ALL4], s->mape_tests_rp[SV_BOX8_ALL]);
 }
 
 void study_findings(const StudyCfg *c, RcBuf *md)

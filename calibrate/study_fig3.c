@@ -13,6 +13,8 @@
 const char *const study_variant_name[SV_N] = {
     "box, 8^-h, m all", "box, 4^-h, m all", "area, 8^-h, m all", "area, 4^-h, m all",
     "box, 8^-h, m full", "box, 4^-h, m full", "area, 8^-h, m full", "area, 4^-h, m full",
+    "box, 8^-h, m4 all", "box, 4^-h, m4 all", "area, 8^-h, m4 all", "area, 4^-h, m4 all",
+    "box, 8^-h, m4 full", "box, 4^-h, m4 full", "area, 8^-h, m4 full", "area, 4^-h, m4 full",
 };
 
 double study_est_cells(const StudyRow *r, int v)
@@ -27,7 +29,14 @@ double study_est_cells(const StudyRow *r, int v)
 
 double study_est_tests(const StudyRow *r, int v)
 {
-    return (v < 4 ? r->m_all : r->m_full) * study_est_cells(r, v);
+    double m;
+    switch (v / 4) {
+    case 0: m = r->m_all; break;
+    case 1: m = r->m_full; break;
+    case 2: m = r->m4_all; break;
+    default: m = r->m4_full; break;
+    }
+    return m * study_est_cells(r, v);
 }
 
 double study_mape(const double *est, const double *meas, int n)
@@ -91,7 +100,7 @@ int study_write_csv(const StudyCfg *c, const StudyRow *rows, int nrows, RcErr *e
                     "ct8_box,ct4_box,ct8_area,ct4_area,m_all,m_full,mct,est_cpu,"
                     "trace_rays,trace_cells,trace_tests,trace_primary_cells,"
                     "trace_primary_tests,trace_cpu,random_cells,random_tests,random_hit,"
-                    "radiance_cells,radiance_tests\n");
+                    "radiance_cells,radiance_tests,m4_all,m4_full\n");
     for (i = 0; i < nrows; i++) {
         const StudyRow *r = &rows[i];
         rc_buf_printf(&b, "%s,%s,%d,%ld,%ld,%ld", r->kind, r->name, r->n, r->objects,
@@ -106,6 +115,8 @@ int study_write_csv(const StudyCfg *c, const StudyRow *rows, int nrows, RcErr *e
         num(&b, r->rnd_cells); num(&b, r->rnd_tests); num(&b, r->rnd_hit);
         num(&b, r->rp_cells >= 0 ? r->rp_cells : NAN);
         num(&b, r->rp_tests >= 0 ? r->rp_tests : NAN);
+        num(&b, r->m4_all);
+        num(&b, r->m4_full);
         rc_buf_putc(&b, '\n');
     }
     rc = study_write_file(c, "data.csv", &b, err);
@@ -270,7 +281,11 @@ int study_fig3(const StudyCfg *c, const StudyRow *rows, int nrows, RcBuf *md, Rc
         plot(c, rows, nrows, 0, SV_BOX8_ALL, MS_RANDOM, "fig3-traversal-random.svg",
              "Traversal cost, estimate vs random rays", err) < 0 ||
         plot(c, rows, nrows, 1, SV_BOX8_ALL, MS_RANDOM, "fig3-tests-random.svg",
-             "Intersection tests, estimate vs random rays", err) < 0)
+             "Intersection tests, estimate vs random rays", err) < 0 ||
+        plot(c, rows, nrows, 0, SV_BOX4_ALL, MS_RENDER, "fig3-traversal-4h.svg",
+             "Traversal cost, Ct with p̄ weighted 4^-h, vs render", err) < 0 ||
+        plot(c, rows, nrows, 1, SV_BOX4_ALL4, MS_RENDER, "fig3-tests-4h.svg",
+             "Tests, m̄ and p̄ weighted 4^-h, vs render", err) < 0)
         return -1;
     rc_buf_puts(md, "\n### Variants of the estimator\n\nMean absolute percentage error of the "
                     "estimate against each measurement over every (scene, -n) point, and r² "

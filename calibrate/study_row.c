@@ -65,6 +65,35 @@ void study_radiance_counts(const StudySrc *s, int n, double *cells, double *test
     fclose(fp);
 }
 
+/* m̄ weighted by leaf surface, 4^-h: the weight eq 4 gives a leaf, which
+** is how often a uniformly spread ray enters it. */
+typedef struct M4 {
+    double w, nw, wf, nwf;
+} M4;
+
+static int m4_leaf(void *ctx, int depth, const double org[3], double size, const int32_t *set,
+                   int n)
+{
+    M4 *a = ctx;
+    double w = ldexp(1.0, -2 * depth);
+    (void)org, (void)size, (void)set;
+    a->w += w;
+    a->nw += n * w;
+    if (n > 0) {
+        a->wf += w;
+        a->nwf += n * w;
+    }
+    return 0;
+}
+
+static void fill_m4(StudyRow *row, const OctTree *t)
+{
+    M4 a = { 0, 0, 0, 0 };
+    oct_leaves(t, m4_leaf, &a);
+    row->m4_all = a.w > 0 ? a.nw / a.w : 0;
+    row->m4_full = a.wf > 0 ? a.nwf / a.wf : 0;
+}
+
 static void fill_estimate(StudyRow *row, const EstResult *er)
 {
     const EstVariant *b = &er->var[EST_M_BOX], *a = &er->var[EST_M_SURFACE];
@@ -123,6 +152,7 @@ int study_row(const StudyCfg *c, const StudySrc *s, int n, StudyRow *row, RcErr 
     if (est_run(t, &eo, &er, err) < 0)
         goto done;
     fill_estimate(row, &er);
+    fill_m4(row, t);
     if (!(ts = trc_scene_new(t, err)))
         goto done;
     if (study_render(t, ts, s->view, c->tr_res, 1, c->tr_ad, c->nthreads, &res, err) < 0)

@@ -12,7 +12,7 @@ static const char *const columns =
     "ct8_box,ct4_box,ct8_area,ct4_area,m_all,m_full,mct,est_cpu,"
     "trace_rays,trace_cells,trace_tests,trace_primary_cells,"
     "trace_primary_tests,trace_cpu,random_cells,random_tests,random_hit,"
-    "radiance_cells,radiance_tests";
+    "radiance_cells,radiance_tests,m4_all,m4_full";
 
 /* --quick's design: these -n values, these fixture scenes (when present). */
 static const int quick_n[] = { 2, 6 };
@@ -135,6 +135,8 @@ TEST(study_quick_outputs)
     check_svg(t, dir, "fig3-tests.svg", nrows, nseries);
     check_svg(t, dir, "fig3-traversal-random.svg", nrows, nseries);
     check_svg(t, dir, "fig3-tests-random.svg", nrows, nseries);
+    check_svg(t, dir, "fig3-traversal-4h.svg", nrows, nseries);
+    check_svg(t, dir, "fig3-tests-4h.svg", nrows, nseries);
     check_svg(t, dir, "fig4-lights.svg", 8 * 2, 2);         /* 1..8 lights; all, shadow */
     check_svg(t, dir, "fig4-materials.svg", 3 * 2, 2);      /* quick: f = 0, .5, 1 */
     snprintf(path, sizeof path, "%s/README.md", dir);
