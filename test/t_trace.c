@@ -404,6 +404,16 @@ TEST(trace_hdr_roundtrip)
         CHECK(b && !strncmp(b, "P6\n300 3\n255\n", 13) && n == 13 + 300 * 3 * 3);
         free(b);
     }
+    snprintf(path, sizeof path, "%s/rt.png", tst_tmpdir());
+    CHECK_EQ_INT(trc_image_write(&img, path, &v, NULL, 0, &err), 0);
+    {
+        size_t n, raw = 3 * (1 + 300 * 3);
+        unsigned char *b = (unsigned char *)tst_slurp(path, &n);
+        CHECK(b && !memcmp(b, "\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR\0\0\x01\x2c\0\0\0\x03", 24));
+        CHECK(n == 8 + 25 + 12 + 2 + raw + 5 + 4 + 12);
+        CHECK(b && n > 12 && !memcmp(b + n - 8, "IEND", 4));
+        free(b);
+    }
     CHECK(trc_image_write(&img, "x.jpg", &v, NULL, 0, &err) < 0);
     free(img.pix);
     free(dec);

@@ -13,7 +13,7 @@
 static const char usage_text[] =
 "usage: raycost trace [view options] [-x X -y Y] [-ab N] [-ad N] [-lr N] [-lw W]\n"
 "                     [-s seed] [-t threads] [-q] [-w] [--json] scene.oct|scene.rad\n"
-"                     [-o out.hdr|out.ppm]\n"
+"                     [-o out.hdr|out.ppm|out.png]\n"
 "\n"
 "Renders one ray per pixel (pixel centres) with a small ray tracer whose every\n"
 "ray -- primary, shadow, diffuse, specular, transmitted -- goes through the\n"
@@ -35,7 +35,7 @@ static const char usage_text[] =
 "-t N   threads (default: all cores)     -q  no progress line\n"
 "-w     no warnings                      --json  report as one JSON object\n"
 "-o F   write the image: .hdr/.pic (Radiance RGBE, run-length), .unf (flat\n"
-"       RGBE), .ppm (tone-mapped P6)\n"
+"       RGBE), .ppm (tone-mapped P6), .png (tone-mapped)\n"
 "A .rad input is built in memory as oconv would (default -n 6 -r 16384).\n"
 "Patterns and textures are ignored; see docs/trace.md for what is shaded how.\n";
 
@@ -142,7 +142,7 @@ static int parse(Opts *o, int argc, char **argv, RcErr *err)
     if (!o->scene)
         return rc_fail(err, NULL, 0, "trace: no scene given (try -h)");
     if (o->out && !trc_image_type_known(o->out))
-        return rc_fail(err, o->out, 0, "unknown image type (use .hdr, .pic, .unf or .ppm)");
+        return rc_fail(err, o->out, 0, "unknown image type (use .hdr, .pic, .unf, .ppm or .png)");
     return 0;
 }
 

@@ -136,7 +136,7 @@ void trc_image_free(TrcImage *img);
 /* ---- images (hdr.c) ---------------------------------------------------- */
 
 /* Write by extension: .hdr/.pic/.unf (RGBE, run-length encoded unless flat),
-** .ppm (P6, tone-mapped).  `cmdline` goes in the header. */
+** .ppm (P6) or .png (uncompressed), tone-mapped.  `cmdline` goes in the header. */
 int  trc_image_write(const TrcImage *img, const char *path, const TrcView *v,
                      const char *cmdline, int flat, RcErr *err);
 /* 0 if trc_image_write does not know the file type of path, else non-zero. */
@@ -144,6 +144,7 @@ int  trc_image_type_known(const char *path);
 int  trc_hdr_write(const TrcImage *img, FILE *fp, const TrcView *v,
                    const char *cmdline, int flat);
 int  trc_ppm_write(const TrcImage *img, FILE *fp);
+int  trc_png_write(const TrcImage *img, FILE *fp);
 void trc_rgbe_from_color(const float c[3], unsigned char rgbe[4]);
 void trc_color_from_rgbe(const unsigned char rgbe[4], float c[3]);
 
