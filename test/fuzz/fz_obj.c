@@ -16,10 +16,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!path[0])                       /* scratch name, removed at exit */
         snprintf(path, sizeof path, "%s", fz_tmpfile("obj", NULL, 0));
     mesh_build_init(&mb);
-    /* -r 256, not 16384: coincident triangles split down to the
+    /* -r 64, not 16384: coincident triangles split down to the
     ** resolution, work growing as its square (as in Radiance); 16384
     ** makes such inputs take seconds under the sanitizers. */
-    mb.resolu = 256;
+    mb.resolu = 64;
     if (mesh_read_obj(&mb, "fuzz.obj", (const char *)data, size, &err) == 0
         && mb.ntri > 0 && mesh_bounds(&mb, &err) == 0
         && (fp = fopen(path, "wb")) != NULL) {
