@@ -71,7 +71,7 @@ static int prep_object(TrcScene *s, TrcOct *o, OctTree *t, int32_t i, int depth,
         if (!k)
             return rc_fail(err, NULL, 0, "memory limit reached");
         k->c = c;
-        trc_cone_tm(c, ob->type, k->tm);
+        memcpy(k->tm, c->tm, sizeof k->tm);     /* §6.4, made by rad_prepare */
         g->u.cone = k;
         break;
     }

@@ -55,7 +55,6 @@ void trc_oct_setfn(void *ctx, TrcRay *r, const int32_t *ids, int n, TrcCount *cn
 int trc_hit_instance(const TrcOct *o, int32_t idx, TrcRay *r, TrcCount *cnt);
 
 /* Cone family transform (cone.c). */
-void trc_cone_tm(const RadCone *c, int type, double tm[4][4]);
 
 /* Point / direction through a 4x4 row-vector matrix, strict sums (spec). */
 void trc_mult_point(const double m[4][4], const double p[3], double out[3]);
