@@ -35,7 +35,7 @@ struct TrcLeafWork {
 typedef struct Build {
     TrcLeafWork   *lw;
     const TrcTree *src;
-    size_t         nset, capset, capleaf, visited, nnode;
+    size_t         nset, capset, capleaf, caporg, visited, nnode;
     RcErr         *err;
 } Build;
 
@@ -48,11 +48,12 @@ static int add_leaf(Build *b, uint32_t node, const int32_t *ids, int n,
         return rc_fail(b->err, NULL, 0, "leaf work: too many leaves");
     if (rc_grow((void **)&lw->set, &b->capset, b->nset + (size_t)n + 2, sizeof *lw->set) < 0
         || rc_grow((void **)&lw->was_empty, &b->capleaf, (size_t)i + 1, 1) < 0
-        || !(lw->org = rc_realloc(lw->org, (size_t)b->capleaf * sizeof *lw->org)))
+        || rc_grow((void **)&lw->org, &b->caporg, (size_t)i + 1, sizeof *lw->org) < 0)
         return rc_fail(b->err, NULL, 0, "memory limit reached (leaf work)");
     lw->node[node] = OCT_MAKE(OCT_FULL, b->nset);
     lw->set[b->nset] = n + 1;
-    memcpy(lw->set + b->nset + 1, ids, (size_t)n * sizeof *ids);
+    if (n > 0)
+        memcpy(lw->set + b->nset + 1, ids, (size_t)n * sizeof *ids);
     lw->set[b->nset + 1 + n] = lw->base + (int32_t)i;
     b->nset += (size_t)n + 2;
     lw->was_empty[i] = n == 0;
@@ -90,7 +91,7 @@ TrcLeafWork *trc_leafwork_new(const TrcScene *s, RcErr *err)
     const TrcOct *root = trc_scene_root(s);
     const OctTree *t = trc_oct_tree(root);
     TrcLeafWork *lw = rc_calloc(1, sizeof *lw);
-    Build b = { lw, &root->walk, 0, 0, 0, 0, t->nnode, err };
+    Build b = { lw, &root->walk, 0, 0, 0, 0, 0, t->nnode, err };
     if (!lw || !(lw->node = rc_alloc((t->nnode ? t->nnode : 1) * sizeof *lw->node))) {
         rc_free(lw);
         rc_fail(err, NULL, 0, "memory limit reached (leaf work)");
