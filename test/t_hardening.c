@@ -3,6 +3,8 @@
 ** test/fuzz/regress/<target>/ replayed through the command that reads
 ** that kind of input, limits with clear messages, the memory ceiling.
 **
+** Resolutions as in the fuzz targets (oconv -r 256, obj2mesh -r 64):
+** coincident surfaces split down to the resolution.
 ** Commands run with fork/exec (no shell: fuzz inputs become argv words
 ** and file contents verbatim).  A run passes when it exits (no signal,
 ** status < 128), prints no sanitizer report, and a failure says what is
@@ -129,7 +131,7 @@ typedef void (*ReplayFn)(Tst *t, const char *path);
 static void replay_scene(Tst *t, const char *path)
 {
     char *err = NULL;
-    char *argv[] = { (char *)tst_raycost(), "oconv", "-r", "1024", (char *)path, NULL };
+    char *argv[] = { (char *)tst_raycost(), "oconv", "-r", "256", (char *)path, NULL };
     int st = run_argv(argv, NULL, NULL, NULL, &err);
     check_run(t, path, st, err, strrchr(path, '/') + 1);
     free(err);
@@ -193,7 +195,7 @@ static void replay_rays(Tst *t, const char *path)
 static void replay_obj(Tst *t, const char *path)
 {
     char *err = NULL;
-    char *argv[] = { (char *)tst_raycost(), "obj2mesh", "-r", "1024", (char *)path,
+    char *argv[] = { (char *)tst_raycost(), "obj2mesh", "-r", "64", (char *)path,
                      (char *)scratch("out.rtm"), NULL };
     int st = run_argv(argv, NULL, NULL, NULL, &err);
     check_run(t, path, st, err, strrchr(path, '/') + 1);
