@@ -19,17 +19,7 @@
 
 const char *cal_default_path(char *buf, size_t n)
 {
-    const char *e = getenv("RAYCOST_CALIB"), *home;
-    if (e && *e) {
-        snprintf(buf, n, "%s", e);
-        return buf;
-    }
-    if ((e = getenv("XDG_CONFIG_HOME")) && *e)
-        snprintf(buf, n, "%s/raycost/calib.json", e);
-    else if ((home = getenv("HOME")) && *home)
-        snprintf(buf, n, "%s/.config/raycost/calib.json", home);
-    else
-        snprintf(buf, n, ".raycost-calib.json");
+    est_calibration_path(buf, n);       /* one place decides, estimate/machine.c */
     return buf;
 }
 
@@ -72,24 +62,6 @@ int cal_save(const char *path, const CalFit *f, const char *machine, RcErr *err)
     return 0;
 }
 
-/* Find "key": number in a JSON text; 1 if found. */
-static int json_number(const char *text, const char *key, double *v)
-{
-    char pat[80];
-    const char *p;
-    char *end;
-    snprintf(pat, sizeof pat, "\"%s\"", key);
-    p = strstr(text, pat);
-    if (p == NULL)
-        return 0;
-    p += strlen(pat);
-    while (isspace((unsigned char)*p))
-        p++;
-    if (*p++ != ':')
-        return 0;
-    *v = strtod(p, &end);
-    return end != p;
-}
 
 int cal_load(const char *path, CalFit *f, RcErr *err)
 {
@@ -104,14 +76,14 @@ int cal_load(const char *path, CalFit *f, RcErr *err)
         *err = e2;
         return -1;
     }
-    ok = json_number(b.s, "alpha", &f->alpha) && json_number(b.s, "beta", &f->beta);
-    if (json_number(b.s, "r2", &v)) f->r2 = v;
-    if (json_number(b.s, "loo_mape", &v)) f->loo_mape = v;
-    if (json_number(b.s, "a_cells", &v)) f->a_cells = v;
-    if (json_number(b.s, "b_tests", &v)) f->b_tests = v;
-    if (json_number(b.s, "runs", &v)) f->nruns = (int)v;
-    if (json_number(b.s, "c_ray", &v)) f->c_ray = v;
-    if (json_number(b.s, "loo_mape_counts", &v)) f->loo_mape_counts = v;
+    ok = rc_json_number(b.s, "alpha", &f->alpha) && rc_json_number(b.s, "beta", &f->beta);
+    if (rc_json_number(b.s, "r2", &v)) f->r2 = v;
+    if (rc_json_number(b.s, "loo_mape", &v)) f->loo_mape = v;
+    if (rc_json_number(b.s, "a_cells", &v)) f->a_cells = v;
+    if (rc_json_number(b.s, "b_tests", &v)) f->b_tests = v;
+    if (rc_json_number(b.s, "runs", &v)) f->nruns = (int)v;
+    if (rc_json_number(b.s, "c_ray", &v)) f->c_ray = v;
+    if (rc_json_number(b.s, "loo_mape_counts", &v)) f->loo_mape_counts = v;
     rc_buf_free(&b);
     if (!ok || !(f->alpha >= 0) || !(f->beta >= 0))
         return rc_fail(err, path, 0, "damaged calibration file (needs numbers alpha, beta >= 0)");

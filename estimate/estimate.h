@@ -137,6 +137,8 @@ typedef struct EstMachine {
 ** ~/.config/raycost/calib.json, the file calibrate/ writes).  Returns 1
 ** if loaded, 0 if there is none (have = 0, "none"), -1 if damaged. */
 int est_load_calibration(const char *path, EstMachine *m, RcErr *err);
+/* That default place. */
+void est_calibration_path(char *buf, size_t n);
 
 /* ---- the whole estimate ------------------------------------------------ */
 enum { EST_BLOCK_BOX, EST_BLOCK_AREA, EST_BLOCK_PAPER };

@@ -396,3 +396,20 @@ double rc_now(void)
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
+
+int rc_json_number(const char *text, const char *key, double *v)
+{
+    char pat[80];
+    const char *p;
+    char *end;
+    snprintf(pat, sizeof pat, "\"%s\"", key);
+    if (text == NULL || (p = strstr(text, pat)) == NULL)
+        return 0;
+    p += strlen(pat);
+    while (isspace((unsigned char)*p))
+        p++;
+    if (*p++ != ':')
+        return 0;
+    *v = strtod(p, &end);
+    return end != p;
+}

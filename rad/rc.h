@@ -90,6 +90,10 @@ static inline double rc_dot(const double a[3], const double b[3])
 /* Radiance's normalize (spec §6.8): returns the length, 0 leaves v alone. */
 double rc_normalize(double v[3]);
 
+/* The number after "key": in a flat JSON text; 1 if found (small config
+** files only: no nesting is understood). */
+int rc_json_number(const char *text, const char *key, double *v);
+
 /* Wall-clock seconds (monotonic), for reports and benchmarks. */
 double rc_now(void);
 
