@@ -129,6 +129,7 @@ typedef struct StudySummary {
     /* figure 3: MAPE of each variant against the render, all rays */
     double mape_cells[SV_N], mape_tests[SV_N], r2_cells[SV_N], r2_tests[SV_N];
     double mape_cells_rp[SV_N], mape_tests_rp[SV_N];       /* against Radiance */
+    double mape_cells_rnd[SV_N], r2_cells_rnd[SV_N];        /* against random rays */
     int    best_cells, best_tests, best_cells_rp, best_tests_rp;
     /* per source: mean signed error of the headline estimate (%) */
     char   name[STUDY_MAXSRC][32];

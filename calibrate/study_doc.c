@@ -82,6 +82,13 @@ static void fig3_text(const StudySummary *s, RcBuf *md)
         s->mape_cells[SV_BOX8_ALL], s->mape_cells_rp[SV_BOX8_ALL], cells_name(s->best_cells),
         s->mape_cells[s->best_cells], s->mape_cells_rp[s->best_cells]);
     rc_buf_printf(md,
+        "- **Random rays** (origins uniform inside the cube) cross far fewer cells than "
+        "the estimate says (MAPE %.0f %%, box 8^-h; r² %.2f): the estimate describes a ray "
+        "that crosses the scene from outside, while a random ray starts part way through "
+        "and often in open space.  The render is the measurement the estimate should be "
+        "held to, as in the paper.\n",
+        s->mape_cells_rnd[SV_BOX8_ALL], s->r2_cells_rnd[SV_BOX8_ALL]);
+    rc_buf_printf(md,
         "- **8^-h or 4^-h.** Weighting p̄ by 4^-h (cell surface, as the paper's text says) "
         "rather than 8^-h (cell volume, as its eq 6 is printed) gives %.0f %% instead of "
         "%.0f %% (box blocking).  **Box or area blocking** hardly matters: %.0f %% (box) "
@@ -161,11 +168,11 @@ void study_findings(const StudyCfg *c, RcBuf *md)
         rc_buf_printf(md,
             "- **Predicting renders (issue 7).** Leave-one-model-out: rays within ±15 %% in "
             "%d of %d cases; CPU seconds within ±20 %% in %d of %d with eq 8 (α·Ct + "
-            "β·m̄Ct) and %d of %d with the measured-counts form.  Eq 8 inherits the "
-            "estimate's errors: the crate's overestimated Ct drags α down for the other "
-            "models and makes its own prediction several times too high.  The counts form, "
-            "which uses the probe's measured cells and tests, is the one to use; it still "
-            "misses on some models (the per-ray shading cost differs between scenes and "
-            "between -ab 0 and -ab 1 renders).\n",
+            "β·m̄Ct) and %d of %d with the measured-counts form.  Eq 8 has no per-ray "
+            "constant for shading and ray set-up, and it inherits the estimate's errors "
+            "scene by scene (the crate's Ct is about 3 times too high, so its time comes "
+            "out several times too high).  The counts form (a per-ray constant plus the "
+            "probe's measured cells and tests) is the one to use; where it misses (see "
+            "prediction.md) the render is mostly cheaper than predicted.\n",
             s->ok_rays, s->ncases, s->ok8, s->ncases, s->okc, s->ncases);
 }

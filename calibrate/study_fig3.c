@@ -211,6 +211,10 @@ static void variant_table(const StudyRow *rows, int nrows, RcBuf *md, int tests)
         for (ms = 0; ms < MS_N; ms++) {
             double mape, r2;
             score(rows, nrows, v, ms, tests, &mape, &r2, &np);
+            if (ms == MS_RANDOM && !tests) {
+                sum->mape_cells_rnd[v] = mape;
+                sum->r2_cells_rnd[v] = r2;
+            }
             if (ms == MS_RENDER || ms == MS_RADIANCE) {
                 double *mp = ms == MS_RENDER ? (tests ? sum->mape_tests : sum->mape_cells)
                                              : (tests ? sum->mape_tests_rp : sum->mape_cells_rp);
