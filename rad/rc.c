@@ -56,12 +56,24 @@ const char *rc_err_text(const RcErr *e, char *buf, size_t n)
 
 void rc_set_warnings(int on) { warnings_on = on; }
 
+/* Hostile input can provoke a warning per cell or per object (millions:
+** oconv's "set overflow"); past this many only the count goes on. */
+#define RC_MAXWARN 200
+
 void rc_warn(const char *file, int line, const char *fmt, ...)
 {
     va_list ap;
+    static long shown;
     rc_nwarnings++;
     if (!warnings_on)
         return;
+    if (shown >= RC_MAXWARN) {
+        if (shown++ == RC_MAXWARN)
+            fprintf(stderr, "raycost: warning: more than %d warnings; the rest are "
+                    "not shown\n", RC_MAXWARN);
+        return;
+    }
+    shown++;
     if (file && line > 0)
         fprintf(stderr, "%s:%d: warning: ", file, line);
     else if (file)

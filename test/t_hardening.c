@@ -11,7 +11,7 @@
 ** wrong with which input ("file:line: msg" or "file: msg").
 */
 #include "test/tst.h"
-#include "rad/rc.h"
+#include "rad/rad.h"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -525,4 +525,52 @@ TEST(hardening_memory_limit)
     if (run_argv(ok, NULL, NULL, NULL, &err) != 0)
         FAILF("-M 1G: %.300s", err ? err : "");
     free(err);
+}
+
+/* 530 coincident spheres overflow oconv's sets (511) in every leaf: a
+** warning each time, as oconv gives; only the first 200 are printed. */
+TEST(hardening_warning_flood)
+{
+    const char *rad = scratch("flood.rad");
+    char *err = NULL;
+    FILE *fp = fopen(rad, "w");
+    int st, lines = 0;
+    if (!fp) {
+        FAILF("cannot write %s", rad);
+        return;
+    }
+    fputs("void plastic m 0 0 5 1 1 1 0 0\n", fp);
+    for (int i = 0; i < 530; i++)
+        fprintf(fp, "m sphere s%d 0 0 4 0 0 0 1\n", i);
+    fclose(fp);
+    char *argv[] = { (char *)tst_raycost(), "oconv", "-r", "4", (char *)rad, NULL };
+    st = run_argv(argv, NULL, NULL, NULL, &err);
+    check_run(t, "flood.rad", st, err, NULL);
+    for (const char *p = err ? err : ""; *p; p++)
+        lines += *p == '\n';
+    CHECK(strstr(err ? err : "", "set overflow") != NULL);
+    CHECK(strstr(err ? err : "", "the rest are not shown") != NULL);
+    CHECK(lines <= 202);
+    free(err);
+}
+
+/* The total object count limit (RadOptions.max_objects, 50,000,000 by
+** default), small here. */
+TEST(hardening_object_limit)
+{
+    RadOptions opt = { 0, 0, 10 };
+    RadScene *sc = rad_scene_new(&opt);
+    RcErr err;
+    char text[2048] = "void plastic m 0 0 5 1 1 1 0 0\n";
+    for (int i = 0; i < 12; i++)
+        snprintf(text + strlen(text), sizeof text - strlen(text),
+                 "m sphere s%d 0 0 4 %d 0 0 1\n", i, i);
+    if (!sc) {
+        FAILF("no scene");
+        return;
+    }
+    CHECK(rad_read_text(sc, "many.rad", NULL, text, strlen(text), &err) < 0);
+    if (!strstr(err.msg, "too many objects") || err.line != 11)
+        FAILF("wanted too many objects at line 11: %d: %s", err.line, err.msg);
+    rad_scene_free(sc);
 }
