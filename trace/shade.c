@@ -144,10 +144,7 @@ static void shadow(TrcShader *sh, const double org[3], const double dir[3],
         if (target >= 0 && r.surf.oct == st->root && r.surf.idx == target)
             return;
         m = hit_material(&r, &sc);
-        if (mesh_material(sh, &r, &m, &sc) && !m) {
-            cset(T, 0, 0, 0);   /* a void triangle stops the ray */
-            return;
-        }
+        mesh_material(sh, &r, &m, &sc);     /* a void triangle: passed, below */
         switch (m ? m->type : RAD_ANTIMATTER) {
         case RAD_GLASS:
             glass_coefs(m, fabs(r.rod), tr, &refl);
@@ -567,8 +564,13 @@ static void trace_path(TrcShader *sh, int kind, const double org[3], const doubl
         return;
     }
     m = hit_material(&r, &sc);
-    if (mesh_material(sh, &r, &m, &sc) && !m)
-        return;             /* a void triangle is black, as rtrace -ov gives */
+    /* A surface without material, void mesh triangles included, is passed
+    ** through (Radiance's raytrans when rayshade finds no material): rtrace
+    ** -ov then gives what is behind, 0 0 0 if nothing is.  Radiance's own
+    ** render counts of meshes.oct (88,718 rays at -ab 1, its obj2mesh
+    ** meshes having only void triangles) agree with this within 3 %;
+    ** stopping the rays there gives 17,116. */
+    mesh_material(sh, &r, &m, &sc);
     shade_material(sh, kind, &r, m, sc, pa, col, 0);
 }
 
