@@ -3,6 +3,9 @@
 **   --cost-map FILE   per-cell predicted share of the work (.json: JSON, else CSV)
 **   --cost-depth D    one row per subtree at depth D instead of per leaf
 **   --partition P     print a balanced split of the octree into P parts
+**   --cost-model blocked|area   rays stopped by each leaf's blocking factor
+**                     (default), or the plain 4^-h (1 + n) map
+**   --cost-rays N     sample rays of the blocked model (default 4096)
 ** estimate/cli.c hands unknown options here and calls est_costmap_run()
 ** after the estimate.
 */
@@ -16,6 +19,8 @@ void est_costopts_default(EstCostOpts *o)
     o->map = NULL;
     o->depth = -1;
     o->parts = 0;
+    o->area = 0;
+    o->rays = 4096;
 }
 
 static int int_word(const char *s, long lo, long hi, int *v)
@@ -32,11 +37,29 @@ int est_costopts_parse(EstCostOpts *o, int argc, char **argv, int i)
 {
     const char *s = argv[i];
     int isdepth = !strcmp(s, "--cost-depth"), isparts = !strcmp(s, "--partition");
-    if (strcmp(s, "--cost-map") && !isdepth && !isparts)
+    int ismodel = !strcmp(s, "--cost-model"), israys = !strcmp(s, "--cost-rays");
+    if (strcmp(s, "--cost-map") && !isdepth && !isparts && !ismodel && !israys)
         return 0;
     if (i + 1 >= argc) {
         fprintf(stderr, "raycost estimate: %s needs an argument\n", s);
         return -1;
+    }
+    if (ismodel) {
+        if (strcmp(argv[i + 1], "blocked") && strcmp(argv[i + 1], "area")) {
+            fprintf(stderr, "raycost estimate: --cost-model %s: want blocked or area\n",
+                    argv[i + 1]);
+            return -1;
+        }
+        o->area = argv[i + 1][0] == 'a';
+        return 2;
+    }
+    if (israys) {
+        if (!int_word(argv[i + 1], 1, EST_CM_MAXRAYS, &o->rays)) {
+            fprintf(stderr, "raycost estimate: --cost-rays %s: want an integer in 1..%ld\n",
+                    argv[i + 1], EST_CM_MAXRAYS);
+            return -1;
+        }
+        return 2;
     }
     if (!isdepth && !isparts)
         o->map = argv[i + 1];
@@ -81,7 +104,7 @@ static int write_map(const char *path, const EstCostMap *m, const EstPart *parts
     return ok ? 0 : rc_fail(err, path, 0, "write error");
 }
 
-int est_costmap_run(const EstCostOpts *o, const OctTree *t, int json, RcErr *err)
+int est_costmap_run(const EstCostOpts *o, OctTree *t, int json, RcErr *err)
 {
     EstCostMap m;
     EstPart *parts = NULL;
@@ -90,6 +113,8 @@ int est_costmap_run(const EstCostOpts *o, const OctTree *t, int json, RcErr *err
         return 0;
     if (est_costmap_build(t, o->depth, &m, err) < 0)
         return -1;
+    if (!o->area && est_costmap_blocked(t, &m, o->rays, err) < 0)
+        goto done;
     if (o->parts) {
         if (!(parts = rc_calloc((size_t)o->parts, sizeof *parts))) {
             rc_fail(err, NULL, 0, "memory limit reached (partition)");

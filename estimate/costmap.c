@@ -163,7 +163,7 @@ int est_partition(const EstCostMap *m, int nparts, EstPart *parts, RcErr *err)
             p->load += m->cell[row].load;
             row++;
         } while (row < last && (k == nparts - 1 ||
-                 fabs(acc + m->cell[row].load - target) < fabs(acc - target)));
+                 fabs(acc + m->cell[row].load - target) <= fabs(acc - target)));
         if (k == nparts - 1)
             while (row < m->ncell) {
                 p->load += m->cell[row].load;
@@ -239,7 +239,11 @@ void est_costmap_csv(RcBuf *b, const EstCostMap *m, const EstPart *parts, int np
 void est_costmap_json(RcBuf *b, const EstCostMap *m, const EstPart *parts, int nparts)
 {
     char path[32];
-    rc_buf_printf(b, "{\"model\": \"load = 4^-h (1 + n)\", \"depth\": %d, \"leaves\": %ld, "
+    if (m->blocked)
+        rc_buf_printf(b, "{\"model\": \"blocked\", \"rays\": %ld", m->blocked);
+    else
+        rc_buf_puts(b, "{\"model\": \"area\"");
+    rc_buf_printf(b, ", \"depth\": %d, \"leaves\": %ld, "
                   "\"cells\": %ld,\n \"enter\": %.9g, \"tests\": %.9g, \"load\": %.9g,\n"
                   " \"map\": [", m->depth, m->nleaves, m->ncell, m->enter, m->isect, m->load);
     for (long i = 0; i < m->ncell; i++) {
@@ -279,8 +283,12 @@ void est_partition_json(RcBuf *b, const EstCostMap *m, const EstPart *parts, int
 
 void est_partition_text(FILE *fp, const EstCostMap *m, const EstPart *parts, int nparts)
 {
-    fprintf(fp, "partition into %d parts (contiguous leaves in Morton order; load = "
-            "4^-h (1 + n), per ray meeting the cube):\n", nparts);
+    if (m->blocked)
+        fprintf(fp, "partition into %d parts (contiguous leaves in Morton order; load = "
+                "cells + tests per ray, %ld rays stopped by blocking):\n", nparts, m->blocked);
+    else
+        fprintf(fp, "partition into %d parts (contiguous leaves in Morton order; load = "
+                "4^-h (1 + n), per ray meeting the cube):\n", nparts);
     fprintf(fp, "  %4s %10s %10s %10s %10s %12s %8s\n", "part", "cells", "leaf0", "leaf1",
             "leaves", "load", "share");
     for (int k = 0; k < nparts; k++)

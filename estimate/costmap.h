@@ -21,6 +21,7 @@
 
 #define EST_CM_MAXCELLS  (1L << 26)     /* cells in one map */
 #define EST_CM_MAXPARTS  65536
+#define EST_CM_MAXRAYS   (1L << 24)
 
 /* One row of the map: a leaf, or a subtree cut at the chosen depth
 ** (leaves shallower than it are rows of their own).  Rows are in walk
@@ -47,12 +48,20 @@ typedef struct EstCostMap {
     long     nleaves;
     int      depth;             /* the cut depth, -1 = every leaf a row */
     double   enter, isect, load;    /* totals */
+    long     blocked;           /* rays of the blocked model, 0 = 4^-h map */
 } EstCostMap;
 
 /* Build the map of t (depth < 0: one row per leaf).  Checks every
 ** reference of the tree.  0, or -1 with err. */
 int  est_costmap_build(const OctTree *t, int depth, EstCostMap *m, RcErr *err);
 void est_costmap_free(EstCostMap *m);
+
+/* The blocked model (costblock.c): replace the rows' enter/tests/load of
+** a map of t by what nrays sample rays (origins uniform in the cube,
+** directions uniform, a fixed sequence) bring there when each leaf stops
+** a ray crossing it with its blocking factor p (eq 5, box projections).
+** Needs t->scene.  Units: expected leaf visits and tests per ray. */
+int  est_costmap_blocked(OctTree *t, EstCostMap *m, long nrays, RcErr *err);
 
 /* A part of the split: rows [row0, row1), leaves [leaf0, leaf1). */
 typedef struct EstPart {
@@ -78,12 +87,14 @@ typedef struct EstCostOpts {
     const char *map;            /* --cost-map FILE (.json: JSON, else CSV) */
     int         depth;          /* --cost-depth D, -1 = leaves */
     int         parts;          /* --partition P, 0 = none */
+    int         area;           /* --cost-model area: the 4^-h map */
+    int         rays;           /* --cost-rays N for the blocked model */
 } EstCostOpts;
 void est_costopts_default(EstCostOpts *o);
 /* Option at argv[i]: words consumed (1 or 2), 0 if not ours, -1 if bad
 ** (message printed). */
 int  est_costopts_parse(EstCostOpts *o, int argc, char **argv, int i);
 /* After the estimate: write the map, print the split (JSON when json). */
-int  est_costmap_run(const EstCostOpts *o, const OctTree *t, int json, RcErr *err);
+int  est_costmap_run(const EstCostOpts *o, OctTree *t, int json, RcErr *err);
 
 #endif

@@ -102,6 +102,34 @@ static void check_map(Tst *t, const char *name, OctTree *o)
     }
 }
 
+/* The blocked map: rows keep their leaves, shares sum to 1, no negative
+** load, no leaf gets more than a ray's worth of visits, and the same map
+** twice (a fixed sample). */
+static void check_blocked(Tst *t, const char *name, OctTree *o)
+{
+    RcErr err = { 0 };
+    for (int depth = -1; depth <= 2; depth += 3) {
+        EstCostMap a, b;
+        double share = 0;
+        int bad = 0;
+        if (est_costmap_build(o, depth, &a, &err) < 0 || est_costmap_blocked(o, &a, 512, &err) < 0
+            || est_costmap_build(o, depth, &b, &err) < 0 || est_costmap_blocked(o, &b, 512, &err) < 0) {
+            FAILF("%s: blocked map failed", name);
+            return;
+        }
+        CHECK(a.blocked == 512);
+        for (long i = 0; i < a.ncell; i++) {
+            share += a.cell[i].load / a.load;
+            bad += a.cell[i].load < 0 || a.cell[i].enter > (a.cell[i].leaf1 - a.cell[i].leaf0)
+                   || a.cell[i].load != b.cell[i].load;
+        }
+        CHECK_EQ_INT(bad, 0);
+        CHECK_NEAR(share, 1.0, 1e-9);
+        est_costmap_free(&a);
+        est_costmap_free(&b);
+    }
+}
+
 TEST(scale_costmap_shares)
 {
     int done = 0;
@@ -111,6 +139,7 @@ TEST(scale_costmap_shares)
         if (!o)
             continue;
         check_map(t, small[k], o);
+        check_blocked(t, small[k], o);
         oct_free(o);
         done++;
     }
@@ -393,8 +422,7 @@ static void compare_parts(Tst *t, const char *what, const EstCostMap *m,
 ** ray's counts must be Radiance's, and every cell and test must land in
 ** a leaf.  Then the split's predicted loads against the measured ones.
 ** Returns 1 if the scene was there. */
-static int measure_scene(Tst *t, const char *name, const char *kind, double *worst2,
-                         double *worst4)
+static int measure_scene(Tst *t, const char *name, const char *kind, double worst[4])
 {
     char rel[256], scenes[PATH_MAX], buf[1024];
     const char *p;
@@ -442,14 +470,19 @@ static int measure_scene(Tst *t, const char *name, const char *kind, double *wor
     CHECK_EQ_INT(in_leaves, sum.cells + sum.tests);
     if (agree < n * 0.999)
         FAILF("%s: counts agree with Radiance on %ld of %ld rays", rel, agree, n);
-    if (est_costmap_build(o, -1, &m, &err) == 0) {
+    for (int model = 0; model < 2; model++) {
         Cmp c;
+        if (est_costmap_build(o, -1, &m, &err) < 0
+            || (model == 1 && est_costmap_blocked(o, &m, 4096, &err) < 0)) {
+            FAILF("%s: cost map: %s", name, rc_err_text(&err, buf, sizeof buf));
+            break;
+        }
         CHECK_EQ_INT(m.nleaves, trc_leafwork_nleaves(lw));
         for (int np = 2; np <= 4; np *= 2) {
             char what[128];
-            snprintf(what, sizeof what, "%s.%s", name, kind);
+            snprintf(what, sizeof what, "%s.%s %s", name, kind, model ? "blocked" : "area");
             compare_parts(t, what, &m, &ty, np, &c);
-            double *w = np == 2 ? worst2 : worst4;
+            double *w = worst + 2 * model + (np == 4);
             if (c.nparts && c.worst > *w)
                 *w = c.worst;
         }
@@ -465,24 +498,26 @@ done:
 }
 
 /* The issue's bar, 25 %, is checked where the model's assumption holds:
-** the random rays (origins and directions uniform, as the cost map's
-** "a random ray" means), split in two.  Four parts and the view's rays
-** are measured and reported (docs/scale-out.md), not held to it: a
-** view sends its rays into a corner of the scene the map cannot know. */
+** the random rays (origins and directions uniform, the rays the blocked
+** map samples — its own sample, not these), split in 2 and 4 parts, with
+** the blocked model.  The plain 4^-h map and the view's rays are measured
+** and reported (docs/scale-out.md), not held to it: a view sends its rays
+** into a corner of the scene that no view-independent map can know. */
 static void measure(Tst *t, const char *name)
 {
-    double r2 = 0, r4 = 0, v2 = 0, v4 = 0;
-    int n = measure_scene(t, name, "random", &r2, &r4);
-    n += measure_scene(t, name, "view", &v2, &v4);
-    if (!n)
+    double r[4] = { 0, 0, 0, 0 }, v[4] = { 0, 0, 0, 0 };     /* area P2 P4, blocked P2 P4 */
+    int n = measure_scene(t, name, "random", r);
+    n += measure_scene(t, name, "view", v);
+    if (!n) {
         tst_skip(t, "rays/%s.*.ref or octrees/%s.oct not present", name, name);
-    else if (r2 > 0.25)
-        FAILF("%s: random rays, 2 parts: a part's measured load is %.1f %% off its "
-              "predicted load (> 25 %%)", name, 100 * r2);
-    if (n)
-        tst_note(t, "%s: worst part off by %.1f %% (random, P=2), %.1f %% (random, P=4), "
-                 "%.1f %% (view, P=2), %.1f %% (view, P=4)", name, 100 * r2, 100 * r4,
-                 100 * v2, 100 * v4);
+        return;
+    }
+    if (r[2] > 0.25 || r[3] > 0.25)
+        FAILF("%s: random rays, blocked map: a part's measured load is %.1f %% off its "
+              "predicted load (> 25 %%)", name, 100 * (r[2] > r[3] ? r[2] : r[3]));
+    tst_note(t, "%s: worst part off, random P=2/P=4: area %.1f/%.1f %%, blocked %.1f/%.1f %%; "
+             "view: area %.1f/%.1f %%, blocked %.1f/%.1f %%", name, 100 * r[0], 100 * r[1],
+             100 * r[2], 100 * r[3], 100 * v[0], 100 * v[1], 100 * v[2], 100 * v[3]);
 }
 
 TEST(scale_leafwork_prims)   { measure(t, "prims"); }
