@@ -65,6 +65,8 @@ static int usage(FILE *fp)
 "  --cost-map FILE           per-cell predicted share of the work (.json or CSV)\n"
 "  --cost-depth D            cost map rows are the subtrees at depth D\n"
 "  --partition P             print a balanced split of the octree into P parts\n"
+"  --cost-model blocked|area rays stopped by blocking (default) or plain 4^-h\n"
+"  --cost-rays N             sample rays of the blocked model (default 4096)\n"
 "\n"
 "Render prediction (issue 7): with any of these, also predict the rays of a\n"
 "`raycost trace` render by kind and its time on this machine:\n"
