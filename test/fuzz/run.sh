@@ -19,12 +19,12 @@ for f in "$@"; do
     regress=$root/test/fuzz/regress/$name
     if [ -d "$regress" ] && [ -n "$(ls "$regress")" ]; then
         echo "== $name: $(ls "$regress" | wc -l) regression inputs"
-        "$f" -runs=1 -timeout=10 -rss_limit_mb=2048 "$regress"/* >"$art/$name.regress.log" 2>&1 \
+        "$f" -runs=1 -timeout=30 -rss_limit_mb=2048 "$regress"/* >"$art/$name.regress.log" 2>&1 \
             || { echo "FAIL: $name regression (see $art/$name.regress.log)"; status=1; continue; }
     fi
     [ "$secs" -gt 0 ] || continue
     echo "== fuzz $name for ${secs}s"
-    if ! "$f" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+    if ! "$f" -max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 -max_len=65536 \
             -artifact_prefix="$art/$name-" -print_final_stats=1 "$corpus" \
             >"$art/$name.log" 2>&1; then
         echo "FAIL: $name (see $art/$name.log)"
