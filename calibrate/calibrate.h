@@ -82,6 +82,18 @@ typedef struct CalPrediction {
 int cal_predict(OctTree *t, const EstResult *er, const EstRender *rp, const TrcScene *ts,
                 const TrcView *v, const CalFit *fit, CalPrediction *out, RcErr *err);
 
+/* What `raycost trace` prints next to its measured figures. */
+typedef struct CalTracePrediction {  /* struct tag used by trace/cli_trace.c */
+    CalPrediction pred;
+    CalFit fit;
+    int    calibrated;          /* a calibration file was found */
+    double cpu_seconds;         /* headline: counts form if possible, else eq 8 */
+} CalTracePrediction;
+/* Estimate t and predict the render about to be made (default
+** calibration file). */
+int cal_predict_trace(OctTree *t, const TrcScene *ts, const TrcView *v, int xres, int yres,
+                      int ab, int ad, int lr, double lw, CalTracePrediction *out, RcErr *err);
+
 /* ---- measured runs (measure.c) ---------------------------------------- */
 
 /* How a calibration run renders. */

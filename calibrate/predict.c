@@ -233,3 +233,34 @@ int cal_predict(OctTree *t, const EstResult *er, const EstRender *rp, const TrcS
             out->rays.rays[k] = 0;
     return 0;
 }
+
+int cal_predict_trace(OctTree *t, const TrcScene *ts, const TrcView *v, int xres, int yres,
+                      int ab, int ad, int lr, double lw, CalTracePrediction *out, RcErr *err)
+{
+    EstOptions eo;
+    EstResult er;
+    EstRender rp;
+    char path[1024];
+    int got;
+    memset(out, 0, sizeof *out);
+    est_options_default(&eo);
+    eo.surface = 0;                 /* the box reading is the one used */
+    if (est_run(t, &eo, &er, err) < 0)
+        return -1;
+    memset(&rp, 0, sizeof rp);
+    rp.xres = xres;
+    rp.yres = yres;
+    rp.ab = ab;
+    rp.ad = ad;
+    rp.lr = lr;
+    rp.lw = lw;
+    got = cal_load(cal_default_path(path, sizeof path), &out->fit, err);
+    if (got < 0)
+        return -1;
+    out->calibrated = got > 0;
+    if (cal_predict(t, &er, &rp, ts, v, out->calibrated ? &out->fit : NULL, &out->pred, err) < 0)
+        return -1;
+    out->cpu_seconds = out->pred.cpu_seconds_counts > 0 ? out->pred.cpu_seconds_counts
+                                                        : out->pred.cpu_seconds;
+    return 0;
+}

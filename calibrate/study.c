@@ -55,12 +55,12 @@ static void config(StudyCfg *c, int quick)
     c->v_res = quick ? 16 : 64;
     c->nview_office = quick ? 4 : 14;
     c->nview_crate = quick ? 3 : 13;
-    c->cal_res = quick ? 16 : 48;
+    c->cal_res = quick ? 16 : 64;
     c->cal_ad = quick ? 4 : 16;
     c->cal_nn = 3;
     c->cal_nlist[0] = 4, c->cal_nlist[1] = 6, c->cal_nlist[2] = 10;
-    c->pr_res0 = quick ? 48 : 256;
-    c->pr_res1 = quick ? 24 : 96;
+    c->pr_res0 = quick ? 48 : 512;
+    c->pr_res1 = quick ? 24 : 128;
     c->pr_ad1 = quick ? 4 : 16;
 }
 

@@ -189,6 +189,11 @@ int main(int argc, char **argv)
     int passed = 0, failed = 0, skipped = 0;
     project_root();
     setvbuf(stdout, NULL, _IOLBF, 0);
+    {   /* hermetic: no test sees the user's calibration file */
+        char calib[400];
+        snprintf(calib, sizeof calib, "%s/calib.json", tst_tmpdir());
+        setenv("RAYCOST_CALIB", calib, 1);
+    }
     for (i = 0; i < ntests; i++) {
         Tst t;
         if (argc > 1 && !strstr(tests[i].name, argv[1]))

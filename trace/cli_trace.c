@@ -5,6 +5,7 @@
 */
 #include "trace/mini.h"
 #include "trace/scale.h"     /* trc_mpi_render: make MPI=1 (issue 11) */
+#include "calibrate/calibrate.h"    /* the prediction printed beside the measurement */
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,6 +35,7 @@ static const char usage_text[] =
 "       counts for any thread count\n"
 "-t N   threads (default: all cores)     -q  no progress line\n"
 "-w     no warnings                      --json  report as one JSON object\n"
+"--no-predict  skip the prediction (rays, seconds) printed beside the measured\n"
 "-o F   write the image: .hdr/.pic (Radiance RGBE, run-length), .unf (flat\n"
 "       RGBE), .ppm (tone-mapped P6), .png (tone-mapped)\n"
 "A .rad input is built in memory as oconv would (default -n 6 -r 16384).\n"
@@ -45,6 +47,8 @@ typedef struct Opts {
     double lw, dt;
     uint64_t seed;
     const char *scene, *out;
+    int    no_predict;              /* --no-predict */
+    const struct CalTracePrediction *predicted;    /* made before rendering */
 } Opts;
 
 static int int_arg(int argc, char **argv, int i, int lo, int hi, int *v, RcErr *err)
@@ -129,6 +133,8 @@ static int parse(Opts *o, int argc, char **argv, RcErr *err)
             if (i + 1 >= argc)
                 return rc_fail(err, NULL, 0, "trace: -o needs a file name");
             o->out = argv[++i];
+        } else if (!strcmp(a, "--no-predict")) {
+            o->no_predict = 1;
         } else if (!strcmp(a, "-q")) {
             o->quiet = 1;
         } else if (!strcmp(a, "-w")) {
@@ -217,6 +223,20 @@ static void total(const TrcCounts *c, TrcKindCount *all)
     }
 }
 
+/* The prediction made before rendering, next to what was measured. */
+static void predicted_text(FILE *fp, const CalTracePrediction *p, const TrcRenderResult *res,
+                           const TrcKindCount *all)
+{
+    double rays = p->pred.rays.total;
+    fprintf(fp, "  predicted before rendering: %.0f rays (measured %lld, %+.1f %%)", rays,
+            (long long)all->rays, all->rays ? 100 * (rays - all->rays) / all->rays : 0.0);
+    if (p->calibrated)
+        fprintf(fp, ", %.3f s cpu (measured %.3f, %+.1f %%)\n", p->cpu_seconds, res->cpu,
+                res->cpu > 0 ? 100 * (p->cpu_seconds - res->cpu) / res->cpu : 0.0);
+    else
+        fprintf(fp, "; no calibration for seconds (run 'raycost calibrate')\n");
+}
+
 static void report_json(FILE *fp, const Opts *o, const TrcRenderParams *rp,
                         const TrcRenderResult *res, int nsrc)
 {
@@ -240,7 +260,12 @@ static void report_json(FILE *fp, const Opts *o, const TrcRenderParams *rp,
         fprintf(fp, "%s\n  \"%s\": ", k ? "," : "", trc_kind_name[k]);
         json_kind(fp, &res->cnt.k[k]);
     }
-    fprintf(fp, "}}\n");
+    fprintf(fp, "}");
+    if (o->predicted)
+        fprintf(fp, ",\n \"predicted\": {\"rays\": %.0f, \"calibrated\": %s, \"cpu_seconds\": %.6g}",
+                o->predicted->pred.rays.total, o->predicted->calibrated ? "true" : "false",
+                o->predicted->calibrated ? o->predicted->cpu_seconds : 0.0);
+    fprintf(fp, "}\n");
 }
 
 static void text_row(FILE *fp, const char *name, const TrcKindCount *k)
@@ -265,6 +290,8 @@ static void report_text(FILE *fp, const Opts *o, const TrcRenderParams *rp,
     text_row(fp, "all", &all);
     fprintf(fp, "  %.3f s wall, %.3f s cpu, %.0f rays/s\n", res->wall, res->cpu,
             res->wall > 0 ? all.rays / res->wall : 0.0);
+    if (o->predicted)
+        predicted_text(fp, o->predicted, res, &all);
 }
 
 static void command_line(RcBuf *b, int argc, char **argv)
@@ -301,6 +328,13 @@ static int run(const Opts *o, int argc, char **argv, RcErr *err)
     if (!(ts = trc_scene_new(t, err)) || !(st = trc_stage_new(ts, &sp, err)))
         goto done;
     trc_stage_set_dt(st, o->dt);
+    if (!o->no_predict) {           /* before the render: the probe is not timed */
+        static CalTracePrediction pred;
+        if (cal_predict_trace(t, ts, &rp.view, rp.xres, rp.yres, o->ab, o->ad, o->lr, o->lw,
+                              &pred, err) < 0)
+            goto done;
+        ((Opts *)o)->predicted = &pred;
+    }
     if (trc_mpi_render) {           /* the MPI build; rank 0 alone reports */
         int root;
         if (trc_mpi_render(st, &rp, &img, &res, &root, err) < 0)
