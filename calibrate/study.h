@@ -141,6 +141,7 @@ typedef struct StudySummary {
     double vmean[2], vvar[2];
     /* prediction */
     int    ok_rays, ok8, okc, ncases;
+    int    okc_ab[2], ncases_ab[2];     /* counts form, by -ab of the render */
 } StudySummary;
 StudySummary *study_summary(void);
 

@@ -150,6 +150,8 @@ int study_prediction(const StudyCfg *c, RcBuf *md, RcErr *err)
             ok_rays += fabs(err_r) <= 15;
             ok8 += fabs(er8) <= 20;
             okc += fabs(erc) <= 20;
+            study_summary()->okc_ab[cases[i].ab] += fabs(erc) <= 20;
+            study_summary()->ncases_ab[cases[i].ab]++;
             snprintf(what, sizeof what, "%dx%d -ab %d", o.xres, o.yres, cases[i].ab);
             if (cases[i].ab)
                 snprintf(what + strlen(what), sizeof what - strlen(what), " -ad %d", cases[i].ad);
