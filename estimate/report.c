@@ -150,8 +150,7 @@ void est_report_json(RcBuf *b, const EstResult *r)
 void est_report_text(FILE *fp, const EstResult *r)
 {
     const EstCt *c = &r->ct;
-    fprintf(fp, "raycost estimate: %s%s%s\n", r->source,
-            r->model ? " (model " : "", r->model ? ")" : "");
+    fprintf(fp, "raycost estimate: %s\n", r->source);    /* names the model, if any */
     fprintf(fp, "  objects            %ld (%ld in the octree)\n",
             (long)r->objects, (long)r->in_tree);
     fprintf(fp, "  cube               %.6g %.6g %.6g  size %.6g\n",
