@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #define T(name) TEST(name);
@@ -183,6 +184,13 @@ int tst_run(const char *cmd, char **out, size_t *outlen, char **err)
     return WEXITSTATUS(st);
 }
 
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 int main(int argc, char **argv)
 {
     size_t i, ntests = sizeof tests / sizeof tests[0];
@@ -198,17 +206,19 @@ int main(int argc, char **argv)
         Tst t;
         if (argc > 1 && !strstr(tests[i].name, argv[1]))
             continue;
+        double t0;
         memset(&t, 0, sizeof t);
         t.name = tests[i].name;
+        t0 = now();
         tests[i].fn(&t);
         if (t.nfail) {
-            printf("FAIL %s\n", t.name);
+            printf("FAIL %s (%.1f s)\n", t.name, now() - t0);
             failed++;
         } else if (t.skipped) {
             printf("skip %s: %s\n", t.name, t.reason);
             skipped++;
         } else {
-            printf("ok   %s\n", t.name);
+            printf("ok   %s (%.1f s)\n", t.name, now() - t0);
             passed++;
         }
     }
