@@ -62,6 +62,7 @@ static void config(StudyCfg *c, int quick)
     c->pr_res0 = quick ? 48 : 512;
     c->pr_res1 = quick ? 24 : 128;
     c->pr_ad1 = quick ? 4 : 16;
+    c->repeats = quick ? 1 : 2;
 }
 
 static int parse_parts(const char *s)

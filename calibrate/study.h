@@ -39,6 +39,7 @@ typedef struct StudyCfg {
     int    cal_nlist[4], cal_nn;
     int    pr_res0;             /* prediction render -ab 0 */
     int    pr_res1, pr_ad1;     /* prediction render -ab 1 */
+    int    repeats;             /* timed runs repeated, least CPU time kept */
     char   outdir[1024];        /* absolute */
     char   cwd[1024];           /* where the study was started */
 } StudyCfg;

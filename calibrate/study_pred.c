@@ -33,9 +33,16 @@ static int measure_all(const StudyCfg *c, CalRun *runs, int *nruns, RcErr *err)
     for (; *nm; nm++)
         for (ab = 0; ab <= 1; ab++)
             for (j = 0; j < c->cal_nn && n < MAXRUNS; j++) {
+                int r;
                 cm.ab = ab;
-                if (cal_measure_model(&cm, *nm, c->cal_nlist[j], &runs[n], err) < 0)
-                    return -1;
+                /* CPU time drifts with the machine's load: keep the least of a few */
+                for (r = 0; r < c->repeats; r++) {
+                    CalRun one;
+                    if (cal_measure_model(&cm, *nm, c->cal_nlist[j], &one, err) < 0)
+                        return -1;
+                    if (r == 0 || one.seconds < runs[n].seconds)
+                        runs[n] = one;
+                }
                 n++;
             }
     *nruns = n;
@@ -60,7 +67,7 @@ static int predict_case(const StudyCfg *c, OctTree *t, const EstResult *er, cons
     TrcView v;
     EstRender rp;
     CalPrediction p;
-    TrcRenderResult res;
+    TrcRenderResult res = { 0 };
     int j;
     if (cal_view_parse(&v, view, err) < 0)
         return -1;
@@ -73,8 +80,13 @@ static int predict_case(const StudyCfg *c, OctTree *t, const EstResult *er, cons
     rp.lw = 2e-3;
     if (cal_predict(t, er, &rp, ts, &v, fit, &p, err) < 0)
         return -1;
-    if (study_render(t, ts, view, k->res, k->ab, k->ad, c->nthreads, &res, err) < 0)
-        return -1;
+    for (j = 0; j < c->repeats; j++) {
+        TrcRenderResult one;
+        if (study_render(t, ts, view, k->res, k->ab, k->ad, c->nthreads, &one, err) < 0)
+            return -1;
+        if (j == 0 || one.cpu < res.cpu)
+            res = one;
+    }
     o->xres = rp.xres;
     o->yres = rp.yres;
     o->prays = p.rays.total;
@@ -111,12 +123,14 @@ int study_prediction(const StudyCfg *c, RcBuf *md, RcErr *err)
         rc_buf_printf(&t, "%s%d", k ? "," : " ", c->cal_nlist[k]);
     rc_buf_printf(&t, "; CPU seconds), then the held-out model's render (octree -n 6, the "
                   "model's default view) is predicted with `cal_predict` (probe + ray model) "
-                  "and rendered with `raycost trace`'s renderer on %d thread(s).  Targets: rays "
+                  "and rendered with `raycost trace`'s renderer on %d thread(s); every timed "
+                  "run is made %d time(s) and the least CPU time kept.  Targets: rays "
                   "±15 %%, CPU seconds ±20 %%.  *eq 8*: α·Ct + β·m̄Ct per ray from the estimate; "
                   "*counts*: c + a·cells + b·tests per ray with the probe's measured counts.\n\n"
                   "| model | render | α (µs) | β (µs) | rays predicted | rays measured | error |"
                   " s eq 8 | s counts | s measured | error eq 8 | error counts |\n"
-                  "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n", c->nthreads);
+                  "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n", c->nthreads,
+                  c->repeats);
     for (; *nm; nm++) {
         CalFit fit;
         OctTree *tree = NULL;
