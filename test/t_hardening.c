@@ -416,7 +416,7 @@ TEST(hardening_views)
     if (!oct)
         return;
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        char *argv[16], *err = NULL;
+        char *argv[24], *err = NULL;
         int n = 0, st;
         argv[n++] = (char *)tst_raycost();
         argv[n++] = "trace";
