@@ -168,7 +168,7 @@ static int estimate_runs(const Args *a, CalRun *runs, int n, RcErr *err)
     for (i = 0; i < n; i++) {
         OctTree *t = NULL;
         EstOptions eo;
-        EstResult er;
+        EstResult er = { 0 };    /* est_run reads er.machine */
         if (runs[i].path[0] == '/')
             snprintf(path, sizeof path, "%s", runs[i].path);
         else

@@ -35,7 +35,7 @@ int cal_measure_model(const CalMeasure *a, const char *name, int n, CalRun *run,
     OctTree *t = NULL;
     OctParams op;
     EstOptions eo;
-    EstResult er;
+    EstResult er = { 0 };    /* est_run reads er.machine */
     TrcScene *ts = NULL;
     TrcStage *st = NULL;
     TrcShadeParams sp;

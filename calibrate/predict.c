@@ -238,7 +238,7 @@ int cal_predict_trace(OctTree *t, const TrcScene *ts, const TrcView *v, int xres
                       int ab, int ad, int lr, double lw, CalTracePrediction *out, RcErr *err)
 {
     EstOptions eo;
-    EstResult er;
+    EstResult er = { 0 };    /* est_run reads er.machine */
     EstRender rp;
     char path[1024];
     int got;

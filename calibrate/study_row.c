@@ -137,7 +137,7 @@ int study_row(const StudyCfg *c, const StudySrc *s, int n, StudyRow *row, RcErr 
     OctTree *t = NULL;
     TrcScene *ts = NULL;
     EstOptions eo;
-    EstResult er;
+    EstResult er = { 0 };    /* est_run reads er.machine */
     TrcRenderResult res;
     int rc = -1;
     memset(row, 0, sizeof *row);

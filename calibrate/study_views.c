@@ -42,7 +42,7 @@ static int run(const StudyCfg *c, const StudySrc *s, int nv, ViewStats *vs, RcEr
     OctTree *t = NULL;
     TrcScene *ts = NULL;
     EstOptions eo;
-    EstResult er;
+    EstResult er = { 0 };    /* est_run reads er.machine */
     int k, rc = -1;
     const char *rest = strstr(s->view, "-vu");
     vs->n = 0;
