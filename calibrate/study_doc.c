@@ -172,11 +172,15 @@ void study_findings(const StudyCfg *c, RcBuf *md)
             "constant for shading and ray set-up, and it inherits the estimate's errors "
             "scene by scene (the crate's Ct is about 3 times too high, so its time comes "
             "out several times too high).  The counts form (a per-ray constant plus the "
-            "probe's measured cells and tests) is the one to use: it meets the target in %d "
-            "of %d -ab 1 renders but only %d of %d -ab 0 renders.  One per-ray constant "
-            "for every ray kind cannot fit both: per ray, an -ab 1 render costs more (each "
-            "diffuse hit is shaded against every source) than an -ab 0 one.  A constant per "
-            "ray kind in the fit (calibrate/fit.c) is the next step.\n",
+            "probe's measured cells and tests) is the better one: it meets the target in %d "
+            "of %d -ab 1 renders and %d of %d -ab 0 renders.  Two things we measured "
+            "make its job hard: a render has a fixed CPU cost of a few milliseconds "
+            "(threads, buffers), so small calibration runs overstate the time per ray "
+            "(the study makes its -ab 0 calibration runs 16 times larger for that "
+            "reason), and on a shared machine the CPU time of the same render varies with "
+            "the load by a few per cent (hence the least of repeated runs).  A "
+            "fit with a per-render constant, and a constant per ray kind, are the next "
+            "steps (calibrate/fit.c).\n",
             s->ok_rays, s->ncases, s->ok8, s->ncases, s->okc, s->ncases, s->okc_ab[1],
             s->ncases_ab[1], s->okc_ab[0], s->ncases_ab[0]);
 }
