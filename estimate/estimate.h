@@ -171,6 +171,9 @@ typedef struct EstResult {
     long    hist[OCT_MAXDEPTH + 1];
     int     maxdepth;
     double  sum_n;          /* Σ n_i over leaves */
+    double  sum_nw4;        /* Σ n_i 4^-h_i: m̄ weighted as eq 4 weighs leaves */
+    double  m4;             /* that mean, Σ n 4^-h / Σ 4^-h (docs/study: predicts best) */
+    double  mct4;           /* m̄₄ · Ct with 4^-h weights */
     EstDepth depth;
     double  dbar;           /* eq 4 */
     EstVariant var[EST_NMETH];

@@ -125,6 +125,8 @@ void est_report_json(RcBuf *b, const EstResult *r)
     jkey(b, "objects_per_leaf", r->m_all);
     jkey(b, "objects_per_full_leaf", r->m_full);
     jkey(b, "tests_per_ray", r->mct);
+    jkey(b, "objects_per_leaf_4h", r->m4);
+    jkey(b, "tests_per_ray_4h", r->mct4);
     jkey(b, "Cray", r->cray);
     rc_buf_printf(b, ",\n  \"calibrated\": %s", r->machine.have ? "true" : "false");
     jkey(b, "alpha", r->machine.have ? r->machine.alpha : 1.0);
@@ -172,6 +174,8 @@ void est_report_text(FILE *fp, const EstResult *r)
             c->ct, c->sum, c->mid, c->tail);
     fprintf(fp, "  objects per leaf   m = %.4f (%.4f per full leaf)\n", r->m_all, r->m_full);
     fprintf(fp, "  tests per ray      mCt = %.4f\n", r->mct);
+    fprintf(fp, "  4^-h throughout    m4 = %.4f, Ct = %.4f, m4Ct = %.4f tests per ray "
+            "(docs/study: the closest to measured)\n", r->m4, r->var[r->method].ct4.ct, r->mct4);
     if (r->machine.have)
         fprintf(fp, "  cost per ray       Cray = %.4g s  (alpha %.4g, beta %.4g from %s)\n",
                 r->cray, r->machine.alpha, r->machine.beta, r->machine.source);

@@ -140,6 +140,7 @@ static int on_leaf(void *ctx, int h, const double org[3], double size,
         r->maxdepth = h;
     est_depth_add(&r->depth, h);
     r->sum_n += n;
+    r->sum_nw4 += n * ldexp(1.0, -2 * h);
     if (n > 0) {
         r->full++;
         if ((size_t)n > a->capleafbox
@@ -193,6 +194,8 @@ static int finish(Acc *a, RcErr *err)
     r->m_all = r->leaves > 0 ? r->sum_n / r->leaves : 0.0;
     r->m_full = r->full > 0 ? r->sum_n / r->full : 0.0;
     r->mct = r->m_all * r->ct.ct;
+    r->m4 = r->depth.w > 0 ? r->sum_nw4 / r->depth.w : 0.0;
+    r->mct4 = r->m4 * r->var[r->method].ct4.ct;
     est_apply_machine(r);
     return 0;
 }

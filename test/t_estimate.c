@@ -147,7 +147,8 @@ TEST(estimate_balanced_tree)
 **   Σ8^-h = 7/8 + 8/64 = 1 (the volumes), so p̄ = 1·(1/64)/1 = 1/64;
 **   with 4^-h weights p̄ = (1/16)/2.25 = 1/36.
 **   Eq 7, p = 1/64: sum = p + 2p(1-p), mid = N(N-2)p(1-p)^(N-2),
-**   tail = N(1-p)^N.  m̄ = 1/15, 1 per full leaf. */
+**   tail = N(1-p)^N.  m̄ = 1/15, 1 per full leaf.
+**   m̄ weighted 4^-h (the study's variant): (1/16)/2.25 = 1/36. */
 TEST(estimate_unbalanced_depth)
 {
     Hand h;
@@ -175,6 +176,8 @@ TEST(estimate_unbalanced_depth)
     CHECK_NEAR(r.ct.tail, n * pow(1 - p, n), 1e-14);
     CHECK_NEAR(r.m_all, 1.0 / 15, 1e-16);
     CHECK(r.m_full == 1.0);
+    CHECK_NEAR(r.m4, 1.0 / 36, 1e-17);
+    CHECK_NEAR(r.mct4, r.m4 * r.var[r.method].ct4.ct, 1e-15);
 }
 
 /* Two overlapping boxes in the unit cell, A = [0,.5]^3, B = [.25,.75]^3.
