@@ -104,7 +104,7 @@ static void probe_specular(const TrcScene *ts, const TrcRay *r0, const EstProbeH
 /* One shadow ray from a hit toward a random one of the light sources
 ** the tracer would send a shadow ray to from there. */
 static void probe_shadow(const TrcScene *ts, EstProbe *pr, const EstLight *l, int nl,
-                         const EstProbeHit *h, uint64_t *g)
+                         const EstProbeHit *h, uint64_t *g, int secondary)
 {
     int seen[256], ns = 0, k;
     double d[3];
@@ -120,7 +120,15 @@ static void probe_shadow(const TrcScene *ts, EstProbe *pr, const EstLight *l, in
         d[k] = s->shape == 2 ? s->n[k] : s->c[k] - h->p[k];
     if (rc_normalize(d) == 0)
         return;
-    probe_ray(ts, pr, EST_K_SHADOW, h->p, d, &r);
+    if (secondary) {            /* kept apart: they start elsewhere */
+        TrcCount c = { 0, 0, 0 };
+        trc_ray_init(&r, h->p, d);
+        trc_trace(ts, &r, &c);
+        pr->shadow2_rays += 1;
+        pr->shadow2_cells += (double)c.cells;
+        pr->shadow2_tests += (double)c.tests;
+    } else
+        probe_ray(ts, pr, EST_K_SHADOW, h->p, d, &r);
 }
 
 int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe *pr,
@@ -161,13 +169,13 @@ int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe
             h = &pr->primary[pr->nprimary_hit++];
             record(&r, h);
             probe_specular(ts, &r, h, pr);
-            probe_shadow(ts, pr, lights, nl, h, &g);
+            probe_shadow(ts, pr, lights, nl, h, &g, 0);
             cosine_dir(h->n, &g, d);
             pr->nsecondary++;
             if (probe_ray(ts, pr, EST_K_DIFFUSE, h->p, d, &r)) {
                 EstProbeHit *h2 = &pr->secondary[pr->nsecondary_hit++];
                 record(&r, h2);
-                probe_shadow(ts, pr, lights, nl, h2, &g);   /* most shadow rays start here */
+                probe_shadow(ts, pr, lights, nl, h2, &g, 1);    /* with -ab, most do */
             }
         }
     rc_free(lights);
@@ -208,6 +216,26 @@ int cal_predict(OctTree *t, const EstResult *er, const EstRender *rp, const TrcS
             out->tests[k] = probe.tests[src] / nr;
             out->probe_cells += out->rays.rays[k] * out->cells[k];
             out->probe_tests += out->rays.rays[k] * out->tests[k];
+        }
+        /* Shadow rays from primary hits and from deeper hits cost
+        ** differently (a floor seen by the camera, a wall seen by a
+        ** diffuse ray); the model says how many of each there are. */
+        if (probe.shadow2_rays > 0 && out->rays.rays[EST_K_SHADOW] > 0) {
+            double all = out->rays.rays[EST_K_SHADOW];
+            double n0 = out->rays.rays[EST_K_PRIMARY] * out->rays.phit_primary *
+                        out->rays.shadow_per_hit;
+            double n1 = all - n0 > 0 ? all - n0 : 0;
+            double c1 = probe.shadow2_cells / probe.shadow2_rays;
+            double t1 = probe.shadow2_tests / probe.shadow2_rays;
+            double c0 = out->cells[EST_K_SHADOW], t0 = out->tests[EST_K_SHADOW];
+            if (n0 > all)
+                n0 = all;
+            if (probe.nrays[EST_K_SHADOW] <= 0)
+                c0 = c1, t0 = t1;
+            out->probe_cells += all * ((n0 * c0 + n1 * c1) / all - out->cells[EST_K_SHADOW]);
+            out->probe_tests += all * ((n0 * t0 + n1 * t1) / all - out->tests[EST_K_SHADOW]);
+            out->cells[EST_K_SHADOW] = (n0 * c0 + n1 * c1) / all;
+            out->tests[EST_K_SHADOW] = (n0 * t0 + n1 * t1) / all;
         }
         if (out->rays.total > 0) {
             out->probe_cells /= out->rays.total;

@@ -258,6 +258,8 @@ typedef struct EstProbe {
     /* measured walk counts of the probe rays, by kind (EST_K_*; shadow:
     ** one ray from each primary hit to a random light source) */
     double nrays[EST_NKINDS], cells[EST_NKINDS], tests[EST_NKINDS];
+    /* shadow rays from the diffuse probe hits, apart from those above */
+    double shadow2_rays, shadow2_cells, shadow2_tests;
 } EstProbe;
 
 /* The light sources the tracer will find (light, illum, spotlight, glow
