@@ -20,39 +20,34 @@ CMD(cmd_estimate) CMD(cmd_rays) CMD(cmd_trace) CMD(cmd_calibrate)
 CMD(cmd_model) CMD(cmd_obj2mesh) CMD(cmd_study)
 #undef CMD
 
+/* The one table: name, entry (NULL while its module is not linked in),
+** summary for `raycost help`. */
 static const struct Cmd {
     const char *name;
-    CmdFn      *fn;
+    CmdFn       fn;
     const char *summary;
 } cmds[] = {
-    { "estimate",  NULL, "predict cells, tests and time per ray of a scene or octree" },
-    { "trace",     NULL, "render at low resolution, counting cells and tests per ray" },
-    { "rays",      NULL, "trace rays read from stdin, print dist cells fullcells tests" },
-    { "oconv",     NULL, "build an octree exactly as Radiance's oconv does" },
-    { "getinfo",   NULL, "print an octree's header (-d: its cube)" },
-    { "check",     NULL, "check a scene a customer sent: objects, materials, problems" },
-    { "xform",     NULL, "Radiance's xform, built in (no shell)" },
-    { "genbox",    NULL, "Radiance's genbox, built in" },
-    { "obj2mesh",  NULL, "convert Wavefront OBJ to a Radiance .rtm mesh" },
-    { "model",     NULL, "write one of the built-in test models (office, crate, ...)" },
-    { "calibrate", NULL, "fit the machine constants alpha and beta" },
-    { "study",     NULL, "reproduce the paper's validation figures" },
+    { "estimate", cmd_estimate_main, "predict cells, tests and time per ray of a scene or octree" },
+    { "trace", cmd_trace_main, "render at low resolution, counting cells and tests per ray" },
+    { "rays", cmd_rays_main, "trace rays read from stdin, print dist cells fullcells tests" },
+    { "oconv", cmd_oconv_main, "build an octree exactly as Radiance's oconv does" },
+    { "getinfo", cmd_getinfo_main, "print an octree's header (-d: its cube)" },
+    { "check", cmd_check_main, "check a scene a customer sent: objects, materials, problems" },
+    { "xform", cmd_xform_main, "Radiance's xform, built in (no shell)" },
+    { "genbox", cmd_genbox_main, "Radiance's genbox, built in" },
+    { "obj2mesh", cmd_obj2mesh_main, "convert Wavefront OBJ to a Radiance .rtm mesh" },
+    { "model", cmd_model_main, "write one of the built-in test models (office, crate, ...)" },
+    { "calibrate", cmd_calibrate_main, "fit the machine constants alpha and beta" },
+    { "study", cmd_study_main, "reproduce the paper's validation figures" },
 };
+#define NCMDS (sizeof cmds / sizeof cmds[0])
 
 static CmdFn lookup(const char *name)
 {
-    if (!strcmp(name, "estimate"))  return cmd_estimate_main;
-    if (!strcmp(name, "trace"))     return cmd_trace_main;
-    if (!strcmp(name, "rays"))      return cmd_rays_main;
-    if (!strcmp(name, "oconv"))     return cmd_oconv_main;
-    if (!strcmp(name, "getinfo"))   return cmd_getinfo_main;
-    if (!strcmp(name, "check"))     return cmd_check_main;
-    if (!strcmp(name, "xform"))     return cmd_xform_main;
-    if (!strcmp(name, "genbox"))    return cmd_genbox_main;
-    if (!strcmp(name, "obj2mesh"))  return cmd_obj2mesh_main;
-    if (!strcmp(name, "model"))     return cmd_model_main;
-    if (!strcmp(name, "calibrate")) return cmd_calibrate_main;
-    if (!strcmp(name, "study"))     return cmd_study_main;
+    size_t i;
+    for (i = 0; i < NCMDS; i++)
+        if (!strcmp(name, cmds[i].name))
+            return cmds[i].fn;
     return NULL;
 }
 
@@ -62,7 +57,7 @@ static int usage(FILE *fp)
     fprintf(fp, "usage: raycost COMMAND [options] [files]\n\n"
                 "raycost tells what a Radiance render will cost before you run it.\n\n"
                 "commands:\n");
-    for (i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
+    for (i = 0; i < NCMDS; i++)
         fprintf(fp, "  %-10s %s%s\n", cmds[i].name, cmds[i].summary,
                 lookup(cmds[i].name) ? "" : " (not built)");
     fprintf(fp, "\n'raycost COMMAND -h' describes a command.\n"
