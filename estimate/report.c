@@ -16,20 +16,6 @@ static const char *method_name[EST_NMETH] = { "box", "area", "paper" };
 
 /* ---- JSON ---------------------------------------------------------------- */
 
-static void jstr(RcBuf *b, const char *s)
-{
-    rc_buf_putc(b, '"');
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            rc_buf_printf(b, "\\%c", c);
-        else if (c < 0x20)
-            rc_buf_printf(b, "\\u%04x", c);
-        else
-            rc_buf_putc(b, c);
-    }
-    rc_buf_putc(b, '"');
-}
 
 /* A number; JSON has no inf or nan, so those become null. */
 static void jnum(RcBuf *b, double v)
@@ -71,7 +57,7 @@ static void jvariants(RcBuf *b, const EstResult *r)
             continue;
         rc_buf_printf(b, "%s\n    ", first ? "" : ",");
         first = 0;
-        jstr(b, method_name[m]);
+        rc_json_quote(b, method_name[m]);
         rc_buf_puts(b, ": {\"blocking_avg\": ");
         jnum(b, v->p8);
         rc_buf_puts(b, ", \"blocking_avg_area\": ");
@@ -90,10 +76,10 @@ static void jvariants(RcBuf *b, const EstResult *r)
 void est_report_json(RcBuf *b, const EstResult *r)
 {
     rc_buf_puts(b, "{\n  \"source\": ");
-    jstr(b, r->source);
+    rc_json_quote(b, r->source);
     if (r->model) {
         rc_buf_puts(b, ",\n  \"model\": ");
-        jstr(b, r->model);
+        rc_json_quote(b, r->model);
     }
     jkey(b, "objects", r->objects);
     jkey(b, "objects_in_tree", r->in_tree);
@@ -115,7 +101,7 @@ void est_report_json(RcBuf *b, const EstResult *r)
     jkey(b, "depth_avg", r->dbar);
     jkey(b, "cells_unblocked", r->ct.n);
     rc_buf_puts(b, ",\n  \"blocking\": ");
-    jstr(b, method_name[r->method]);
+    rc_json_quote(b, method_name[r->method]);
     jkey(b, "blocking_avg", r->p8);
     jkey(b, "blocking_avg_area", r->p4);
     jkey(b, "Ct", r->ct.ct);
@@ -132,7 +118,7 @@ void est_report_json(RcBuf *b, const EstResult *r)
     jkey(b, "alpha", r->machine.have ? r->machine.alpha : 1.0);
     jkey(b, "beta", r->machine.have ? r->machine.beta : 1.0);
     rc_buf_puts(b, ",\n  \"calibration\": ");
-    jstr(b, r->machine.source[0] ? r->machine.source : "none");
+    rc_json_quote(b, r->machine.source[0] ? r->machine.source : "none");
     if (r->machine.have)
         jkey(b, "seconds_per_ray", r->cray);
     if (r->rays.have) {

@@ -77,29 +77,11 @@ static int parse(Opts *o, int argc, char **argv)
 
 /* ---- JSON ---------------------------------------------------------------- */
 
-static void jstr(FILE *fp, const char *s)
-{
-    fputc('"', fp);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            fprintf(fp, "\\%c", c);
-        else if (c == '\n')
-            fputs("\\n", fp);
-        else if (c == '\t')
-            fputs("\\t", fp);
-        else if (c < 0x20)
-            fprintf(fp, "\\u%04x", c);
-        else
-            fputc(c, fp);
-    }
-    fputc('"', fp);
-}
 
 static void jloc(FILE *fp, const char *file, int line)
 {
     fputs("\"file\": ", fp);
-    jstr(fp, file ? file : "");
+    rc_json_fquote(fp, file ? file : "");
     fprintf(fp, ", \"line\": %d", line);
 }
 
@@ -122,7 +104,7 @@ static void json_mods(FILE *fp, const RadCheck *ck, const char *key, int want_ma
         if (!rad_is_modifier(o->type) || mat != want_mat || is_used(ck, i) != want_used)
             continue;
         fprintf(fp, "%s\n    {\"name\": ", first ? "" : ",");
-        jstr(fp, o->id);
+        rc_json_fquote(fp, o->id);
         fprintf(fp, ", \"type\": \"%s\", \"index\": %ld, ", rad_type_name(o->type), (long)i);
         if (want_mat && want_used)
             fprintf(fp, "\"surfaces\": %ld, ", (long)ck->uses[i]);
@@ -143,7 +125,7 @@ static void json_msgs(FILE *fp, const RadCheck *ck, const char *key, int error,
         fputs("\n    {", fp);
         jloc(fp, fatal->file, fatal->line);
         fputs(", \"message\": ", fp);
-        jstr(fp, fatal->msg);
+        rc_json_fquote(fp, fatal->msg);
         fputc('}', fp);
         first = 0;
     }
@@ -153,7 +135,7 @@ static void json_msgs(FILE *fp, const RadCheck *ck, const char *key, int error,
         fprintf(fp, "%s\n    {", first ? "" : ",");
         jloc(fp, ck->msg[i].file, ck->msg[i].line);
         fputs(", \"message\": ", fp);
-        jstr(fp, ck->msg[i].text);
+        rc_json_fquote(fp, ck->msg[i].text);
         fputc('}', fp);
         first = 0;
     }
@@ -167,7 +149,7 @@ static void report_json(const Opts *o, const RadCheck *ck, const RcErr *fatal, i
     fputs("{\n  \"inputs\": [", fp);
     for (i = 0; i < o->nin; i++) {
         fputs(i ? ", " : "", fp);
-        jstr(fp, o->in[i]);
+        rc_json_fquote(fp, o->in[i]);
     }
     fprintf(fp, "],\n  \"usable\": %s,\n  \"complete\": %s,\n  \"objects\": %ld,\n"
             "  \"types\": {", usable ? "true" : "false", fatal ? "false" : "true",

@@ -425,3 +425,33 @@ int rc_json_number(const char *text, const char *key, double *v)
     *v = strtod(p, &end);
     return end != p;
 }
+
+void rc_json_quote(RcBuf *b, const char *s)
+{
+    rc_buf_putc(b, '"');
+    for (; s && *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\')
+            rc_buf_printf(b, "\\%c", c);
+        else if (c == '\n')
+            rc_buf_puts(b, "\\n");
+        else if (c == '\t')
+            rc_buf_puts(b, "\\t");
+        else if (c < 0x20)
+            rc_buf_printf(b, "\\u%04x", c);
+        else
+            rc_buf_putc(b, c);
+    }
+    rc_buf_putc(b, '"');
+}
+
+void rc_json_fquote(FILE *fp, const char *s)
+{
+    RcBuf b = { 0 };
+    rc_json_quote(&b, s);
+    if (b.oom)
+        fputs("\"\"", fp);        /* out of memory: an empty string, still JSON */
+    else
+        fwrite(b.s, 1, b.len, fp);
+    rc_buf_free(&b);
+}

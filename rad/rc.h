@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdarg.h>
+#include <stdio.h>
 
 /* An error: where in the input it is (line 0 = not about input text) and
 ** what is wrong.  Functions that can fail take an RcErr* and return -1
@@ -89,6 +90,10 @@ static inline double rc_dot(const double a[3], const double b[3])
 { return (a[0]*b[0] + a[1]*b[1]) + a[2]*b[2]; }
 /* Radiance's normalize (spec §6.8): returns the length, 0 leaves v alone. */
 double rc_normalize(double v[3]);
+
+/* s as a JSON string, quotes included (NULL = ""): to a buffer, to a file. */
+void rc_json_quote(RcBuf *b, const char *s);
+void rc_json_fquote(FILE *fp, const char *s);
 
 /* The number after "key": in a flat JSON text; 1 if found (small config
 ** files only: no nesting is understood). */

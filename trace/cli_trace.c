@@ -183,20 +183,6 @@ static OctTree *load(const char *path, RcErr *err)
     return t;
 }
 
-static void json_str(FILE *fp, const char *s)
-{
-    putc('"', fp);
-    for (; *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\')
-            fprintf(fp, "\\%c", c);
-        else if (c < 0x20)
-            fprintf(fp, "\\u%04x", c);
-        else
-            putc(c, fp);
-    }
-    putc('"', fp);
-}
 
 static double per(int64_t a, int64_t n)
 {
@@ -243,7 +229,7 @@ static void report_json(FILE *fp, const Opts *o, const TrcRenderParams *rp,
     TrcKindCount all;
     total(&res->cnt, &all);
     fprintf(fp, "{\"scene\": ");
-    json_str(fp, o->scene);
+    rc_json_fquote(fp, o->scene);
     fprintf(fp, ", \"xres\": %d, \"yres\": %d, \"ab\": %d, \"ad\": %d, \"lr\": %d, "
             "\"seed\": %llu, \"threads\": %d, \"sources\": %d,\n",
             rp->xres, rp->yres, o->ab, o->ad, o->lr, (unsigned long long)o->seed,
