@@ -16,15 +16,6 @@
 #define PI 3.14159265358979323846
 #define PROBE_MAX 32            /* probe grid: at most 32 x 32 rays */
 
-static uint64_t next(uint64_t *x)
-{
-    *x ^= *x << 13;
-    *x ^= *x >> 7;
-    *x ^= *x << 17;
-    return *x;
-}
-static double uni(uint64_t *x) { return (next(x) >> 11) * (1.0 / 9007199254740992.0); }
-
 /* The hit as the model wants it: material, point, normal facing the ray. */
 static void record(const TrcRay *r, EstProbeHit *h)
 {
@@ -41,7 +32,7 @@ static void record(const TrcRay *r, EstProbeHit *h)
 /* A cosine-weighted direction about n (the tracer's diffuse sampling). */
 static void cosine_dir(const double n[3], uint64_t *g, double d[3])
 {
-    double u[3], v[3], u1 = uni(g), phi = 2 * PI * uni(g), sr = sqrt(u1), cz = sqrt(1 - u1);
+    double u[3], v[3], u1 = rc_rand_uniform(g), phi = 2 * PI * rc_rand_uniform(g), sr = sqrt(u1), cz = sqrt(1 - u1);
     int k;
     if (fabs(n[0]) < 0.6) { u[0] = 0; u[1] = n[2]; u[2] = -n[1]; }
     else { u[0] = -n[2]; u[1] = 0; u[2] = n[0]; }
@@ -115,7 +106,7 @@ static void probe_shadow(const TrcScene *ts, EstProbe *pr, const EstLight *l, in
             seen[ns++] = k;
     if (ns == 0)
         return;
-    s = &l[seen[(int)(uni(g) * ns) % ns]];
+    s = &l[seen[(int)(rc_rand_uniform(g) * ns) % ns]];
     for (k = 0; k < 3; k++)
         d[k] = s->shape == 2 ? s->n[k] : s->c[k] - h->p[k];
     if (rc_normalize(d) == 0)

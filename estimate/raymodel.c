@@ -289,16 +289,7 @@ static int find_lights(const RadScene *sc, Light **out, int *nout)
     return 0;
 }
 
-/* A random point on surface s and its normal (deterministic generator). */
-static uint64_t rng_next(uint64_t *x)
-{
-    *x ^= *x << 13;
-    *x ^= *x >> 7;
-    *x ^= *x << 17;
-    return *x;
-}
-static double rng_u(uint64_t *x) { return (rng_next(x) >> 11) * (1.0 / 9007199254740992.0); }
-
+/* A random point on surface s and its normal. */
 static int sample_point(const Surface *s, uint64_t *g, double p[3], double n[3])
 {
     const RadObj *o;
@@ -308,8 +299,8 @@ static int sample_point(const Surface *s, uint64_t *g, double p[3], double n[3])
     o = &s->sc->obj[s->obj];
     if (o->type == RAD_POLYGON) {
         const RadFace *f = rad_face(s->sc, s->obj);
-        int k = 1 + (int)(rng_u(g) * (f->nv - 2));
-        double a = sqrt(rng_u(g)), b = rng_u(g);
+        int k = 1 + (int)(rc_rand_uniform(g) * (f->nv - 2));
+        double a = sqrt(rc_rand_uniform(g)), b = rc_rand_uniform(g);
         if (k > f->nv - 2)
             k = f->nv - 2;
         for (j = 0; j < 3; j++)
@@ -318,7 +309,7 @@ static int sample_point(const Surface *s, uint64_t *g, double p[3], double n[3])
         return 1;
     }
     if (o->type == RAD_SPHERE || o->type == RAD_BUBBLE) {
-        double z = 2 * rng_u(g) - 1, ph = 2 * PI * rng_u(g), r = sqrt(1 - z * z);
+        double z = 2 * rc_rand_uniform(g) - 1, ph = 2 * PI * rc_rand_uniform(g), r = sqrt(1 - z * z);
         n[0] = r * cos(ph); n[1] = r * sin(ph); n[2] = z;
         for (j = 0; j < 3; j++)
             p[j] = o->fargs[j] + fabs(o->fargs[3]) * n[j];
@@ -326,7 +317,7 @@ static int sample_point(const Surface *s, uint64_t *g, double p[3], double n[3])
     }
     {   /* cone family and ring: a point on the axis, normal across it */
         const RadCone *c = rad_cone(s->sc, s->obj);
-        double t = rng_u(g), u[3], v[3], ph = 2 * PI * rng_u(g), rr;
+        double t = rc_rand_uniform(g), u[3], v[3], ph = 2 * PI * rc_rand_uniform(g), rr;
         if (!c)
             return 0;
         if (fabs(c->ad[0]) < 0.6) { u[0] = 0; u[1] = c->ad[2]; u[2] = -c->ad[1]; }
@@ -509,7 +500,7 @@ static int build_classes(OctTree *t, Mix *mx, Model *M, EstRayPred *out, RcErr *
             return rc_fail(err, NULL, 0, "memory limit reached");
         }
         for (s = 0; s < NSAMPLE && mx->n; s++) {
-            double u = rng_u(&g), p[3], n[3];
+            double u = rc_rand_uniform(&g), p[3], n[3];
             size_t lo = 0, hi = mx->n - 1;
             while (lo < hi) {           /* first cum >= u */
                 size_t mid = (lo + hi) / 2;

@@ -88,6 +88,16 @@ typedef double RcVec[3];
 #define RC_FHUGE 1e10
 static inline double rc_dot(const double a[3], const double b[3])
 { return (a[0]*b[0] + a[1]*b[1]) + a[2]*b[2]; }
+/* A small deterministic generator (xorshift64) for sampling that must
+** give the same figures on every run; state must start non-zero. */
+static inline double rc_rand_uniform(uint64_t *x)
+{
+    *x ^= *x << 13;
+    *x ^= *x >> 7;
+    *x ^= *x << 17;
+    return (*x >> 11) * (1.0 / 9007199254740992.0);     /* [0, 1) */
+}
+
 /* Radiance's normalize (spec §6.8): returns the length, 0 leaves v alone. */
 double rc_normalize(double v[3]);
 
