@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rad/rc.h"
+#include "rad/rad.h"
 
 typedef int (*CmdFn)(int argc, char **argv);
 
@@ -62,40 +62,70 @@ static int usage(FILE *fp)
                 lookup(cmds[i].name) ? "" : " (not built)");
     fprintf(fp, "\n'raycost COMMAND -h' describes a command.\n"
                 "'raycost -M SIZE COMMAND ...' (or RAYCOST_MAXMEM=SIZE) caps the memory\n"
-                "raycost may use, e.g. -M 500M; past it the command stops with an error.\n");
+                "raycost may use, e.g. -M 500M; past it the command stops with an error.\n"
+                "'raycost --max-objects N COMMAND ...' (or RAYCOST_MAXOBJECTS=N) caps the\n"
+                "objects a scene may hold (default 50000000).\n");
     return fp == stderr ? 2 : 0;
 }
 
-/* The memory ceiling, for every subcommand at once: a `-M SIZE` or
-** `--max-memory SIZE` pair before the command name or right after it is
-** taken out of argv here (sizes as rc_parse_size reads them: 500M, 2G);
-** RAYCOST_MAXMEM is the default.  Returns 0, or 2 after a message. */
-static int memory_option(int *argc, char **argv, int at)
+/* Environment defaults of the global limits. */
+static int limits_from_env(void)
 {
-    size_t n;
     const char *env = getenv("RAYCOST_MAXMEM");
+    size_t n;
+    long k;
     if (env && *env && rc_parse_size(env, &n) < 0) {
         fprintf(stderr, "raycost: RAYCOST_MAXMEM='%s' is not a size in bytes "
                 "(e.g. 500000000, 500M, 2G)\n", env);
         return 2;
     }
-    if (at >= *argc || (strcmp(argv[at], "-M") && strcmp(argv[at], "--max-memory")))
-        return 0;
-    if (at + 1 >= *argc || rc_parse_size(argv[at + 1], &n) < 0) {
-        fprintf(stderr, "raycost: %s wants a size in bytes (e.g. 500000000, 500M, 2G)\n",
-                argv[at]);
-        return 2;
+    env = getenv("RAYCOST_MAXOBJECTS");
+    if (env && *env) {
+        if (!rc_is_int_word(env) || (k = atol(env)) < 1) {
+            fprintf(stderr, "raycost: RAYCOST_MAXOBJECTS='%s' is not a positive count\n", env);
+            return 2;
+        }
+        rad_set_max_objects(k);
     }
-    rc_set_mem_limit(n);
-    memmove(argv + at, argv + at + 2, (size_t)(*argc - at - 1) * sizeof *argv);
-    *argc -= 2;
+    return 0;
+}
+
+/* Limits for every subcommand at once, taken out of argv here when they
+** come before the command name or right after it:
+**   -M SIZE, --max-memory SIZE   memory ceiling (500M, 2G; RAYCOST_MAXMEM)
+**   --max-objects N              scene objects, also what one xform may
+**                                write (RAYCOST_MAXOBJECTS; 50,000,000)
+** Returns 0, or 2 after a message. */
+static int limit_options(int *argc, char **argv, int at)
+{
+    while (at < *argc) {
+        const char *o = argv[at], *v = at + 1 < *argc ? argv[at + 1] : NULL;
+        size_t n;
+        if (!strcmp(o, "-M") || !strcmp(o, "--max-memory")) {
+            if (!v || rc_parse_size(v, &n) < 0) {
+                fprintf(stderr, "raycost: %s wants a size in bytes (e.g. 500000000, 500M, "
+                        "2G)\n", o);
+                return 2;
+            }
+            rc_set_mem_limit(n);
+        } else if (!strcmp(o, "--max-objects")) {
+            if (!v || !rc_is_int_word(v) || atol(v) < 1) {
+                fprintf(stderr, "raycost: %s wants a positive count of objects\n", o);
+                return 2;
+            }
+            rad_set_max_objects(atol(v));
+        } else
+            return 0;
+        memmove(argv + at, argv + at + 2, (size_t)(*argc - at - 1) * sizeof *argv);
+        *argc -= 2;
+    }
     return 0;
 }
 
 int main(int argc, char **argv)
 {
     CmdFn fn;
-    if (memory_option(&argc, argv, 1) || memory_option(&argc, argv, 2))
+    if (limits_from_env() || limit_options(&argc, argv, 1) || limit_options(&argc, argv, 2))
         return 2;
     if (argc < 2)
         return usage(stderr);

@@ -62,8 +62,15 @@ typedef struct RadObj {
 typedef struct RadOptions {
     int allow_commands;     /* run non-builtin !commands through /bin/sh */
     int max_depth;          /* nesting of !commands / xform files (default 32) */
-    long max_objects;       /* total objects (default 50,000,000) */
+    long max_objects;       /* total objects (default 50,000,000); also what one
+                            ** built-in xform may write */
 } RadOptions;
+#define RAD_DEFAULT_MAX_DEPTH   32
+#define RAD_DEFAULT_MAX_OBJECTS 50000000L
+/* The object limit used when RadOptions.max_objects is 0 (process-wide;
+** `raycost --max-objects N`). */
+void rad_set_max_objects(long n);
+long rad_max_objects(const RadOptions *opt);
 
 typedef struct RadNames RadNames;           /* modifier name table (private) */
 

@@ -19,8 +19,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define DEFAULT_MAX_DEPTH   32
-#define DEFAULT_MAX_OBJECTS 50000000L
 #define MAX_ARGS            (1L << 24)   /* strings or reals of one object */
 
 /* What is being read: a file, or the output of a !command. */
@@ -45,6 +43,18 @@ static int read_src(RadScene *sc, const Src *src, const char *text, size_t len,
 
 /* ---- scene ------------------------------------------------------------- */
 
+static long default_max_objects = RAD_DEFAULT_MAX_OBJECTS;
+
+void rad_set_max_objects(long n)
+{
+    default_max_objects = n > 0 ? n : RAD_DEFAULT_MAX_OBJECTS;
+}
+
+long rad_max_objects(const RadOptions *opt)
+{
+    return opt && opt->max_objects > 0 ? opt->max_objects : default_max_objects;
+}
+
 RadScene *rad_scene_new(const RadOptions *opt)
 {
     RadScene *sc = rc_calloc(1, sizeof *sc);
@@ -53,9 +63,8 @@ RadScene *rad_scene_new(const RadOptions *opt)
     if (opt)
         sc->opt = *opt;
     if (sc->opt.max_depth <= 0)
-        sc->opt.max_depth = DEFAULT_MAX_DEPTH;
-    if (sc->opt.max_objects <= 0)
-        sc->opt.max_objects = DEFAULT_MAX_OBJECTS;
+        sc->opt.max_depth = RAD_DEFAULT_MAX_DEPTH;
+    sc->opt.max_objects = rad_max_objects(&sc->opt);
     sc->arena = rc_arena_new();
     sc->names = rad_names_new();
     if (sc->arena == NULL || sc->names == NULL) {

@@ -16,6 +16,7 @@ typedef struct XfInput {
     int lazy;                   /* read the process's stdin when needed */
     int loaded;
     RcBuf buf;
+    long nobj;                  /* objects written by all copies so far */
 } XfInput;
 
 /* The settings of one xform run (one copy of an array). */
@@ -40,7 +41,8 @@ typedef struct XfRun {
 int xf_text(XfRun *r, const char *name, const char *dir,
             const char *text, size_t len, int depth, RcErr *err);
 
-int xf_max_depth(const RadOptions *opt);
+int  xf_max_depth(const RadOptions *opt);
+
 
 /* rad_xform_main with the option of reading the real stdin lazily. */
 int xf_main(const RadOptions *opt, const char *dir, int argc, char **argv,

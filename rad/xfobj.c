@@ -329,6 +329,11 @@ static int do_object(XfRun *r, RadLex *lx, const char *name, XfObj *o, RcErr *er
         return rc_fail(err, name, o->line, "unknown object type \"%s\"", o->type);
     if (!lex_word(lx, o->id))
         o->id[0] = '\0';
+    /* Counted as written: an array of a big input would otherwise make
+    ** millions of objects as text before the scene reader counts one. */
+    if (++r->in->nobj > rad_max_objects(r->opt))
+        return rc_fail(err, name, o->line, "xform writes too many objects (limit %ld)",
+                       rad_max_objects(r->opt));
     if (o->t == RAD_ALIAS) {
         char old[LEX_WORDMAX + 1];
         if (!lex_word(lx, old))

@@ -22,7 +22,7 @@
 
 int xf_max_depth(const RadOptions *opt)
 {
-    return opt && opt->max_depth > 0 ? opt->max_depth : 32;
+    return opt && opt->max_depth > 0 ? opt->max_depth : RAD_DEFAULT_MAX_DEPTH;
 }
 
 static int get_stdin(XfInput *in, const char **text, size_t *len, RcErr *err)

@@ -131,7 +131,10 @@ typedef void (*ReplayFn)(Tst *t, const char *path);
 static void replay_scene(Tst *t, const char *path)
 {
     char *err = NULL;
-    char *argv[] = { (char *)tst_raycost(), "oconv", "-r", "256", (char *)path, NULL };
+    /* the object limit of fz_scene.c, so an input that stops there
+    ** stops here too */
+    char *argv[] = { (char *)tst_raycost(), "--max-objects", "20000", "oconv", "-r", "256",
+                     (char *)path, NULL };
     int st = run_argv(argv, NULL, NULL, NULL, &err);
     check_run(t, path, st, err, strrchr(path, '/') + 1);
     free(err);
@@ -572,5 +575,32 @@ TEST(hardening_object_limit)
     CHECK(rad_read_text(sc, "many.rad", NULL, text, strlen(text), &err) < 0);
     if (!strstr(err.msg, "too many objects") || err.line != 11)
         FAILF("wanted too many objects at line 11: %d: %s", err.line, err.msg);
+    rad_scene_free(sc);
+}
+
+/* An xform array counts the objects its copies write against the same
+** limit, before the scene reader sees any: 500 copies of a 6-sided box
+** are 3,000 objects, over a limit of 1,000 (fuzzer finding: 222,222
+** copies of a rounded box wrote 5.8 million objects as text first). */
+TEST(hardening_xform_object_limit)
+{
+    static const char text[] = "void plastic wall 0 0 5 .5 .5 .5 0 0\n"
+                               "!genbox wall cab 1 .5 2 | xform -a 500 -t 1 0 0\n";
+    RadOptions opt = { 0, 0, 1000 };
+    RadScene *sc = rad_scene_new(&opt);
+    RcErr err;
+    if (!sc) {
+        FAILF("no scene");
+        return;
+    }
+    CHECK(rad_read_text(sc, "array.rad", NULL, text, strlen(text), &err) < 0);
+    if (!strstr(err.msg, "xform writes too many objects (limit 1000)"))
+        FAILF("wanted xform's object limit: %s", err.msg);
+    CHECK(sc->nobj == 1);
+    rad_scene_free(sc);
+    opt.max_objects = 3001;         /* exactly enough: reads */
+    sc = rad_scene_new(&opt);
+    CHECK(sc && rad_read_text(sc, "array.rad", NULL, text, strlen(text), &err) == 0);
+    CHECK(sc && sc->nobj == 3001);
     rad_scene_free(sc);
 }

@@ -12,7 +12,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     OctTree *t = NULL;
     RcErr err;
     opt.max_depth = 8;
-    opt.max_objects = 100000;
+    opt.max_objects = 20000;     /* each object costs ~60 us under the sanitizers */
     rc_set_warnings(0);
     rc_set_mem_limit(256u << 20);
     sc = rad_scene_new(&opt);
