@@ -172,21 +172,25 @@ static void print_batch(const Batch *b)
 /* Read, trace and print every ray of fp.  Returns 0 or -1 with err. */
 static int run_rays(const TrcScene *sc, FILE *fp, int names, int nthr, RcErr *err)
 {
-    double (*in)[6] = rc_alloc(BATCH * sizeof *in);
-    Res *out = rc_alloc(BATCH * sizeof *out);
+    /* the buffers grow to a batch as rays come: a few rays cost little */
+    double (*in)[6] = NULL;
+    Res *out = NULL;
+    size_t capin = 0, capout = 0;
     char line[1024];
     size_t nray = 0;
     long lineno = 0, zero = 0;
     TrcCount tot = {0, 0, 0};
     int rc = 0;
     double ttrace = 0.0;    /* tracing only: reading and printing excluded */
-    if (!in || !out) {
-        rc = rc_fail(err, NULL, 0, "memory limit reached");
-        goto done;
-    }
     for (int eof = 0; !eof;) {
-        Batch b = { sc, (const double (*)[6])in, out, 0, names };
+        Batch b = { sc, NULL, NULL, 0, names };
         while (b.n < BATCH) {
+            if ((b.n == capin || b.n == capout) &&
+                (rc_grow((void **)&in, &capin, b.n + 1, sizeof *in) < 0 ||
+                 rc_grow((void **)&out, &capout, b.n + 1, sizeof *out) < 0)) {
+                rc = rc_fail(err, NULL, 0, "memory limit reached");
+                goto done;
+            }
             if (!fgets(line, sizeof line, fp)) {
                 eof = 1;
                 break;
@@ -205,6 +209,8 @@ static int run_rays(const TrcScene *sc, FILE *fp, int names, int nthr, RcErr *er
             if (k == 0)
                 b.n++;
         }
+        b.in = (const double (*)[6])in;
+        b.out = out;
         double tb = rc_now();
         zero += run_batch(&b, nthr);
         ttrace += rc_now() - tb;

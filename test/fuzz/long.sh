@@ -1,9 +1,10 @@
 #!/bin/sh
-# long.sh SECONDS fuzzer — fuzz one target for SECONDS in total, starting
-# again after each crash/leak/timeout (the input is kept in
-# build-fuzz/artifacts/), and print the executions summed over all runs.
+# long.sh fuzzer SECONDS [EXECUTIONS] — fuzz one target for SECONDS in
+# total (or until EXECUTIONS, summed over runs, are done), starting again
+# after each crash/leak/timeout (the input is kept in build-fuzz/artifacts/),
+# and print the executions summed over all runs and the CPU time used.
 root=$(cd "$(dirname "$0")/../.." && pwd)
-f=$1; total=$2
+f=$1; total=$2; want=${3:-0}
 name=$(basename "$f" | sed 's/^fz_//')
 art=$root/build-fuzz/artifacts; corpus=$root/build-fuzz/corpus/$name
 mkdir -p "$art" "$corpus"
@@ -12,11 +13,14 @@ start=$(date +%s); runs=0; execs=0; fails=0
 while :; do
     left=$((total - ($(date +%s) - start)))
     [ "$left" -gt 5 ] || break
+    [ "$want" -eq 0 ] || [ "$execs" -lt "$want" ] || break
+    cap=""; [ "$want" -eq 0 ] || cap="-runs=$((want - execs))"
     runs=$((runs + 1))
-    "$f" -max_total_time="$left" -timeout=${FUZZ_TIMEOUT:-60} -rss_limit_mb=2048 -max_len=65536 \
+    "$f" $cap -max_total_time="$left" -timeout=${FUZZ_TIMEOUT:-60} -rss_limit_mb=2048 -max_len=65536 \
         -artifact_prefix="$art/$name-" -print_final_stats=1 "$corpus" \
         >"$art/$name.long.$runs.log" 2>&1 || fails=$((fails + 1))
     n=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$art/$name.long.$runs.log" | awk '{print $2}')
     execs=$((execs + ${n:-0}))
 done
-echo "$name: $execs executions in $(( $(date +%s) - start )) s, $runs runs, $fails stopped on a finding"
+cpu=$(times | tail -1 | awk '{print $1 " user, " $2 " system"}')
+echo "$name: $execs executions in $(( $(date +%s) - start )) s ($cpu CPU), $runs runs, $fails stopped on a finding"
