@@ -214,16 +214,20 @@ static void print_json(const CalRun *r, int n, const CalFit *f, const char *save
     int i;
     printf("{\"alpha\": %.9g, \"beta\": %.9g, \"r2\": %.6f, \"loo_mape\": %.4f, "
            "\"a_cells\": %.9g, \"b_tests\": %.9g, \"c_ray\": %.9g, \"r2_counts\": %.6f, "
-           "\"loo_mape_counts\": %.4f, \"saved\": \"%s\", "
-           "\"runs\": [", f->alpha, f->beta, f->r2, f->loo_mape == f->loo_mape ? f->loo_mape : -1,
-           f->a_cells, f->b_tests, f->c_ray, f->r2_counts,
-           f->loo_mape_counts == f->loo_mape_counts ? f->loo_mape_counts : -1, saved ? saved : "");
-    for (i = 0; i < n; i++)
-        printf("%s{\"model\": \"%s\", \"n\": %d, \"ab\": %d, \"Ct\": %.6g, \"tests_per_ray\": %.6g, "
+           "\"loo_mape_counts\": %.4f, \"saved\": ", f->alpha, f->beta, f->r2,
+           f->loo_mape == f->loo_mape ? f->loo_mape : -1, f->a_cells, f->b_tests, f->c_ray,
+           f->r2_counts, f->loo_mape_counts == f->loo_mape_counts ? f->loo_mape_counts : -1);
+    rc_json_fquote(stdout, saved ? saved : "");
+    printf(", \"runs\": [");
+    for (i = 0; i < n; i++) {
+        printf("%s{\"model\": ", i ? ", " : "");
+        rc_json_fquote(stdout, r[i].model);
+        printf(", \"n\": %d, \"ab\": %d, \"Ct\": %.6g, \"tests_per_ray\": %.6g, "
                "\"cells_measured\": %.6g, \"tests_measured\": %.6g, \"rays\": %.0f, "
-               "\"seconds\": %.6g, \"seconds_per_ray\": %.6g, \"predicted_seconds_per_ray\": %.6g}",
-               i ? ", " : "", r[i].model, r[i].n, r[i].ab, r[i].ct, r[i].mct, r[i].cells,
-               r[i].tests, r[i].rays, r[i].seconds, r[i].spr, r[i].pred_spr);
+               "\"seconds\": %.6g, \"seconds_per_ray\": %.6g, "
+               "\"predicted_seconds_per_ray\": %.6g}", r[i].n, r[i].ab, r[i].ct, r[i].mct,
+               r[i].cells, r[i].tests, r[i].rays, r[i].seconds, r[i].spr, r[i].pred_spr);
+    }
     printf("]}\n");
 }
 

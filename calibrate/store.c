@@ -49,7 +49,9 @@ int cal_save(const char *path, const CalFit *f, const char *machine, RcErr *err)
         gethostname(host, sizeof host - 1);
         machine = host;
     }
-    fprintf(fp, "{\n  \"machine\": \"%s\",\n  \"created\": %ld,\n", machine, (long)time(NULL));
+    fputs("{\n  \"machine\": ", fp);
+    rc_json_fquote(fp, machine);
+    fprintf(fp, ",\n  \"created\": %ld,\n", (long)time(NULL));
     fprintf(fp, "  \"alpha\": %.9g,\n  \"beta\": %.9g,\n  \"r2\": %.6f,\n",
             f->alpha, f->beta, f->r2);
     fprintf(fp, "  \"loo_mape\": %.4f,\n  \"a_cells\": %.9g,\n  \"b_tests\": %.9g,\n",

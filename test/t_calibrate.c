@@ -179,3 +179,34 @@ TEST(calibrate_ray_model_predicts_trace)
         free(view);
     }
 }
+
+/* The counts form from exact data y = c + a·cells + b·tests: the
+** non-negative fit recovers all three; with a negative "true" intercept
+** (not a cost) it keeps c at 0 and the others non-negative. */
+TEST(calibrate_counts_form_exact)
+{
+    CalRun r[8];
+    CalFit f;
+    RcErr e;
+    int i;
+    memset(r, 0, sizeof r);
+    for (i = 0; i < 8; i++) {
+        snprintf(r[i].model, sizeof r[i].model, "m%d", i / 2);
+        r[i].ct = 3 + i;
+        r[i].mct = 2 + (i * 7) % 5;
+        r[i].cells = 5 + i;
+        r[i].tests = 3 + (i * 3) % 7;
+        r[i].rays = 1000;
+        r[i].seconds = r[i].rays * (2e-7 + 3e-8 * r[i].cells + 5e-8 * r[i].tests);
+    }
+    CHECK(cal_fit(r, 8, &f, &e) == 0);
+    CHECK_NEAR(f.c_ray, 2e-7, 1e-15);
+    CHECK_NEAR(f.a_cells, 3e-8, 1e-15);
+    CHECK_NEAR(f.b_tests, 5e-8, 1e-15);
+    CHECK(f.loo_mape_counts < 1e-6);
+    for (i = 0; i < 8; i++)
+        r[i].seconds = r[i].rays * (-1e-7 + 3e-8 * r[i].cells + 5e-8 * r[i].tests);
+    CHECK(cal_fit(r, 8, &f, &e) == 0);
+    CHECK(f.c_ray >= 0 && f.a_cells >= 0 && f.b_tests >= 0);
+    CHECK(f.c_ray == 0);
+}
