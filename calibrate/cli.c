@@ -66,17 +66,11 @@ static int parse_nlist(Args *a, const char *s)
     return a->nn ? 0 : -1;
 }
 
-static int int_opt(int argc, char **argv, int *i, int lo, int hi, int *v)
+/* argv[*i]'s integer value, from the next word (consumed). */
+static int int_opt(int argc, char **argv, int *i, int lo, int hi, int *v, RcErr *err)
 {
-    char *end;
-    long x;
-    if (*i + 1 >= argc)
-        return -1;
-    x = strtol(argv[++*i], &end, 10);
-    if (*end || x < lo || x > hi)
-        return -1;
-    *v = (int)x;
-    return 0;
+    const char *opt = argv[*i], *word = *i + 1 < argc ? argv[++*i] : NULL;
+    return rc_int_option(opt, word, lo, hi, v, err) < 0;
 }
 
 static int parse_args(Args *a, int argc, char **argv)
@@ -94,22 +88,23 @@ static int parse_args(Args *a, int argc, char **argv)
     for (i = 1; i < argc; i++) {
         const char *s = argv[i];
         int bad = 0;
+        RcErr err = { .msg = "" };
         if (!strcmp(s, "-h") || !strcmp(s, "--help"))
             return 1;
         else if (!strcmp(s, "-n"))
             bad = i + 1 >= argc || parse_nlist(a, argv[++i]) < 0;
         else if (!strcmp(s, "-x"))
-            bad = int_opt(argc, argv, &i, 1, 8192, &a->xres);
+            bad = int_opt(argc, argv, &i, 1, 8192, &a->xres, &err);
         else if (!strcmp(s, "-y"))
-            bad = int_opt(argc, argv, &i, 1, 8192, &a->yres);
+            bad = int_opt(argc, argv, &i, 1, 8192, &a->yres, &err);
         else if (!strcmp(s, "-ab"))
-            bad = int_opt(argc, argv, &i, 0, 8, &a->ab);
+            bad = int_opt(argc, argv, &i, 0, 8, &a->ab, &err);
         else if (!strcmp(s, "-ad"))
-            bad = int_opt(argc, argv, &i, 1, 4096, &a->ad);
+            bad = int_opt(argc, argv, &i, 1, 4096, &a->ad, &err);
         else if (!strcmp(s, "-lr"))
-            bad = int_opt(argc, argv, &i, 0, 64, &a->lr);
+            bad = int_opt(argc, argv, &i, 0, 64, &a->lr, &err);
         else if (!strcmp(s, "-t"))
-            bad = int_opt(argc, argv, &i, 1, 256, &a->nthreads);
+            bad = int_opt(argc, argv, &i, 1, 256, &a->nthreads, &err);
         else if (!strcmp(s, "-s")) {
             char *end;
             bad = i + 1 >= argc;
@@ -141,7 +136,10 @@ static int parse_args(Args *a, int argc, char **argv)
         } else if (a->nmodels < 16)
             a->models[a->nmodels++] = s;
         if (bad) {
-            fprintf(stderr, "raycost calibrate: %s needs a valid value\n", s);
+            if (err.msg[0])
+                fprintf(stderr, "raycost calibrate: %s\n", err.msg);
+            else
+                fprintf(stderr, "raycost calibrate: %s needs a valid value\n", s);
             return -1;
         }
     }

@@ -25,18 +25,6 @@ void est_render_default(EstRenderOpts *o)
     trc_view_default(&o->view);
 }
 
-static int int_word(const char *opt, const char *s, int lo, int hi, int *v)
-{
-    char *end;
-    long x = strtol(s, &end, 10);
-    if (end == s || *end || x < lo || x > hi) {
-        fprintf(stderr, "raycost estimate: %s %s: needs an integer in %d..%d\n", opt, s, lo, hi);
-        return -1;
-    }
-    *v = (int)x;
-    return 0;
-}
-
 int est_render_parse(EstRenderOpts *o, int argc, char **argv, int i)
 {
     const char *s = argv[i];
@@ -48,12 +36,11 @@ int est_render_parse(EstRenderOpts *o, int argc, char **argv, int i)
     else if (!strcmp(s, "-lr")) iv = &o->p.lr, lo = 0, hi = 64;
     else if (!strcmp(s, "-t")) iv = &o->nthreads, lo = 0, hi = 4096;
     if (iv) {
-        if (i + 1 >= argc) {
-            fprintf(stderr, "raycost estimate: %s needs a value\n", s);
+        RcErr err;
+        if (rc_int_option(s, i + 1 < argc ? argv[i + 1] : NULL, lo, hi, iv, &err) < 0) {
+            fprintf(stderr, "raycost estimate: %s\n", err.msg);
             return -1;
         }
-        if (int_word(s, argv[i + 1], lo, hi, iv) < 0)
-            return -1;
         o->on = 1;
         return 2;
     }

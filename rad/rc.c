@@ -455,3 +455,17 @@ void rc_json_fquote(FILE *fp, const char *s)
         fwrite(b.s, 1, b.len, fp);
     rc_buf_free(&b);
 }
+
+int rc_int_option(const char *opt, const char *word, int lo, int hi, int *v, RcErr *err)
+{
+    char *end;
+    long x;
+    if (word == NULL)
+        return rc_fail(err, NULL, 0, "%s needs a value", opt);
+    errno = 0;
+    x = strtol(word, &end, 10);
+    if (end == word || *end || errno == ERANGE || x < lo || x > hi)
+        return rc_fail(err, NULL, 0, "%s %.40s: wants an integer in %d..%d", opt, word, lo, hi);
+    *v = (int)x;
+    return 0;
+}

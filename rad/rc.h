@@ -82,6 +82,11 @@ int  rc_buf_read_file(RcBuf *b, const char *path, RcErr *err);
 int rc_is_int_word(const char *s);
 int rc_is_real_word(const char *s);
 
+/* The value of integer option `opt`: all of `word` (NULL when the
+** command line ended) as an integer in lo..hi.  0, or -1 with err
+** ("-x needs a value", "-x 0: wants an integer in 1..16384"). */
+int rc_int_option(const char *opt, const char *word, int lo, int hi, int *v, RcErr *err);
+
 /* Small vector helpers; sums left to right as the spec requires. */
 typedef double RcVec[3];
 #define RC_FTINY 1e-6

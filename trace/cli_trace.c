@@ -51,17 +51,13 @@ typedef struct Opts {
     const struct CalTracePrediction *predicted;    /* made before rendering */
 } Opts;
 
+/* argv[i]'s integer value, from argv[i + 1]. */
 static int int_arg(int argc, char **argv, int i, int lo, int hi, int *v, RcErr *err)
 {
-    char *end;
-    long x;
-    if (i + 1 >= argc)
-        return rc_fail(err, NULL, 0, "trace: %s needs a number", argv[i]);
-    x = strtol(argv[i + 1], &end, 10);
-    if (*end || end == argv[i + 1] || x < lo || x > hi)
-        return rc_fail(err, NULL, 0, "trace: %s %s: want an integer in %d..%d",
-                       argv[i], argv[i + 1], lo, hi);
-    *v = (int)x;
+    if (rc_int_option(argv[i], i + 1 < argc ? argv[i + 1] : NULL, lo, hi, v, err) < 0) {
+        rc_err_wrap(err, NULL, 0, "trace");
+        return -1;
+    }
     return 0;
 }
 
