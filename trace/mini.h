@@ -129,6 +129,10 @@ typedef struct TrcRenderResult {
     int       nthreads;
 } TrcRenderResult;
 
+/* Row y of the image into pix (3 floats a pixel): each pixel's random
+** stream seeded from its position, so rows may be shaded anywhere (threads,
+** MPI ranks) and the image stays the same. */
+void trc_render_row(TrcShader *sh, const TrcRenderParams *p, int y, float *pix);
 int  trc_render(const TrcStage *st, const TrcRenderParams *p, TrcImage *img,
                 TrcRenderResult *res, RcErr *err);
 void trc_image_free(TrcImage *img);

@@ -35,20 +35,6 @@ static double cpu_now(void)
     return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
-/* Row y into pix (3 floats a pixel), as render.c's render_row does it. */
-static void render_row(TrcShader *sh, const TrcRenderParams *p, int y, float *pix)
-{
-    for (int x = 0; x < p->xres; x++) {
-        double org[3], dir[3], col[3] = { 0, 0, 0 };
-        trc_rng_seed(&sh->rng, p->seed, (uint64_t)y * p->xres + x + 1);
-        if (trc_view_pixel_ray(&p->view, p->xres, p->yres, x, y, org, dir))
-            trc_shade_primary(sh, org, dir, col);
-        pix[3 * x] = (float)col[0];
-        pix[3 * x + 1] = (float)col[1];
-        pix[3 * x + 2] = (float)col[2];
-    }
-}
-
 /* A row message: the row number, then its pixels. */
 typedef struct RowMsg {
     int32_t y;
@@ -120,7 +106,7 @@ static void deal_rows(Dealer *d, TrcShader *sh)
             continue;
         }
         int y = d->next++;
-        render_row(sh, d->p, y, d->img->pix + (size_t)y * d->img->xres * 3);
+        trc_render_row(sh, d->p, y, d->img->pix + (size_t)y * d->img->xres * 3);
         d->done++;
         progress(d, 0);
     }
@@ -143,7 +129,7 @@ static void work_rows(const TrcRenderParams *p, TrcShader *sh, RowMsg *buf[INFLI
         }
         MPI_Wait(&pend[k], MPI_STATUS_IGNORE);     /* the buffer is free again */
         buf[k]->y = y;
-        render_row(sh, p, y, buf[k]->pix);
+        trc_render_row(sh, p, y, buf[k]->pix);
         MPI_Isend(buf[k], (int)row_bytes(p), MPI_BYTE, 0, TAG_ROW, MPI_COMM_WORLD, &pend[k]);
         k = (k + 1) % INFLIGHT;
     }

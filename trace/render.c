@@ -88,19 +88,16 @@ static int64_t total_rays(const TrcCounts *c)
     return n;
 }
 
-static void render_row(Worker *w, int y)
+void trc_render_row(TrcShader *sh, const TrcRenderParams *p, int y, float *pix)
 {
-    const TrcRenderParams *p = w->job->p;
-    TrcImage *img = w->job->img;
-    for (int x = 0; x < img->xres; x++) {
+    for (int x = 0; x < p->xres; x++) {
         double org[3], dir[3], col[3] = { 0, 0, 0 };
-        float *px = img->pix + 3 * ((size_t)y * img->xres + x);
-        trc_rng_seed(&w->sh.rng, p->seed, (uint64_t)y * img->xres + x + 1);
-        if (trc_view_pixel_ray(&p->view, img->xres, img->yres, x, y, org, dir))
-            trc_shade_primary(&w->sh, org, dir, col);
-        px[0] = (float)col[0];
-        px[1] = (float)col[1];
-        px[2] = (float)col[2];
+        trc_rng_seed(&sh->rng, p->seed, (uint64_t)y * p->xres + x + 1);
+        if (trc_view_pixel_ray(&p->view, p->xres, p->yres, x, y, org, dir))
+            trc_shade_primary(sh, org, dir, col);
+        pix[3 * x] = (float)col[0];
+        pix[3 * x + 1] = (float)col[1];
+        pix[3 * x + 2] = (float)col[2];
     }
 }
 
@@ -111,7 +108,7 @@ static void *work(void *arg)
     int y;
     int64_t before = 0;
     while ((y = atomic_fetch_add(&job->next_row, 1)) < job->img->yres) {
-        render_row(w, y);
+        trc_render_row(&w->sh, job->p, y, job->img->pix + 3 * (size_t)y * job->img->xres);
         int64_t now = total_rays(&w->sh.cnt);
         atomic_fetch_add(&job->rays_done, (long long)(now - before));
         before = now;
