@@ -226,58 +226,25 @@ static int collect(OctTree *t, Mix *mx, double scale2, int32_t override,
 
 typedef EstLight Light;     /* estimate.h */
 
+/* The light sources, by the tracer's rule (rad_emitter). */
 static int find_lights(const RadScene *sc, Light **out, int *nout)
 {
     Light *l = NULL;
     size_t cap = 0;
     int n = 0;
-    int32_t i;
-    for (i = 0; i < sc->nobj; i++) {
-        const RadObj *o = &sc->obj[i], *m;
-        int32_t mi;
+    for (int32_t i = 0; i < sc->nobj; i++) {
+        RadEmitter e;
         Light L;
-        if (rad_is_modifier(o->type) || (mi = rad_material(sc, i)) == RAD_VOID)
-            continue;
-        m = &sc->obj[mi];
-        if (m->type != RAD_LIGHT && m->type != RAD_ILLUM && m->type != RAD_GLOW &&
-            m->type != RAD_SPOTLIGHT)
+        if (!rad_emitter(sc, i, &e))
             continue;
         memset(&L, 0, sizeof L);
-        L.spotcos = -2;
-        if (m->type == RAD_GLOW && !((L.maxrad = farg(m, 3, 0)) > RC_FTINY))
-            continue;
-        if (m->type == RAD_SPOTLIGHT) {
-            double d[3] = { farg(m, 4, 0), farg(m, 5, 0), farg(m, 6, -1) };
-            if (rc_normalize(d) == 0)
-                continue;
-            memcpy(L.spotdir, d, sizeof d);
-            L.spotcos = cos(farg(m, 3, 180) * (PI / 360.0));
-        }
-        if (o->type == RAD_SPHERE && o->nfargs == 4 && fabs(o->fargs[3]) > RC_FTINY) {
-            memcpy(L.c, o->fargs, sizeof L.c);
-            L.r = fabs(o->fargs[3]);
-        } else if (o->type == RAD_POLYGON && rad_face(sc, i)) {
-            const RadFace *f = rad_face(sc, i);
-            int k, j;
-            L.shape = 1;
-            for (k = 0; k < f->nv; k++)
-                for (j = 0; j < 3; j++)
-                    L.c[j] += f->v[3 * k + j] / f->nv;
-            memcpy(L.n, f->norm, sizeof L.n);
-        } else if (o->type == RAD_RING && rad_cone(sc, i)) {
-            const RadCone *c = rad_cone(sc, i);
-            L.shape = 1;
-            memcpy(L.c, c->p0, sizeof L.c);
-            memcpy(L.n, c->ad, sizeof L.n);
-        } else if (o->type == RAD_SOURCE && o->nfargs == 4) {
-            double d[3] = { o->fargs[0], o->fargs[1], o->fargs[2] };
-            if (rc_normalize(d) == 0)
-                continue;
-            L.shape = 2;
-            memcpy(L.n, d, sizeof L.n);
-        } else {
-            continue;
-        }
+        L.shape = e.shape == RAD_EM_SPHERE ? 0 : e.shape == RAD_EM_DISTANT ? 2 : 1;
+        memcpy(L.c, e.c, sizeof L.c);
+        memcpy(L.n, e.n, sizeof L.n);
+        L.r = e.r;
+        L.maxrad = e.maxrad;
+        L.spotcos = e.spotcos;
+        memcpy(L.spotdir, e.spotdir, sizeof L.spotdir);
         if (rc_grow((void **)&l, &cap, (size_t)n + 1, sizeof *l) < 0) {
             rc_free(l);
             return -1;

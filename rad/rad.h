@@ -144,6 +144,32 @@ typedef struct RadCone {
 int rad_prepare(RadScene *sc, int32_t i, RcErr *err);
 const RadFace *rad_face(const RadScene *sc, int32_t i);   /* NULL unless prepared polygon */
 const RadCone *rad_cone(const RadScene *sc, int32_t i);   /* NULL unless prepared cone family */
+/* ---- light sources (emitter.c) ------------------------------------------ */
+
+enum { RAD_EM_NONE, RAD_EM_SPHERE, RAD_EM_FACE, RAD_EM_RING, RAD_EM_DISTANT };
+
+/* A light source as the tracer and the ray model both see it. */
+typedef struct RadEmitter {
+    int32_t obj, mat;           /* the surface and its material */
+    int     shape;              /* RAD_EM_* */
+    int     mtype;              /* RAD_LIGHT, RAD_ILLUM, RAD_GLOW, RAD_SPOTLIGHT */
+    double  maxrad;             /* glow: lights only within this distance; else 0 */
+    double  spotdir[3], spotcos;/* spotlight cone (cos of half its angle); else -2 */
+    double  c[3], r;            /* sphere centre and radius; face: vertex mean; ring: centre */
+    double  n[3];               /* face, ring: unit normal; distant: unit direction */
+    double  cosmax;             /* distant: cos of half the angle it subtends */
+    const RadFace *face;        /* face: the prepared polygon */
+    const RadCone *cone;        /* ring: the prepared ring */
+} RadEmitter;
+
+/* Is material type t one that emits (light, illum, glow, spotlight)? */
+int rad_is_emitter_type(int t);
+/* 1 and *e filled if object i (of a prepared scene) is a light source:
+** an emitting material (glow with a radius, spotlight with a direction)
+** on a sphere, polygon of non-zero area, ring with r1 > r0 or distant
+** source with a positive angle.  0 if not. */
+int rad_emitter(const RadScene *sc, int32_t i, RadEmitter *e);
+
 /* Radiance's inside-polygon test (spec §6.2) on the face's projection. */
 int rad_inside_face(const RadFace *f, const double p[3]);
 

@@ -9,6 +9,7 @@
 */
 #include "test/tst.h"
 #include "trace/mini.h"
+#include "estimate/estimate.h"
 
 #include <limits.h>
 #include <math.h>
@@ -877,4 +878,53 @@ TEST(trace_render_office_dt)
     CHECK(shadow[1] > 0 && shadow[1] < 0.8 * shadow[0]);
     CHECK(fabs(mean[1] - mean[0]) < 0.1 * mean[0]);
     render_free(&r);
+}
+
+/* The tracer's light sources and the ray model's are one list
+** (rad_emitter): every shape and the ways of not being a source — a
+** glow without a radius, a sphere of radius 0, a distant source of angle
+** 0, a cylinder (not a source shape in Radiance) — counted by both. */
+TEST(trace_light_sources_match_the_ray_model)
+{
+    static const char text[] =
+        "void light l 0 0 3 10 10 10\n"
+        "void glow g0 0 0 4 1 1 1 0\n"
+        "void glow g1 0 0 4 1 1 1 5\n"
+        "void spotlight sp 0 0 7 10 10 10 40 0 0 -1\n"
+        "void plastic grey 0 0 5 .5 .5 .5 0 0\n"
+        "grey polygon floor 0 0 12 -5 -5 0 5 -5 0 5 5 0 -5 5 0\n"
+        "l sphere s1 0 0 4 0 0 5 .5\n"
+        "l sphere s0 0 0 4 1 0 5 0\n"
+        "l polygon p1 0 0 12 0 0 4 1 0 4 1 1 4 0 1 4\n"
+        "l ring r1 0 0 8 2 2 3 0 0 -1 0 .5\n"
+        "l source sun 0 0 4 0 0 1 .5\n"
+        "l source sun0 0 0 4 0 1 1 0\n"
+        "g0 sphere gs0 0 0 4 3 0 1 .5\n"
+        "g1 sphere gs1 0 0 4 -3 0 1 .5\n"
+        "sp polygon sp1 0 0 12 -1 -1 4 0 -1 4 0 0 4 -1 0 4\n"
+        "l cylinder cy 0 0 7 4 4 0 4 4 1 .2\n";
+    RadScene *sc = rad_scene_new(NULL);
+    OctTree *oct = NULL;
+    OctParams op;
+    TrcScene *ts = NULL;
+    TrcStage *st = NULL;
+    TrcShadeParams sp = { 0, 1, 7, 2e-3 };
+    EstLight *l = NULL;
+    RcErr err = { 0 };
+    int nl = -1;
+    rc_set_warnings(0);         /* the cylinder's "not a light source" */
+    oct_params_default(&op);
+    if (!sc || rad_read_text(sc, "lights.rad", ".", text, sizeof text - 1, &err) < 0 ||
+        oct_build(&oct, sc, &op, &err) < 0 || !(ts = trc_scene_new(oct, &err)) ||
+        !(st = trc_stage_new(ts, &sp, &err)) || est_light_points(oct, &l, &nl, &err) < 0) {
+        FAILF("lights.rad: %s", err.msg);
+    } else {
+        CHECK(trc_stage_nsources(st) == 6);     /* s1 p1 r1 sun gs1 sp1 */
+        CHECK(nl == trc_stage_nsources(st));
+    }
+    rc_set_warnings(1);
+    rc_free(l);
+    trc_stage_free(st);
+    trc_scene_free(ts);
+    oct_free(oct);
 }

@@ -34,12 +34,10 @@ void trc_basis(const double w[3], double u[3], double v[3])
 
 /* ---- light sources ------------------------------------------------------ */
 
-static int poly_source(TrcSource *s, const RadScene *sc, int32_t i)
+/* The fan triangles' cumulative areas, for sampling a polygon source. */
+static int poly_source(TrcSource *s, const RadFace *f)
 {
-    const RadFace *f = rad_face(sc, i);
     double a[3], b[3], x[3], sum = 0;
-    if (!f || f->nv < 3 || f->area <= 0)
-        return 0;
     s->cdf = rc_alloc(sizeof(double) * (size_t)(f->nv - 2));
     if (!s->cdf)
         return -1;
@@ -55,77 +53,54 @@ static int poly_source(TrcSource *s, const RadScene *sc, int32_t i)
     return 1;
 }
 
-static int ring_source(TrcSource *s, const RadScene *sc, int32_t i)
+/* Fill s for object i if it is a light source (rad_emitter decides, as
+** for the ray model); 1 = a source, 0 = not, -1 = out of memory. */
+static int make_source(TrcSource *s, const RadScene *sc, int32_t i, int *warned)
 {
-    const RadCone *c = rad_cone(sc, i);
-    if (!c || c->r1 <= c->r0)
-        return 0;
-    memcpy(s->c, c->p0, sizeof s->c);
-    memcpy(s->n, c->ad, sizeof s->n);
-    trc_basis(s->n, s->u, s->v);
-    s->r0 = c->r0;
-    s->r1 = c->r1;
-    s->shape = TRC_SRC_RING;
-    return 1;
-}
-
-/* Fill s for object i with material m; 1 = a source, 0 = not, -1 = OOM. */
-static int make_source(TrcSource *s, const RadScene *sc, int32_t i, const RadObj *m,
-                       int *warned)
-{
-    const RadObj *o = &sc->obj[i];
+    const RadObj *o = &sc->obj[i], *m;
+    RadEmitter e;
     memset(s, 0, sizeof *s);
+    if (!rad_emitter(sc, i, &e)) {
+        if (o->type != RAD_SPHERE && o->type != RAD_POLYGON && o->type != RAD_RING &&
+            o->type != RAD_SOURCE && o->type >= 0 && o->type < RAD_NTYPES &&
+            !warned[o->type]++)
+            rc_warn(o->file, o->line, "%s '%s' has a light material but a %s is not a "
+                    "light source here: it glows but casts no light (warned once per type)",
+                    rad_type_name(o->type), o->id, rad_type_name(o->type));
+        return 0;
+    }
+    m = &sc->obj[e.mat];
     s->obj = i;
-    s->mtype = m->type;
+    s->mtype = e.mtype;
     s->col[0] = trc_farg(m, 0, 0);
     s->col[1] = trc_farg(m, 1, 0);
     s->col[2] = trc_farg(m, 2, 0);
-    if (m->type == RAD_GLOW) {
-        s->maxrad = trc_farg(m, 3, 0);
-        if (s->maxrad <= RC_FTINY)
-            return 0;               /* glow without radius: not a source */
-    }
-    if (m->type == RAD_SPOTLIGHT) {
-        double d[3] = { trc_farg(m, 4, 0), trc_farg(m, 5, 0), trc_farg(m, 6, -1) };
-        if (rc_normalize(d) == 0)
-            return 0;
-        memcpy(s->spotdir, d, sizeof d);
-        s->spotcos = cos(trc_farg(m, 3, 180) * (PI / 360.0));
-    }
-    switch (o->type) {
-    case RAD_SPHERE:
-        if (o->nfargs != 4 || fabs(o->fargs[3]) <= RC_FTINY)
-            return 0;
-        memcpy(s->c, o->fargs, sizeof s->c);
-        s->r = fabs(o->fargs[3]);
+    s->maxrad = e.maxrad;
+    s->spotcos = e.spotcos;
+    memcpy(s->spotdir, e.spotdir, sizeof s->spotdir);
+    switch (e.shape) {
+    case RAD_EM_SPHERE:
+        memcpy(s->c, e.c, sizeof s->c);
+        s->r = e.r;
         s->shape = TRC_SRC_SPHERE;
         return 1;
-    case RAD_POLYGON:
-        return poly_source(s, sc, i);
-    case RAD_RING:
-        return ring_source(s, sc, i);
-    case RAD_SOURCE: {
-        double d[3] = { trc_farg(o, 0, 0), trc_farg(o, 1, 0), trc_farg(o, 2, 0) };
-        if (o->nfargs != 4 || rc_normalize(d) == 0 || o->fargs[3] <= 0)
-            return 0;
-        memcpy(s->dir, d, sizeof d);
-        s->cosmax = cos(o->fargs[3] * (PI / 360.0));
+    case RAD_EM_FACE:
+        return poly_source(s, e.face);
+    case RAD_EM_RING:
+        memcpy(s->c, e.c, sizeof s->c);
+        memcpy(s->n, e.n, sizeof s->n);
+        trc_basis(s->n, s->u, s->v);
+        s->r0 = e.cone->r0;
+        s->r1 = e.cone->r1;
+        s->shape = TRC_SRC_RING;
+        return 1;
+    default:                    /* RAD_EM_DISTANT */
+        memcpy(s->dir, e.n, sizeof s->dir);
+        s->cosmax = e.cosmax;
         s->omega = 2.0 * PI * (1.0 - s->cosmax);
         s->shape = TRC_SRC_DISTANT;
         return 1;
     }
-    }
-    if (o->type >= 0 && o->type < RAD_NTYPES && !warned[o->type]++)
-        rc_warn(o->file, o->line, "%s '%s' has a light material but a %s is not a light "
-                "source here: it glows but casts no light (warned once per type)",
-                rad_type_name(o->type), o->id, rad_type_name(o->type));
-    return 0;
-}
-
-static int is_emitter(int type)
-{
-    return type == RAD_LIGHT || type == RAD_ILLUM || type == RAD_GLOW ||
-           type == RAD_SPOTLIGHT;
 }
 
 static int is_shaded_type(int type)
@@ -160,11 +135,11 @@ static int find_sources(TrcStage *st, RcErr *err)
                         "diffuse by raycost trace", rad_type_name(o->type));
             continue;
         }
-        if ((m = rad_material(sc, i)) == RAD_VOID || !is_emitter(sc->obj[m].type))
+        if ((m = rad_material(sc, i)) == RAD_VOID || !rad_is_emitter_type(sc->obj[m].type))
             continue;
         if (rc_grow((void **)&st->src, &cap, (size_t)st->nsrc + 1, sizeof *st->src) < 0)
             return rc_fail(err, NULL, 0, "memory limit reached (light sources)");
-        int k = make_source(&st->src[st->nsrc], sc, i, &sc->obj[m], shape_warned);
+        int k = make_source(&st->src[st->nsrc], sc, i, shape_warned);
         if (k < 0)
             return rc_fail(err, NULL, 0, "memory limit reached (light sources)");
         if (k > 0)
