@@ -6,9 +6,13 @@
 ** status.  Declarations are weak so the table can name a command before
 ** its module lands; a missing one says so instead of failing to link.
 */
+#include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "rad/rad.h"
 
@@ -64,8 +68,38 @@ static int usage(FILE *fp)
                 "'raycost -M SIZE COMMAND ...' (or RAYCOST_MAXMEM=SIZE) caps the memory\n"
                 "raycost may use, e.g. -M 500M; past it the command stops with an error.\n"
                 "'raycost --max-objects N COMMAND ...' (or RAYCOST_MAXOBJECTS=N) caps the\n"
-                "objects a scene may hold (default 50000000).\n");
+                "objects a scene may hold (default 50000000); '--max-cpu SECONDS' (or\n"
+                "RAYCOST_MAXCPU) the CPU time.  The memory ceiling defaults to 3/4 of RAM.\n");
     return fp == stderr ? 2 : 0;
+}
+
+/* The CPU-time limit: the kernel sends SIGXCPU when it is spent; say so
+** and stop (async-signal-safe: write and _exit only). */
+static void cpu_limit_reached(int sig)
+{
+    static const char msg[] = "raycost: CPU time limit reached (--max-cpu / RAYCOST_MAXCPU)\n";
+    (void)sig;
+    if (write(2, msg, sizeof msg - 1) < 0)
+        _exit(4);
+    _exit(4);
+}
+
+static int set_cpu_limit(const char *v, const char *what)
+{
+    struct rlimit rl;
+    long sec;
+    if (!rc_is_int_word(v) || (sec = atol(v)) < 1) {
+        fprintf(stderr, "raycost: %s wants a positive number of CPU seconds\n", what);
+        return 2;
+    }
+    rl.rlim_cur = (rlim_t)sec;
+    rl.rlim_max = (rlim_t)sec + 5;      /* SIGKILL if the handler cannot run */
+    signal(SIGXCPU, cpu_limit_reached);
+    if (setrlimit(RLIMIT_CPU, &rl) != 0) {
+        fprintf(stderr, "raycost: cannot set the CPU time limit: %s\n", strerror(errno));
+        return 2;
+    }
+    return 0;
 }
 
 /* Environment defaults of the global limits. */
@@ -87,6 +121,9 @@ static int limits_from_env(void)
         }
         rad_set_max_objects(k);
     }
+    env = getenv("RAYCOST_MAXCPU");
+    if (env && *env)
+        return set_cpu_limit(env, "RAYCOST_MAXCPU");
     return 0;
 }
 
@@ -95,6 +132,7 @@ static int limits_from_env(void)
 **   -M SIZE, --max-memory SIZE   memory ceiling (500M, 2G; RAYCOST_MAXMEM)
 **   --max-objects N              scene objects, also what one xform may
 **                                write (RAYCOST_MAXOBJECTS; 50,000,000)
+**   --max-cpu SECONDS            CPU time, all threads (RAYCOST_MAXCPU; none)
 ** Returns 0, or 2 after a message. */
 static int limit_options(int *argc, char **argv, int at)
 {
@@ -114,6 +152,11 @@ static int limit_options(int *argc, char **argv, int at)
                 return 2;
             }
             rad_set_max_objects(atol(v));
+        } else if (!strcmp(o, "--max-cpu")) {
+            if (!v)
+                return set_cpu_limit("", o);
+            if (set_cpu_limit(v, o))
+                return 2;
         } else
             return 0;
         memmove(argv + at, argv + at + 2, (size_t)(*argc - at - 1) * sizeof *argv);

@@ -5,6 +5,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -94,13 +95,25 @@ void rc_warn(const char *file, int line, const char *fmt, ...)
 static size_t mem_used, mem_peak, mem_limit;
 static int limit_read;
 
+/* Without -M or RAYCOST_MAXMEM the ceiling is three quarters of the
+** machine's memory: a hostile scene stops with "memory limit reached"
+** before the machine starts to swap.  0 means no ceiling. */
+static size_t default_limit(void)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || page <= 0 || (size_t)pages > SIZE_MAX / (size_t)page)
+        return 0;
+    return (size_t)pages / 4 * 3 * (size_t)page;
+}
+
 static void read_limit_env(void)
 {
-    const char *s;
+    const char *s = getenv("RAYCOST_MAXMEM");
     limit_read = 1;
-    if (mem_limit == 0 && (s = getenv("RAYCOST_MAXMEM")) != NULL
-        && rc_parse_size(s, &mem_limit) < 0)
-        mem_limit = 0;              /* main() reports a malformed value */
+    if (s == NULL || !*s)
+        mem_limit = default_limit();
+    else if (rc_parse_size(s, &mem_limit) < 0)
+        mem_limit = default_limit();    /* main() reports a malformed value */
 }
 
 void rc_set_mem_limit(size_t bytes) { mem_limit = bytes; limit_read = 1; }

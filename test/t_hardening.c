@@ -604,3 +604,29 @@ TEST(hardening_xform_object_limit)
     CHECK(sc && sc->nobj == 3001);
     rad_scene_free(sc);
 }
+
+/* --max-cpu: a command past its CPU seconds stops with a message and
+** exit status 4 (not a signal); a bad value is refused at once. */
+TEST(hardening_cpu_limit)
+{
+    char *err = NULL;
+    char *cal[] = { (char *)tst_raycost(), "--max-cpu", "1", "calibrate", "--no-save", "-q",
+                    NULL };
+    char *bad[] = { (char *)tst_raycost(), "--max-cpu", "0", "help", NULL };
+    char *objs[] = { (char *)tst_raycost(), "--max-objects", "-3", "help", NULL };
+    double t0 = rc_now();
+    int st = run_argv(cal, NULL, NULL, NULL, &err);
+    if (st != 4 || !err || !strstr(err, "CPU time limit reached"))
+        FAILF("--max-cpu 1 calibrate: status %d: %.300s", st, err ? err : "");
+    if (rc_now() - t0 > 60)
+        FAILF("--max-cpu 1 took %.0f s of wall time", rc_now() - t0);
+    free(err);
+    st = run_argv(bad, NULL, NULL, NULL, &err);
+    if (st != 2 || !err || !strstr(err, "positive number of CPU seconds"))
+        FAILF("--max-cpu 0: status %d: %.300s", st, err ? err : "");
+    free(err);
+    st = run_argv(objs, NULL, NULL, NULL, &err);
+    if (st != 2 || !err || !strstr(err, "positive count"))
+        FAILF("--max-objects -3: status %d: %.300s", st, err ? err : "");
+    free(err);
+}
