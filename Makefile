@@ -90,11 +90,14 @@ build-fuzz/obj/%.o: %.c
 build-fuzz/fz_%: test/fuzz/fz_%.c test/fuzz/fzutil.h $(FUZZOBJ) $(HDRS)
 	clang $(FUZZFLAGS) -o $@ $< $(FUZZOBJ) -lm
 
-fuzz: $(FUZZERS)
-	test/fuzz/run.sh $(FUZZ_TIME) $(FUZZERS)
+# One run per target, so `make -j2 fuzz` fuzzes two at a time.
+FUZZRUNS  = $(FUZZERS:%=%.run)
+fuzz: $(FUZZRUNS)
+$(FUZZRUNS): build-fuzz/%.run: build-fuzz/%
+	test/fuzz/run.sh $(FUZZ_TIME) $<
 
 .PRECIOUS: build-fuzz/obj/%.o
-.PHONY: fuzz
+.PHONY: fuzz $(FUZZRUNS)
 
 # == valgrind: the CLI on a representative set of commands, zero errors and leaks
 valgrind: $(BUILD)/raycost
