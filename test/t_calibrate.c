@@ -19,6 +19,21 @@ TEST(calibrate_lsq_exact)
     CHECK_NEAR(b, 3, 1e-12);
 }
 
+/* Eight runs of four models ("m0".."m3"), with figures that are not
+** collinear; times to be filled in by the caller. */
+static void make_runs(CalRun r[8])
+{
+    memset(r, 0, 8 * sizeof *r);
+    for (int i = 0; i < 8; i++) {
+        snprintf(r[i].model, sizeof r[i].model, "m%d", i / 2);
+        r[i].ct = 3 + i;
+        r[i].mct = 10.0 / (1 + i);
+        r[i].cells = 5 + i;
+        r[i].tests = 3 + (i * 3) % 7;
+        r[i].rays = 1000 * (i + 1);
+    }
+}
+
 /* Runs made from known α = 1e-7, β = 4e-7 by four models: the fit recovers
 ** them, R² is 1, and leaving a model out predicts it without error. */
 TEST(calibrate_fit_recovers_constants)
@@ -27,14 +42,9 @@ TEST(calibrate_fit_recovers_constants)
     CalFit f;
     RcErr e;
     int i;
-    memset(r, 0, sizeof r);
-    for (i = 0; i < 8; i++) {
-        snprintf(r[i].model, sizeof r[i].model, "m%d", i / 2);
-        r[i].ct = 3 + i;
-        r[i].mct = 10.0 / (1 + i);
-        r[i].rays = 1000 * (i + 1);
+    make_runs(r);
+    for (i = 0; i < 8; i++)
         r[i].seconds = r[i].rays * (1e-7 * r[i].ct + 4e-7 * r[i].mct);
-    }
     CHECK(cal_fit(r, 8, &f, &e) == 0);
     CHECK_NEAR(f.alpha, 1e-7, 1e-15);
     CHECK_NEAR(f.beta, 4e-7, 1e-15);
@@ -189,16 +199,9 @@ TEST(calibrate_counts_form_exact)
     CalFit f;
     RcErr e;
     int i;
-    memset(r, 0, sizeof r);
-    for (i = 0; i < 8; i++) {
-        snprintf(r[i].model, sizeof r[i].model, "m%d", i / 2);
-        r[i].ct = 3 + i;
-        r[i].mct = 2 + (i * 7) % 5;
-        r[i].cells = 5 + i;
-        r[i].tests = 3 + (i * 3) % 7;
-        r[i].rays = 1000;
+    make_runs(r);
+    for (i = 0; i < 8; i++)
         r[i].seconds = r[i].rays * (2e-7 + 3e-8 * r[i].cells + 5e-8 * r[i].tests);
-    }
     CHECK(cal_fit(r, 8, &f, &e) == 0);
     CHECK_NEAR(f.c_ray, 2e-7, 1e-15);
     CHECK_NEAR(f.a_cells, 3e-8, 1e-15);
