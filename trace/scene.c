@@ -99,51 +99,6 @@ static int prep_object(TrcScene *s, TrcOct *o, OctTree *t, int32_t i, int depth,
     return 0;
 }
 
-/* Copy the polygons' faces and vertices, and the cones' records, into
-** runs of memory in the order the octree's leaves name them, so that a
-** ray testing the objects of neighbouring leaves reads neighbouring
-** memory whatever order the scene file gave them (the order alone moved
-** the time per ray by up to 30 %: docs/calibration.md).  The copies hold
-** the same numbers; nothing the walk computes changes. */
-static int compact_geometry(TrcScene *s, TrcOct *o, const OctTree *t, RcErr *err)
-{
-    uint8_t *done = rc_calloc((size_t)o->nobj + 1, 1);
-    if (!done)
-        return rc_fail(err, NULL, 0, "memory limit reached");
-    for (size_t i = 0; i < t->nnode; i++) {
-        if (OCT_KIND(t->node[i]) != OCT_FULL)
-            continue;
-        const int32_t *set = t->set + OCT_REF(t->node[i]);
-        for (int32_t k = 1; k <= set[0]; k++) {
-            TrcGeom *g = &o->g[set[k]];
-            if (done[set[k]]++)
-                continue;
-            if (g->kind == RAD_POLYGON) {
-                const RadFace *f = g->u.face;
-                size_t nv = (size_t)f->nv * 3;
-                RadFace *c = rc_arena_alloc(s->arena, sizeof *c + nv * sizeof(double));
-                if (!c)
-                    break;
-                *c = *f;
-                c->v = (double *)(c + 1);
-                memcpy(c->v, f->v, nv * sizeof(double));
-                g->u.face = c;
-            } else if (g->kind == RAD_CONE || g->kind == RAD_CUP || g->kind == RAD_CYLINDER ||
-                       g->kind == RAD_TUBE || g->kind == RAD_RING) {
-                struct { TrcCone k; RadCone c; } *c = rc_arena_alloc(s->arena, sizeof *c);
-                if (!c)
-                    break;
-                c->k = *g->u.cone;
-                c->c = *g->u.cone->c;
-                c->k.c = &c->c;
-                g->u.cone = &c->k;
-            }
-        }
-    }
-    rc_free(done);
-    return 0;                   /* out of memory part way: the rest stay as they were */
-}
-
 /* Radiance walks the cube it parses from the file's %.12g strings (spec
 ** §5.1); a tree built in this process has the same strings, so parse
 ** them when present and the walk is the one of the written file. */
@@ -221,8 +176,6 @@ static TrcOct *add_oct(TrcScene *s, OctTree *t, int depth, RcErr *err)
             rc = prep_object(s, o, t, i, depth, err);
     }
     rc_free(intree);
-    if (rc == 0)
-        rc = compact_geometry(s, o, t, err);
     o->building = 0;
     return rc == 0 ? o : NULL;
 }
