@@ -22,5 +22,6 @@ while :; do
     n=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$art/$name.long.$runs.log" | awk '{print $2}')
     execs=$((execs + ${n:-0}))
 done
-cpu=$(times | tail -1 | awk '{print $1 " user, " $2 " system"}')
+times > "$art/$name.times"     # not in a pipe: a subshell has no children
+cpu=$(tail -1 "$art/$name.times" | awk '{print $1 " user, " $2 " system"}')
 echo "$name: $execs executions in $(( $(date +%s) - start )) s ($cpu CPU), $runs runs, $fails stopped on a finding"
