@@ -9,7 +9,6 @@
 #include "rad/rc.h"
 #include "estimate/estimate.h"
 #include "trace/trace.h"
-#include "trace/mini.h"         /* views; the tracer's render API */
 
 /* One measured run: the estimate's figures and what it cost. */
 typedef struct CalRun {

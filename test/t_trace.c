@@ -8,7 +8,7 @@
 ** `raycost rays` on the same rays.
 */
 #include "test/tst.h"
-#include "trace/mini.h"
+#include "trace/trace.h"
 #include "estimate/estimate.h"
 
 #include <limits.h>

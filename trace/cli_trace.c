@@ -3,7 +3,7 @@
 ** mini tracer, every ray through the Radiance-exact walk, and report the
 ** cells, full cells and tests per ray, by ray kind and overall.
 */
-#include "trace/mini.h"
+#include "trace/trace.h"
 #include "trace/scale.h"     /* trc_mpi_render: make MPI=1 (issue 11) */
 #include "calibrate/calibrate.h"    /* the prediction printed beside the measurement */
 

@@ -4,7 +4,7 @@
 ** VIEW= line, and binary PPM (P6) or PNG (uncompressed), tone-mapped for a
 ** quick look.
 */
-#include "trace/mini.h"
+#include "trace/trace.h"
 
 #include <errno.h>
 #include <math.h>

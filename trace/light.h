@@ -5,7 +5,7 @@
 #ifndef TRACE_LIGHT_H
 #define TRACE_LIGHT_H
 
-#include "trace/mini.h"
+#include "trace/trace.h"
 
 #define TRC_PI       3.14159265358979323846
 #define TRC_MAXDEPTH 64     /* hard ray depth limit when -lr 0 (none) is asked */

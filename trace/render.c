@@ -4,7 +4,7 @@
 ** image and the counts do not depend on the thread count), counters kept
 ** per thread and added up after the join, a progress line on stderr.
 */
-#include "trace/mini.h"
+#include "trace/trace.h"
 
 #include <pthread.h>
 #include <stdatomic.h>

@@ -6,7 +6,7 @@
 #ifndef TRACE_SCALE_H
 #define TRACE_SCALE_H
 
-#include "trace/mini.h"
+#include "trace/trace.h"
 
 /* Render as trc_render does, but when started by mpirun with more than
 ** one process, over all of them: rank 0 hands out rows one at a time as

@@ -4,7 +4,7 @@
 ** (normaspect) and pixel -> ray (viewray).  Only the perspective (-vtv)
 ** and parallel (-vtl) types are supported; the others are refused.
 */
-#include "trace/mini.h"
+#include "trace/trace.h"
 
 #include <errno.h>
 #include <math.h>

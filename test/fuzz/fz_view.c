@@ -5,7 +5,7 @@
 ** then used as the tracer uses it: resolution rule, pixel rays, locate. */
 #include <stdlib.h>
 #include <string.h>
-#include "trace/mini.h"
+#include "trace/trace.h"
 #include "test/fuzz/fzutil.h"
 
 #define MAXW 512
