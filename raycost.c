@@ -8,6 +8,7 @@
 */
 #include <errno.h>
 #include <signal.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -84,11 +85,14 @@ static void cpu_limit_reached(int sig)
     _exit(4);
 }
 
+/* The limit `what` (an option or a variable) set from v, a count in
+** 1..INT32_MAX (v NULL: the option had no value); 0, or 2 after a message. */
 static int set_cpu_limit(const char *v, const char *what)
 {
     struct rlimit rl;
-    long sec;
-    if (!rc_is_int_word(v) || (sec = atol(v)) < 1) {
+    RcErr e;
+    int sec;
+    if (rc_int_option(what, v, 1, INT32_MAX, &sec, &e) < 0) {
         fprintf(stderr, "raycost: %s wants a positive number of CPU seconds\n", what);
         return 2;
     }
@@ -102,25 +106,32 @@ static int set_cpu_limit(const char *v, const char *what)
     return 0;
 }
 
+/* The same for the object limit. */
+static int set_max_objects(const char *v, const char *what)
+{
+    RcErr e;
+    int n;
+    if (rc_int_option(what, v, 1, INT32_MAX, &n, &e) < 0) {
+        fprintf(stderr, "raycost: %s wants a positive count of objects\n", what);
+        return 2;
+    }
+    rad_set_max_objects(n);
+    return 0;
+}
+
 /* Environment defaults of the global limits. */
 static int limits_from_env(void)
 {
     const char *env = getenv("RAYCOST_MAXMEM");
     size_t n;
-    long k;
     if (env && *env && rc_parse_size(env, &n) < 0) {
         fprintf(stderr, "raycost: RAYCOST_MAXMEM='%s' is not a size in bytes "
                 "(e.g. 500000000, 500M, 2G)\n", env);
         return 2;
     }
     env = getenv("RAYCOST_MAXOBJECTS");
-    if (env && *env) {
-        if (!rc_is_int_word(env) || (k = atol(env)) < 1) {
-            fprintf(stderr, "raycost: RAYCOST_MAXOBJECTS='%s' is not a positive count\n", env);
-            return 2;
-        }
-        rad_set_max_objects(k);
-    }
+    if (env && *env && set_max_objects(env, "RAYCOST_MAXOBJECTS"))
+        return 2;
     env = getenv("RAYCOST_MAXCPU");
     if (env && *env)
         return set_cpu_limit(env, "RAYCOST_MAXCPU");
@@ -147,14 +158,9 @@ static int limit_options(int *argc, char **argv, int at)
             }
             rc_set_mem_limit(n);
         } else if (!strcmp(o, "--max-objects")) {
-            if (!v || !rc_is_int_word(v) || atol(v) < 1) {
-                fprintf(stderr, "raycost: %s wants a positive count of objects\n", o);
+            if (set_max_objects(v, o))
                 return 2;
-            }
-            rad_set_max_objects(atol(v));
         } else if (!strcmp(o, "--max-cpu")) {
-            if (!v)
-                return set_cpu_limit("", o);
             if (set_cpu_limit(v, o))
                 return 2;
         } else

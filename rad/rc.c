@@ -110,10 +110,9 @@ static void read_limit_env(void)
 {
     const char *s = getenv("RAYCOST_MAXMEM");
     limit_read = 1;
-    if (s == NULL || !*s)
+    /* a malformed value: main() reports it */
+    if (s == NULL || !*s || rc_parse_size(s, &mem_limit) < 0)
         mem_limit = default_limit();
-    else if (rc_parse_size(s, &mem_limit) < 0)
-        mem_limit = default_limit();    /* main() reports a malformed value */
 }
 
 void rc_set_mem_limit(size_t bytes) { mem_limit = bytes; limit_read = 1; }
