@@ -282,4 +282,47 @@ int  trc_png_write(const TrcImage *img, FILE *fp);
 void trc_rgbe_from_color(const float c[3], unsigned char rgbe[4]);
 void trc_color_from_rgbe(const unsigned char rgbe[4], float c[3]);
 
+/* ==== Radiance's ray policy (rpict and rtrace): options ================= */
+
+/* Whose defaults and behaviour: rpict renders a view with adaptive pixel
+** sampling; rtrace traces the rays it is given. */
+enum { TRC_RPICT, TRC_RTRACE };
+
+/* Every rpict/rtrace option that changes which rays are traced, with the
+** renderer's default (spec rpict.md §2.3, §11.1).  Options that change no
+** ray are accepted by trc_ropts_option() and dropped. */
+typedef struct TrcROpts {
+    int     renderer;               /* TRC_RPICT or TRC_RTRACE */
+    TrcView view;
+    int     xres, yres;             /* -x -y (maxima) */
+    double  pa;                     /* -pa pixel aspect */
+    int     ps;                     /* -ps sample spacing */
+    double  pt, pj, pm, pd;         /* -pt -pj -pm -pd */
+    double  dt, dc, dj, ds;         /* -dt -dc -dj -ds */
+    int     dr, dp, dv;             /* -dr -dp -dv */
+    int     ab, ar, ad, as;         /* -ab -ar -ad -as */
+    double  aa, av[3];              /* -aa -av */
+    int     aw;                     /* -aw */
+    int     lr;                     /* -lr (negative: Russian roulette) */
+    double  lw;                     /* -lw */
+    double  st, ss;                 /* -st -ss */
+    int     irrad;                  /* -i */
+    int     irrad_point;            /* rtrace -I */
+    int     urand;                  /* -u (random, not quasi-random) */
+    int     bv;                     /* -bv back faces visible */
+    double  me[3], ma[3], mg, ms;   /* -me -ma -mg -ms */
+    char    af[1024];               /* -af ambient file, "" = none */
+    int     zbuf;                   /* -z given: depth joins the -pt test */
+    int     nthreads;               /* -t (rtrace -n); rays do not depend on it */
+    uint64_t seed;                  /* our random seed (raycost's -s) */
+} TrcROpts;
+
+void trc_ropts_default(TrcROpts *o, int renderer);
+/* Try the option at argv[0] (argc words left), parsed as the renderer
+** parses it.  Returns the words consumed, 0 if argv[0] is not one of the
+** renderer's options, -1 on a bad value (err says which). */
+int  trc_ropts_option(TrcROpts *o, int argc, char **argv, RcErr *err);
+/* After parsing: view set up, resolution adjusted (-pa), limits checked. */
+int  trc_ropts_finish(TrcROpts *o, RcErr *err);
+
 #endif
