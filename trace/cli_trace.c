@@ -12,11 +12,13 @@
 #include <string.h>
 
 static const char usage_text[] =
-"usage: raycost trace [view options] [-x X -y Y] [-ab N] [-ad N] [-lr N] [-lw W]\n"
+"usage: raycost trace --mini [view options] [-x X -y Y] [-ab N] [-ad N] [-lr N] [-lw W]\n"
 "                     [-s seed] [-t threads] [-q] [-w] [--json] scene.oct|scene.rad\n"
 "                     [-o out.hdr|out.ppm|out.png]\n"
 "\n"
-"Renders one ray per pixel (pixel centres) with a small ray tracer whose every\n"
+"The mini tracer (without --mini, raycost trace follows rpict; see\n"
+"raycost trace -h).  Renders one ray per pixel (pixel centres) with a small\n"
+"ray tracer whose every\n"
 "ray -- primary, shadow, diffuse, specular, transmitted -- goes through the\n"
 "Radiance-exact octree walk, and reports cells, full cells and tests per ray.\n"
 "\n"
@@ -129,6 +131,8 @@ static int parse(Opts *o, int argc, char **argv, RcErr *err)
             if (i + 1 >= argc)
                 return rc_fail(err, NULL, 0, "trace: -o needs a file name");
             o->out = argv[++i];
+        } else if (!strcmp(a, "--mini")) {
+            continue;
         } else if (!strcmp(a, "--no-predict")) {
             o->no_predict = 1;
         } else if (!strcmp(a, "-q")) {
@@ -155,7 +159,7 @@ static int ends_with(const char *s, const char *e)
 }
 
 /* The octree of the scene: read a .oct, or build one from scene text. */
-static OctTree *load(const char *path, RcErr *err)
+OctTree *trc_load_octree(const char *path, RcErr *err)
 {
     OctTree *t = NULL;
     if (!ends_with(path, ".oct")) {
@@ -305,7 +309,7 @@ static int run(const Opts *o, int argc, char **argv, RcErr *err)
     rp.seed = o->seed;
     rp.nthreads = o->nthreads;
     rp.quiet = o->quiet;
-    if (!(t = load(o->scene, err)))
+    if (!(t = trc_load_octree(o->scene, err)))
         return -1;
     if (!(ts = trc_scene_new(t, err)) || !(st = trc_stage_new(ts, &sp, err)))
         goto done;
@@ -348,7 +352,8 @@ done:
     return rc;
 }
 
-int cmd_trace_main(int argc, char **argv)
+/* `raycost trace --mini ...`: the mini tracer (cli_rpict.c hands over). */
+int trc_mini_main(int argc, char **argv)
 {
     Opts o;
     RcErr err = { 0 };

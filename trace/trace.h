@@ -325,4 +325,31 @@ int  trc_ropts_option(TrcROpts *o, int argc, char **argv, RcErr *err);
 /* After parsing: view set up, resolution adjusted (-pa), limits checked. */
 int  trc_ropts_finish(TrcROpts *o, RcErr *err);
 
+/* The octree of a scene file: a .oct read, or scene text built in memory
+** as oconv would (default -n 6 -r 16384).  NULL with err. */
+OctTree *trc_load_octree(const char *path, RcErr *err);
+/* `raycost trace --mini ...`: the mini tracer's command (cli_trace.c). */
+int trc_mini_main(int argc, char **argv);
+
+/* ---- a picture as rpict renders it (rpframe.c) --------------------------- */
+
+typedef struct TrcRPResult {
+    TrcCounts cnt;              /* every walk, by kind, start-up included */
+    TrcCounts startup;          /* of those, the walks before the first pixel */
+    int64_t   samples;          /* pixel samples traced */
+    int64_t   amb_records;      /* ambient records made */
+    int64_t   amb_lookups;      /* ambient cache lookups */
+    int       nsources;         /* light sources, virtual ones included */
+    double    wall, cpu;        /* seconds */
+} TrcRPResult;
+
+/* Render o->view at o->xres x o->yres (after trc_ropts_finish) with
+** rpict's ray policy: start-up rays, adaptive pixel sampling, direct light
+** with source subdivision and culling, the ambient cache, materials as
+** Radiance's.  img receives the picture; cost (NULL, or xres*yres floats,
+** row 0 = top) the cells plus tests of the walks each traced pixel
+** started.  Deterministic for a given o->seed.  0, or -1 with err. */
+int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
+                     TrcRPResult *res, RcErr *err);
+
 #endif

@@ -1,0 +1,226 @@
+/*
+** cli_rpict.c — `raycost trace [rpict options] scene.oct`: the verification
+** pass.  Traces the rays rpict would trace for the same options (rpict's
+** defaults are ours), every one through the Radiance-exact walk, and
+** reports them by kind with cells and tests per ray and the ambient
+** cache's records and lookups.  `--mini` hands over to the mini tracer.
+*/
+#include "trace/trace.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char usage_text[] =
+"usage: raycost trace [rpict options] [-s seed] [-q] [--json] [-o out.hdr]\n"
+"                     [--cost-image cost.png] scene.oct|scene.rad\n"
+"       raycost trace --mini ...   (the mini tracer: raycost trace --mini -h)\n"
+"\n"
+"Traces the rays Radiance's rpict would trace for the same command line and\n"
+"counts them by kind (primary, shadow, diffuse = ambient, specular,\n"
+"transmitted) with the cells, full cells and intersection tests each walk\n"
+"costs.  rpict's options and defaults:\n"
+"  view   -vt? -vp -vd -vu -vh -vv -vs -vl -vo -va -vf file\n"
+"  image  -x 512 -y 512 -pa 1   -ps 4 -pt .05 -pj .67   -z file (depth test)\n"
+"  direct -dt .05 -dc .5 -dj 0 -ds .25 -dr 1 -dp 512 -dv+\n"
+"  ambient -ab 0 -aa .2 -ar 64 -ad 512 -as 128 -av 0 0 0 -aw 0 -af file\n"
+"  rays   -lr 7 -lw 1e-4 -st .15 -ss 1 -i- -u- -bv+ -me/-ma 0 0 0 -mg 0 -ms 0\n"
+"Options that change no ray (-t -e -o -r -ro -w -S -P -pR -pX -pc ...) are\n"
+"accepted and ignored.  raycost's own:\n"
+"  -s N   random seed (default 1): same seed, same counts and picture\n"
+"  -q     no warnings about the scene      --json  one JSON object\n"
+"  -o F   the picture (.hdr/.pic/.unf, .ppm, .png)\n"
+"  --cost-image F  per pixel, the cells and tests its rays cost\n"
+"The render is sequential, as rpict's is: the ambient cache depends on the\n"
+"order of the pixels (docs/trace.md).\n";
+
+typedef struct Cli {
+    TrcROpts    o;
+    const char *scene, *out, *costimg;
+    int         json;
+} Cli;
+
+static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
+{
+    const char *a = argv[*i];
+    if (!strcmp(a, "--json")) {
+        c->json = 1;
+    } else if (!strcmp(a, "-q")) {
+        rc_set_warnings(0);
+    } else if (!strcmp(a, "-s")) {
+        int v;
+        if (rc_int_option("-s", *i + 1 < argc ? argv[*i + 1] : NULL, 0, 2147483647, &v, err) < 0)
+            return -1;
+        c->o.seed = (uint64_t)v;
+        ++*i;
+    } else if (!strcmp(a, "-o") || !strcmp(a, "--cost-image")) {
+        if (*i + 1 >= argc)
+            return rc_fail(err, NULL, 0, "%s needs a file name", a);
+        *(!strcmp(a, "-o") ? &c->out : &c->costimg) = argv[++*i];
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+static int parse(Cli *c, int argc, char **argv, RcErr *err)
+{
+    memset(c, 0, sizeof *c);
+    trc_ropts_default(&c->o, TRC_RPICT);
+    for (int i = 1; i < argc; i++) {
+        int k;
+        if (argv[i][0] != '-' || !argv[i][1]) {
+            if (c->scene)
+                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", c->scene, argv[i]);
+            c->scene = argv[i];
+            continue;
+        }
+        if ((k = own_option(c, argc, argv, &i, err)) < 0)
+            return -1;
+        if (k > 0)
+            continue;
+        if ((k = trc_ropts_option(&c->o, argc - i, argv + i, err)) < 0)
+            return -1;
+        if (k == 0)
+            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
+        i += k - 1;
+    }
+    if (!c->scene)
+        return rc_fail(err, NULL, 0, "no scene given (try -h)");
+    if (c->out && !trc_image_type_known(c->out))
+        return rc_fail(err, c->out, 0, "unknown image type (use .hdr, .pic, .unf, .ppm or .png)");
+    return trc_ropts_finish(&c->o, err);
+}
+
+static double per(int64_t a, int64_t n) { return n ? (double)a / (double)n : 0.0; }
+
+static void sum(const TrcCounts *c, TrcKindCount *all)
+{
+    memset(all, 0, sizeof *all);
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        all->rays += c->k[k].rays;
+        all->cells += c->k[k].cells;
+        all->fullcells += c->k[k].fullcells;
+        all->tests += c->k[k].tests;
+    }
+}
+
+static void json_kind(FILE *fp, const TrcKindCount *k)
+{
+    fprintf(fp, "{\"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, \"tests\": %lld, "
+            "\"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f}",
+            (long long)k->rays, (long long)k->cells, (long long)k->fullcells,
+            (long long)k->tests, per(k->cells, k->rays), per(k->tests, k->rays));
+}
+
+static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r)
+{
+    TrcKindCount all, st;
+    sum(&r->cnt, &all);
+    sum(&r->startup, &st);
+    fprintf(fp, "{\"scene\": ");
+    rc_json_fquote(fp, c->scene);
+    fprintf(fp, ", \"renderer\": \"rpict\", \"xres\": %d, \"yres\": %d, \"seed\": %llu, "
+            "\"sources\": %d,\n \"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, "
+            "\"tests\": %lld, \"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f,\n"
+            " \"startup_rays\": %lld, \"pixel_samples\": %lld, \"ambient_records\": %lld, "
+            "\"ambient_lookups\": %lld, \"seconds\": %.6f, \"cpu_seconds\": %.6f,\n \"by_kind\": {",
+            c->o.xres, c->o.yres, (unsigned long long)c->o.seed, r->nsources,
+            (long long)all.rays, (long long)all.cells, (long long)all.fullcells,
+            (long long)all.tests, per(all.cells, all.rays), per(all.tests, all.rays),
+            (long long)st.rays, (long long)r->samples, (long long)r->amb_records,
+            (long long)r->amb_lookups, r->wall, r->cpu);
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        fprintf(fp, "%s\n  \"%s\": ", k ? "," : "", trc_kind_name[k]);
+        json_kind(fp, &r->cnt.k[k]);
+    }
+    fprintf(fp, "}}\n");
+}
+
+static void report_text(FILE *fp, const Cli *c, const TrcRPResult *r)
+{
+    TrcKindCount all, st;
+    sum(&r->cnt, &all);
+    sum(&r->startup, &st);
+    fprintf(fp, "raycost trace: %s as rpict renders it, %d x %d pixels, %d light source%s\n",
+            c->scene, c->o.xres, c->o.yres, r->nsources, r->nsources == 1 ? "" : "s");
+    fprintf(fp, "  %-12s %12s %10s %10s\n", "rays", "count", "cells/ray", "tests/ray");
+    for (int k = 0; k < TRC_NKINDS; k++)
+        fprintf(fp, "  %-12s %12lld %10.3f %10.3f\n", trc_kind_name[k],
+                (long long)r->cnt.k[k].rays, per(r->cnt.k[k].cells, r->cnt.k[k].rays),
+                per(r->cnt.k[k].tests, r->cnt.k[k].rays));
+    fprintf(fp, "  %-12s %12lld %10.3f %10.3f\n", "all", (long long)all.rays,
+            per(all.cells, all.rays), per(all.tests, all.rays));
+    fprintf(fp, "  %lld start-up rays (shadow caches, virtual-source pretest), "
+            "%lld pixel samples\n", (long long)st.rays, (long long)r->samples);
+    fprintf(fp, "  ambient cache: %lld records made, %lld lookups\n",
+            (long long)r->amb_records, (long long)r->amb_lookups);
+    fprintf(fp, "  %.3f s wall, %.3f s cpu\n", r->wall, r->cpu);
+}
+
+static int run(const Cli *c, int argc, char **argv, RcErr *err)
+{
+    TrcImage img = { 0, 0, NULL };
+    TrcRPResult res;
+    TrcScene *ts = NULL;
+    float *cost = NULL;
+    int rc = -1;
+    OctTree *t = trc_load_octree(c->scene, err);
+    if (!t)
+        return -1;
+    if (!(ts = trc_scene_new(t, err)))
+        goto done;
+    if (c->costimg &&
+        !(cost = rc_alloc(sizeof(float) * (size_t)c->o.xres * (size_t)c->o.yres))) {
+        rc_fail(err, NULL, 0, "out of memory");
+        goto done;
+    }
+    if (trc_rpict_render(ts, &c->o, &img, cost, &res, err) < 0)
+        goto done;
+    if (c->out) {
+        RcBuf cmd = { 0 };
+        rc_buf_puts(&cmd, "raycost");
+        for (int i = 0; i < argc; i++) {
+            rc_buf_putc(&cmd, ' ');
+            rad_quote_word(&cmd, argv[i]);
+        }
+        rc = trc_image_write(&img, c->out, &c->o.view, cmd.s, 0, err);
+        rc_buf_free(&cmd);
+        if (rc < 0)
+            goto done;
+        rc = -1;
+    }
+    if (c->costimg && trc_cost_image_write_file(cost, c->o.xres, c->o.yres, c->costimg, err) < 0)
+        goto done;
+    if (c->json)
+        report_json(stdout, c, &res);
+    else
+        report_text(stdout, c, &res);
+    rc = 0;
+done:
+    rc_free(cost);
+    trc_image_free(&img);
+    trc_scene_free(ts);
+    oct_free(t);
+    return rc;
+}
+
+int cmd_trace_main(int argc, char **argv)
+{
+    Cli c;
+    RcErr err = { 0 };
+    char buf[2048];
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--mini"))
+            return trc_mini_main(argc, argv);
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
+            fputs(usage_text, stdout);
+            return 0;
+        }
+    if (parse(&c, argc, argv, &err) < 0 || run(&c, argc, argv, &err) < 0) {
+        fprintf(stderr, "raycost trace: %s\n", rc_err_text(&err, buf, sizeof buf));
+        return 1;
+    }
+    return 0;
+}

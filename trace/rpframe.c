@@ -1,0 +1,152 @@
+/*
+** rpframe.c — one picture as rpict renders it: the start-up rays (shadow
+** caches, virtual-source pretest), then rpict's adaptive pixel sampling
+** with one jittered primary ray per traced sample, all through the ray
+** policy; the counts, the ambient statistics and the time.
+**
+** Single-threaded by design: rpict's pixel order decides what the
+** ambient cache and the shadow caches hold when each ray is shaded, so
+** the counts would depend on the thread count otherwise (see
+** docs/trace.md).
+*/
+#include "trace/rpolicy.h"
+#include "trace/pixsamp.h"
+
+#include <string.h>
+#include <time.h>
+
+static double now(clockid_t c)
+{
+    struct timespec t;
+    clock_gettime(c, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* The pretest's shadow rays (virtual sources, at start-up). */
+static int pretest_ray(void *ctx, const TrcRSources *L, int src, const double org[3],
+                       const double dir[3], double col[3])
+{
+    TrcRP *rp = ctx;
+    TrcObj blk;
+    const TrcRSources *keep = rp->src;
+    rp->src = (TrcRSources *)L;
+    int got = rp_shadow(rp, NULL, org, RP_RSHADOW, src, dir, col, &blk);
+    if (got == 2)
+        memcpy(col, trc_rsrc_get(L, src)->col, 3 * sizeof *col);
+    rp->src = (TrcRSources *)keep;
+    return got != 0;
+}
+
+typedef struct Frame {
+    TrcRP       *rp;
+    int          xres, yres;
+    float       *cost;
+} Frame;
+
+/* One pixel sample of rpict: jittered position (-pj), the primary ray. */
+static void pixel(void *ctx, int x, int y, float col[3], float *z)
+{
+    Frame *f = ctx;
+    TrcRP *rp = f->rp;
+    double pj = rp->o.pj, org[3], dir[3];
+    double hx = (x + 0.5 + pj * (0.5 - trc_rng_uniform(&rp->rng))) / f->xres;
+    double vy = (y + 0.5 + pj * (0.5 - trc_rng_uniform(&rp->rng))) / f->yres;
+    RpRay r;
+    col[0] = col[1] = col[2] = 0;
+    if (z)
+        *z = 0;
+    if (!trc_view_ray(&rp->o.view, hx, vy, org, dir))
+        return;                             /* outside the view: no ray */
+    rp_origin(rp, &r, RP_PRIMARY, NULL, NULL);
+    memcpy(r.w.org, org, sizeof org);
+    memcpy(r.w.dir, dir, sizeof dir);
+    rp->pixcost_acc = 0;
+    rp_trace(rp, &r);
+    for (int i = 0; i < 3; i++)
+        col[i] = (float)r.col[i];
+    if (z)
+        *z = (float)r.w.rot;
+    if (f->cost)
+        f->cost[(size_t)(f->yres - 1 - y) * f->xres + x] += (float)rp->pixcost_acc;
+}
+
+static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
+{
+    const OctTree *t;
+    memset(rp, 0, sizeof *rp);
+    rp->ts = ts;
+    rp->root = trc_scene_root(ts);
+    rp->sc = trc_oct_scene(rp->root);
+    rp->o = *o;
+    t = trc_oct_tree(rp->root);
+    memcpy(rp->cube_org, t->org, sizeof rp->cube_org);
+    rp->cube_size = t->size;
+    trc_rng_seed(&rp->rng, o->seed, 0);
+    rp->src = trc_rsrc_new(ts, o, &rp->cnt, pretest_ray, rp, err);
+    if (!rp->src)
+        return -1;
+    if (rp_direct_init(rp) < 0)
+        return rc_fail(err, NULL, 0, "out of memory");
+    rp->amb = trc_amb_new(o, rp->cube_org, rp->cube_size, err);     /* -av even at -ab 0 */
+    if (!rp->amb)
+        return -1;
+    return 0;
+}
+
+static void teardown(TrcRP *rp)
+{
+    rp_direct_free(rp);
+    trc_amb_free(rp->amb);
+    trc_rsrc_free(rp->src);
+}
+
+int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
+                     TrcRPResult *res, RcErr *err)
+{
+    TrcRP *rp = rc_alloc(sizeof *rp);
+    double w0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID);
+    int rc = -1;
+    memset(res, 0, sizeof *res);
+    memset(img, 0, sizeof *img);
+    if (!rp)
+        return rc_fail(err, NULL, 0, "out of memory");
+    if (setup(rp, ts, o, err) < 0)
+        goto done;
+    res->startup = rp->cnt;
+    res->nsources = trc_rsrc_count(rp->src);
+    img->xres = o->xres;
+    img->yres = o->yres;
+    img->pix = rc_alloc(sizeof(float) * 3 * (size_t)o->xres * (size_t)o->yres);
+    if (!img->pix) {
+        rc_fail(err, NULL, 0, "out of memory for a %dx%d picture", o->xres, o->yres);
+        goto done;
+    }
+    if (cost)
+        memset(cost, 0, sizeof(float) * (size_t)o->xres * (size_t)o->yres);
+    Frame f = { rp, o->xres, o->yres, cost };
+    TrcPixParams pp = { o->xres, o->yres, o->ps, o->pt, o->zbuf };
+    long n = trc_pixsamp_frame(&pp, img->pix, pixel, NULL, &f);
+    if (n < 0) {
+        rc_fail(err, NULL, 0, "out of memory");
+        goto done;
+    }
+    res->samples = n;
+    if (rp->amb) {
+        TrcAmbStats as;
+        trc_amb_stats(rp->amb, &as);
+        res->amb_records = as.records;
+        res->amb_lookups = as.lookups;
+        if (trc_amb_close(rp->amb, err) < 0)
+            goto done;
+    }
+    res->cnt = rp->cnt;
+    rc = 0;
+done:
+    teardown(rp);
+    rc_free(rp);
+    res->wall = now(CLOCK_MONOTONIC) - w0;
+    res->cpu = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
+    if (rc < 0)
+        trc_image_free(img);
+    return rc;
+}
