@@ -124,4 +124,45 @@ int cal_svg_scatter(const char *path, const char *title, const char *xlabel,
                     const char *ylabel, const CalSeries *s, int ns, int diagonal,
                     RcErr *err);
 
+/* ---- predicting an rpict render (rpredict.c) ---------------------------- */
+
+/* A full-resolution rpict render predicted from two small passes of the
+** ray policy (docs/calibration.md). */
+typedef struct CalRpictPred {
+    double rays[TRC_NKINDS], total;     /* walks by kind, start-up included */
+    double cells, tests;                /* their totals */
+    double startup;                     /* start-up walks (any resolution) */
+    double samples;                     /* pixel samples traced */
+    double records;                     /* ambient records made */
+    double record_growth;               /* b of records ~ pixels^b */
+    double pass_pixels[2];              /* the passes' sizes */
+    int    exact;                       /* small render: traced, not predicted */
+    int    nsources;
+    double estimate_seconds;            /* what the prediction took */
+} CalRpictPred;
+
+int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err);
+
+/* This machine's constants for rpict: CPU seconds = c0 + c_ray*rays +
+** c_cell*cells + c_test*tests + c_record*records, fitted on the user's
+** own rpict (rpcalib.c), kept under "rpict_" keys of the calibration file. */
+typedef struct CalRpictFit {
+    int    ok;
+    char   renderer[256];               /* what `rpict -version` said */
+    char   machine[256];
+    double c0, c_ray, c_cell, c_test, c_record;
+    double loo_mape;                    /* leave-one-model-out error */
+    int    nruns;
+} CalRpictFit;
+
+/* 1 loaded, 0 none in the file (or no file), -1 damaged. */
+int  cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err);
+/* Writes f's keys, keeping the file's other keys. */
+int  cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err);
+/* The calibration file's key lines that are rpict's (rpict != 0) or the
+** others, appended to keep as "  \"key\": value,\n" lines. */
+void cal_keep_keys(const char *path, int rpict, RcBuf *keep);
+/* The predicted CPU seconds and a range from the fit's error. */
+void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu, double range[2]);
+
 #endif

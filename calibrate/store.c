@@ -41,7 +41,9 @@ int cal_save(const char *path, const CalFit *f, const char *machine, RcErr *err)
 {
     FILE *fp;
     char host[256] = "unknown";
+    RcBuf rpict = { 0 };                /* the rpict calibration stays */
     make_parent_dirs(path);
+    cal_keep_keys(path, 1, &rpict);
     fp = fopen(path, "w");
     if (fp == NULL)
         return rc_fail(err, path, 0, "cannot write calibration: %s", strerror(errno));
@@ -49,7 +51,11 @@ int cal_save(const char *path, const CalFit *f, const char *machine, RcErr *err)
         gethostname(host, sizeof host - 1);
         machine = host;
     }
-    fputs("{\n  \"machine\": ", fp);
+    fputs("{\n", fp);
+    if (rpict.len)
+        fwrite(rpict.s, 1, rpict.len, fp);
+    rc_buf_free(&rpict);
+    fputs("  \"machine\": ", fp);
     rc_json_fquote(fp, machine);
     fprintf(fp, ",\n  \"created\": %ld,\n", (long)time(NULL));
     fprintf(fp, "  \"alpha\": %.9g,\n  \"beta\": %.9g,\n  \"r2\": %.6f,\n",

@@ -272,6 +272,9 @@ int cmd_estimate_main(int argc, char **argv)
         fprintf(stderr, "raycost estimate: memory limit reached\n");
         return 1;
     }
+    for (int i = 1; i < argc; i++)         /* before parsing: it changes the options */
+        if (!strcmp(argv[i], "--mini"))
+            a.render.mini = 1;
     if ((rc = parse(&a, argc, argv)) != 0) {
         rc_free(a.inputs);
         return rc == 1 ? 0 : rc;

@@ -23,11 +23,34 @@ void est_render_default(EstRenderOpts *o)
     o->p.lr = 7;
     o->p.lw = 2e-3;
     trc_view_default(&o->view);
+    trc_ropts_default(&o->ro, TRC_RPICT);
+}
+
+/* rpict's options, for the default prediction. */
+static int rpict_parse(EstRenderOpts *o, int argc, char **argv, int i)
+{
+    RcErr err;
+    char msg[1200];
+    int k = trc_ropts_option(&o->ro, argc - i, argv + i, &err);
+    if (k < 0) {
+        fprintf(stderr, "raycost estimate: %s\n", rc_err_text(&err, msg, sizeof msg));
+        return -1;
+    }
+    if (k > 0) {
+        o->on = 1;
+        if (argv[i][1] == 'v')
+            o->have_view = 1;
+    }
+    return k;
 }
 
 int est_render_parse(EstRenderOpts *o, int argc, char **argv, int i)
 {
     const char *s = argv[i];
+    if (!strcmp(s, "--mini"))
+        return 1;
+    if (!o->mini)
+        return rpict_parse(o, argc, argv, i);
     int *iv = NULL, lo = 0, hi = 0;
     if (!strcmp(s, "-x")) iv = &o->p.xres, lo = 1, hi = 65536;
     else if (!strcmp(s, "-y")) iv = &o->p.yres, lo = 1, hi = 65536;
@@ -80,8 +103,8 @@ static int model_view(EstRenderOpts *o, const char *model, RcErr *err)
     return 0;
 }
 
-int est_render_predict(EstRenderOpts *o, OctTree *t, const EstResult *r,
-                       const char *model, const char *calib, RcErr *err)
+static int mini_predict(EstRenderOpts *o, OctTree *t, const EstResult *r,
+                        const char *model, const char *calib, RcErr *err)
 {
     TrcScene *ts = NULL;
     int threads = o->nthreads, got, rc;
@@ -127,7 +150,7 @@ int est_render_predict(EstRenderOpts *o, OctTree *t, const EstResult *r,
     return 0;
 }
 
-void est_render_text(FILE *fp, const EstRenderOpts *o, const EstResult *r)
+static void mini_text(FILE *fp, const EstRenderOpts *o, const EstResult *r)
 {
     const EstRayPred *q = &o->pred.rays;
     const CalPrediction *p = &o->pred;
@@ -167,7 +190,7 @@ void est_render_text(FILE *fp, const EstRenderOpts *o, const EstResult *r)
     fprintf(fp, "                     (%s; eq 8 alone: %.4g s CPU)\n", o->form, p->cpu_seconds);
 }
 
-void est_render_json(RcBuf *b, const EstRenderOpts *o)
+static void mini_json(RcBuf *b, const EstRenderOpts *o)
 {
     const EstRayPred *q = &o->pred.rays;
     int k;
@@ -191,4 +214,35 @@ void est_render_json(RcBuf *b, const EstRenderOpts *o)
                       o->wall_seconds * (1 - o->pred.rel_err),
                       o->wall_seconds * (1 + o->pred.rel_err), o->pred.cpu_seconds);
     rc_buf_puts(b, "}\n}\n");
+}
+
+/* ---- the prediction asked for: rpict's (default) or the mini tracer's ---- */
+
+int est_render_predict(EstRenderOpts *o, OctTree *t, const EstResult *r,
+                       const char *model, const char *calib, RcErr *err)
+{
+    if (o->mini)
+        return mini_predict(o, t, r, model, calib, err);
+    if (!o->have_view && model) {
+        if (model_view(o, model, err) < 0)
+            return -1;
+        o->ro.view = o->view;
+    }
+    return est_rpict_predict(o, t, calib, err);
+}
+
+void est_render_text(FILE *fp, const EstRenderOpts *o, const EstResult *r)
+{
+    if (o->mini)
+        mini_text(fp, o, r);
+    else
+        est_rpict_text(fp, o);
+}
+
+void est_render_json(RcBuf *b, const EstRenderOpts *o)
+{
+    if (o->mini)
+        mini_json(b, o);
+    else
+        est_rpict_json(b, o);
 }

@@ -12,6 +12,11 @@
 
 typedef struct EstRenderOpts {
     int       on;               /* some render option was given */
+    int       mini;             /* --mini: predict raycost trace --mini */
+    TrcROpts  ro;               /* rpict's options (the default prediction) */
+    CalRpictPred rpred;         /* its result */
+    CalRpictFit  rfit;          /* this machine's rpict constants */
+    double    cpu_range[2];
     EstRender p;                /* -x -y -ab -ad -lr -lw */
     int       nthreads;         /* -t (0 = all cores) */
     TrcView   view;
@@ -34,5 +39,10 @@ int  est_render_predict(EstRenderOpts *o, OctTree *t, const EstResult *r,
 void est_render_text(FILE *fp, const EstRenderOpts *o, const EstResult *r);
 /* Adds "render": {...} to the JSON object in b (which ends in "}\n"). */
 void est_render_json(RcBuf *b, const EstRenderOpts *o);
+
+/* The rpict prediction (cli_rprender.c). */
+int  est_rpict_predict(EstRenderOpts *o, OctTree *t, const char *calib, RcErr *err);
+void est_rpict_text(FILE *fp, const EstRenderOpts *o);
+void est_rpict_json(RcBuf *b, const EstRenderOpts *o);
 
 #endif

@@ -140,6 +140,7 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
             goto done;
     }
     res->cnt = rp->cnt;
+    res->cached = rp->cnt_amb;
     rc = 0;
 done:
     teardown(rp);

@@ -98,6 +98,13 @@ int rp_walk(TrcRP *rp, RpRay *r)
     k->cells += c.cells;
     k->fullcells += c.fullcells;
     k->tests += c.tests;
+    if (rp->amb && rp->o.aa > 1e-6 && trc_amb_depth(rp->amb) > 0) {
+        TrcKindCount *a = &rp->cnt_amb.k[kind_of(r->rtype)];
+        a->rays++;
+        a->cells += c.cells;
+        a->fullcells += c.fullcells;
+        a->tests += c.tests;
+    }
     rp->ncall++;
     rp->pixcost_acc += (double)(c.cells + c.tests);
     return hit;

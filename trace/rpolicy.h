@@ -48,6 +48,8 @@ typedef struct TrcRP {
     TrcAmb         *amb;
     TrcRng          rng;
     TrcCounts       cnt;        /* every walk, by kind */
+    TrcCounts       cnt_amb;    /* of those, the walks made for a cached
+                                ** hemisphere (they follow the records) */
     double          cube_org[3], cube_size;
     double          lummax;     /* brightest source, for tone in images */
     int64_t         ncall;      /* walks, for the --max-cpu check */

@@ -336,6 +336,8 @@ int trc_mini_main(int argc, char **argv);
 typedef struct TrcRPResult {
     TrcCounts cnt;              /* every walk, by kind, start-up included */
     TrcCounts startup;          /* of those, the walks before the first pixel */
+    TrcCounts cached;           /* of those, the walks for new ambient records
+                                ** (hemispheres of the cache, -aa > 0) */
     int64_t   samples;          /* pixel samples traced */
     int64_t   amb_records;      /* ambient records made */
     int64_t   amb_lookups;      /* ambient cache lookups */
