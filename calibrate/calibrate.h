@@ -162,6 +162,11 @@ int  cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err);
 /* The calibration file's key lines that are rpict's (rpict != 0) or the
 ** others, appended to keep as "  \"key\": value,\n" lines. */
 void cal_keep_keys(const char *path, int rpict, RcBuf *keep);
+/* Weighted non-negative least squares: min sum w_i (A_i.x - y_i)^2, x >= 0;
+** A is n rows of p (p <= 8).  0, or -1 on bad sizes. */
+int  cal_nnls(const double *A, const double *y, const double *w, int n, int p, double *x);
+/* `raycost calibrate --rpict PROGRAM ...` (rpcalib.c). */
+int  cal_rpict_main(int argc, char **argv);
 /* The predicted CPU seconds and a range from the fit's error. */
 void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu, double range[2]);
 

@@ -35,6 +35,15 @@ static int usage(FILE *fp)
 "usage: raycost calibrate [models ...] [-n 4,6,10] [-x X -y Y] [-ab N] [-ad N]\n"
 "                         [-t N] [-s scale] [-o calib.json] [--no-save] [--json]\n"
 "       raycost calibrate --runs runs.csv [--dir D] [-o calib.json] [--json]\n"
+"       raycost calibrate --rpict PROGRAM [models ...] [--quick] [-o FILE] [--json]\n"
+"       raycost calibrate --rpict PROGRAM --runs renders.txt [-o FILE] [--json]\n"
+"\n"
+"With --rpict: times your rpict (a path, or a name found on PATH) on the\n"
+"built-in models at -ab 0, -ab 1 and -ab 1 -aa 0 -ad 64 -as 0 -ps 1, at 64x64\n"
+"and 128x128 (--quick: fewer), counts each run's rays with rpict's ray policy\n"
+"and fits CPU s = c0 + c_ray*rays + c_cell*cells + c_test*tests +\n"
+"c_record*records; --runs takes lines 'CPU-SECONDS rpict OPTIONS OCTREE' of\n"
+"renders you timed instead.  raycost estimate then answers in rpict's time.\n"
 "\n"
 "Fits this machine's constants of the paper's eq 8, time per ray =\n"
 "alpha*Ct + beta*mCt, by least squares (weighted for relative error), and\n"
@@ -237,7 +246,11 @@ int cmd_calibrate_main(int argc, char **argv)
     RcErr err;
     char msg[2048], path[1024];
     const char *saved = NULL;
-    int n = 0, i, j, pr = parse_args(&a, argc, argv);
+    int n = 0, i, j, pr;
+    for (i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--rpict"))
+            return cal_rpict_main(argc, argv);
+    pr = parse_args(&a, argc, argv);
     if (pr > 0)
         return usage(stdout);
     if (pr < 0)
