@@ -12,7 +12,12 @@
 ** asked for) receives the primary ray's distance. */
 typedef void (*TrcPixFn)(void *ctx, int x, int y, float col[3], float *z);
 /* Rows ylo..yhi (inclusive, bottom-up numbering) of a bar are complete:
-** rpict's small-source touch-up runs here.  May be NULL. */
+** rpict's small-source touch-up runs here.  May be NULL.  ylo..yhi are the
+** rows the bar added (its base line and interior; its top line came with
+** the bar before), exactly the rows rpict's drawsources clips to; the
+** frame's top row is in no bar, as in rpict.  The callback may change
+** those pixels of img: the next bar reads the base line ylo again, as
+** rpict's does after its touch-up. */
 typedef void (*TrcPixBarFn)(void *ctx, int ylo, int yhi);
 
 typedef struct TrcPixParams {
@@ -28,6 +33,24 @@ typedef struct TrcPixParams {
 ** does).  Returns the number of fn calls, or -1 if memory runs out. */
 long trc_pixsamp_frame(const TrcPixParams *p, float *img, TrcPixFn fn,
                        TrcPixBarFn bar, void *ctx);
+
+/* trc_pixsamp_frame with rpict's two hidden inputs made explicit.  *nc is
+** the static call counter of rpict's fillscanline: 0 before the first
+** frame; rpict never resets it, so a sequence of frames passes the same
+** counter on (its parity decides the quincunx offset of each base line).
+** stray is the byte rpict reads one past its sample-density array on some
+** lines (uninitialised heap there, §3.3); trc_pixsamp_frame uses 0.
+** Values outside 0..127 are clamped (rpict's char cannot go above). */
+long trc_pixsamp_frame_ex(const TrcPixParams *p, float *img, TrcPixFn fn,
+                          TrcPixBarFn bar, void *ctx, int *nc, int stray);
+
+/* The number of samples rpict traces for an image known beforehand:
+** vals holds its pixels (3 floats each, row 0 = top, as img above) and,
+** when p->zbuf is set, zvals their primary distances (1 float each, same
+** order; may be NULL otherwise).  A frame of its own (nc from 0).
+** Returns the count, or -1 if memory runs out. */
+long trc_pixsamp_count(const TrcPixParams *p, const float *vals,
+                       const float *zvals, int stray);
 
 /* rpict's horizontal and vertical sample steps for -ps P (§3.2). */
 int trc_pixsamp_hstep(int ps);
