@@ -207,17 +207,23 @@ TEST(pixsamp_interpolation)
 {
     enum { X = 64, Y = 40 };
     float *img = rc_alloc((size_t)X * Y * 3 * sizeof(float));
+    float *zimg = rc_alloc((size_t)X * Y * sizeof(float));
     TrcPixParams p = { X, Y, 4, 1e9, 1 };
-    long n = trc_pixsamp_frame(&p, img, trace_ramp, NULL, NULL);
+    TrcPixState st = { 0, 0, zimg };
+    long n = trc_pixsamp_frame_ex(&p, img, trace_ramp, NULL, NULL, &st);
     CHECK(n > 0 && n < X * Y / 4);
-    double worst = 0;
+    CHECK_EQ_INT(n, trc_pixsamp_frame(&p, img, trace_ramp, NULL, NULL));
+    double worst = 0, zworst = 0;
     for (int r = 0; r < Y; r++)
         for (int x = 0; x < X; x++) {
             double d = fabs(img[(r * X + x) * 3] - (1.0 + x));
-            if (d > worst)
-                worst = d;
+            double dz = fabs(zimg[r * X + x] - (10.0 + x));
+            worst = d > worst ? d : worst;
+            zworst = dz > zworst ? dz : zworst;
         }
     CHECK(worst < 1e-4);
+    CHECK(zworst < 1e-4);
+    rc_free(zimg);
     rc_free(img);
 }
 
@@ -229,12 +235,14 @@ TEST(pixsamp_edges)
     CHECK_EQ_INT(uniform_count(64, 48, 40, 0.f), uniform_count(64, 48, 16, 0.f));
     CHECK_EQ_INT(uniform_count(64, 48, 0, 0.f), uniform_count(64, 48, 1, 0.f));
     /* nc carries over between frames: 48 rows at -ps 4 take 17 base lines */
-    int nc = 0;
+    TrcPixState st = { 0, 0, NULL };
     float *img = rc_alloc(64 * 48 * 3 * sizeof(float));
     Probe pr = { .xres = 64, .yres = 48 };
     TrcPixParams q = { 64, 48, 4, .05, 0 };
-    trc_pixsamp_frame_ex(&q, img, trace_const, NULL, &pr, &nc, 0);
-    CHECK_EQ_INT(nc, 1 + (48 - 1 + 2) / 3);
+    trc_pixsamp_frame_ex(&q, img, trace_const, NULL, &pr, &st);
+    CHECK_EQ_INT(st.nc, 1 + (48 - 1 + 2) / 3);
+    trc_pixsamp_frame_ex(&q, img, trace_const, NULL, &pr, &st);
+    CHECK_EQ_INT(st.nc, 2 * 17);
     rc_free(img);
     /* out of memory is reported, not crashed on */
     size_t old = rc_mem_limit();
@@ -295,6 +303,26 @@ static int load_ref(Tst *t, const char *name, RefImage *im)
     return 0;
 }
 
+static void copy_ref(void *ctx, int x, int y, float col[3], float *z)
+{
+    const RefImage *im = ctx;
+    size_t at = (size_t)(im->yres - 1 - y) * im->xres + x;
+    memcpy(col, im->vals + 3 * at, 3 * sizeof(float));
+    *z = im->z[at];
+}
+
+/* The same count through trc_pixsamp_frame_ex with a whole depth image. */
+static long count_with_zimg(const TrcPixParams *p, const RefImage *im)
+{
+    size_t n = (size_t)im->xres * im->yres;
+    float *img = malloc(n * 3 * sizeof(float)), *zimg = malloc(n * sizeof(float));
+    TrcPixState st = { 0, 0, zimg };
+    long c = trc_pixsamp_frame_ex(p, img, copy_ref, NULL, (void *)im, &st);
+    free(img);
+    free(zimg);
+    return c;
+}
+
 /* Each line of counts.tsv for `name`: the sampler's count must equal the
 ** counting rpict's primary count minus its start-up walks.  Where rpict
 ** reads the byte past its density array (the count changes with that
@@ -324,6 +352,8 @@ static void check_counts(Tst *t, const char *name)
         TrcPixParams p = { im.xres, im.yres, ps, pt, z };
         long want = primary - start, got = trc_pixsamp_count(&p, im.vals, im.z, 0);
         ncase++;
+        if (z && count_with_zimg(&p, &im) != got)
+            FAILF("%s -ps %d -pt %g -z: the caller's depth image changes the count", name, ps, pt);
         if (got == want) {
             nexact++;
             continue;
@@ -356,4 +386,83 @@ TEST(pixsamp_office)
 TEST(pixsamp_prims)
 {
     check_counts(t, "prims");
+}
+
+/* ---- the order of the samples --------------------------------------------- */
+
+typedef struct OrderHash {
+    const RefImage *im;
+    uint64_t        h;
+} OrderHash;
+
+static void hash_ref(void *ctx, int x, int y, float col[3], float *z)
+{
+    OrderHash *o = ctx;
+    int32_t xy[2] = { x, y };
+    unsigned char b[8];
+    for (int i = 0; i < 8; i++)         /* little-endian, as the script packs */
+        b[i] = (unsigned char)((uint32_t)xy[i / 4] >> (8 * (i % 4)));
+    for (int i = 0; i < 8; i++)
+        o->h = (o->h ^ b[i]) * 0x100000001b3ULL;
+    copy_ref((void *)o->im, x, y, col, z ? z : &(float){ 0 });
+}
+
+/* The sampler must call its tracer for the same pixels in the same order
+** as rpict calls pixvalue (a tracer with state, such as an ambient cache
+** or a random sequence, depends on it): order.tsv has the count and a
+** hash of the (x, y) sequence a logging copy of rpict wrote. */
+static void check_order(Tst *t, const char *name)
+{
+    RefImage im;
+    if (load_ref(t, name, &im) < 0)
+        return;
+    const char *path = tst_fixture("pixsamp/order.tsv");
+    char *txt = path ? tst_slurp(path, NULL) : NULL;
+    if (!txt) {
+        tst_skip(t, "pixsamp/order.tsv not present");
+        goto out;
+    }
+    int ncase = 0;
+    size_t n = (size_t)im.xres * im.yres;
+    float *img = malloc(n * 3 * sizeof(float));
+    for (char *line = strtok(txt, "\n"); line; line = strtok(NULL, "\n")) {
+        char sc[32];
+        int res, ps, z;
+        long want;
+        unsigned long long hash;
+        if (sscanf(line, "%31s %d %d %d %ld %llx", sc, &res, &ps, &z, &want, &hash) != 6
+                || strcmp(sc, name))
+            continue;
+        ncase++;
+        TrcPixParams p = { im.xres, im.yres, ps, .05, z };
+        int found = -1;
+        long got0 = 0;
+        for (int s = 0; s <= 127 && found < 0; s++) {
+            OrderHash o = { &im, 0xcbf29ce484222325ULL };
+            TrcPixState st = { 0, s, NULL };
+            long got = trc_pixsamp_frame_ex(&p, img, hash_ref, NULL, &o, &st);
+            if (s == 0)
+                got0 = got;
+            if (got == want && o.h == hash)
+                found = s;
+        }
+        if (found < 0)
+            FAILF("%s -ps %d%s: samples or their order differ from rpict's (%ld vs %ld)",
+                  name, ps, z ? " -z" : "", got0, want);
+        else if (found > 0)
+            tst_note(t, "%s -ps %d%s: rpict's order = stray byte %d", name, ps,
+                     z ? " -z" : "", found);
+    }
+    CHECK(ncase >= 4);
+    free(img);
+    free(txt);
+out:
+    free(im.vals);
+    free(im.z);
+}
+
+TEST(pixsamp_order)
+{
+    check_order(t, "office");
+    check_order(t, "prims");
 }

@@ -28,8 +28,10 @@ typedef struct Sampler {
     int            xres, yres;
     double         pt;
     float         *img;         /* 3 floats a pixel, row 0 = top */
-    float         *zring;       /* nzrow rows of depth, NULL without -z */
+    int            zbuf;        /* -z: depths are kept and compared */
+    float         *zring;       /* nzrow rows of depth (or NULL) */
     int            nzrow;
+    float         *zimg;        /* or the caller's whole depth image */
     unsigned char *dens;        /* sample density, ndens bytes, NULL if hs <= 2 */
     int            ndens;
     int            stray;       /* what the read one past dens[] gives */
@@ -60,10 +62,13 @@ static float *color_at(const Sampler *s, int x, int y)
     return s->img + ((size_t)(s->yres - 1 - y) * (size_t)s->xres + (size_t)x) * 3;
 }
 
-/* Depth rows are kept for one bar only: a bar spans at most nzrow
+/* Depth of pixel (x, y), NULL without -z.  Unless the caller gave a depth
+** image, rows are kept for one bar only: a bar spans at most nzrow
 ** consecutive rows, so y modulo nzrow never collides within it. */
 static float *depth_at(const Sampler *s, int x, int y)
 {
+    if (s->zimg)
+        return s->zimg + (size_t)(s->yres - 1 - y) * (size_t)s->xres + (size_t)x;
     if (!s->zring)
         return NULL;
     return s->zring + (size_t)(y % s->nzrow) * (size_t)s->xres + (size_t)x;
@@ -109,7 +114,7 @@ static void interpolate(const Sampler *s, int xm, int ym, int x0, int y0,
         cm[i] = (float)(c1[i] * ratio);
         cm[i] += near;
     }
-    if (s->zring) {
+    if (s->zbuf) {
         float *zm = depth_at(s, xm, ym);
         *zm = (float)(*depth_at(s, x1, y1) * ratio);
         *zm = (float)fma(*depth_at(s, x0, y0), rest, *zm);
@@ -127,7 +132,7 @@ static int subdivide(Sampler *s, int x, int y, int dx, int dy, int len,
     int x1 = x + len * dx, y1 = y + len * dy;
     int cuts = 0;
     if (force > 0
-            || (s->zring && depths_differ(*depth_at(s, x, y),
+            || (s->zbuf && depths_differ(*depth_at(s, x, y),
                                           *depth_at(s, x1, y1), s->pt))
             || colors_differ(color_at(s, x, y), color_at(s, x1, y1), s->pt)) {
         trace_pixel(s, xm, ym);
@@ -206,15 +211,15 @@ static void run_frame(Sampler *s, int ps, TrcPixBarFn bar)
 }
 
 long trc_pixsamp_frame_ex(const TrcPixParams *p, float *img, TrcPixFn fn,
-                          TrcPixBarFn bar, void *ctx, int *nc, int stray)
+                          TrcPixBarFn bar, void *ctx, TrcPixState *st)
 {
     if (p->xres <= 0 || p->yres <= 0)
         return 0;                       /* rpict: empty picture, no rays */
     int ps = clamp_ps(p->ps), hs = trc_pixsamp_hstep(ps);
     Sampler s = {
         .xres = p->xres, .yres = p->yres, .pt = p->pt, .img = img,
-        .nzrow = trc_pixsamp_vstep(ps) + 1, .nc = nc, .fn = fn, .ctx = ctx,
-        .stray = stray < 0 ? 0 : stray > MAX_STRAY ? MAX_STRAY : stray,
+        .nc = &st->nc, .fn = fn, .ctx = ctx,
+        .stray = st->stray < 0 ? 0 : st->stray > MAX_STRAY ? MAX_STRAY : st->stray,
     };
     if (hs > 2) {
         s.ndens = p->xres / hs + 2;
@@ -224,8 +229,12 @@ long trc_pixsamp_frame_ex(const TrcPixParams *p, float *img, TrcPixFn fn,
         memset(s.dens, hs, (size_t)s.ndens);
     }
     if (p->zbuf) {
-        s.zring = rc_alloc((size_t)s.nzrow * (size_t)p->xres * sizeof(float));
-        if (!s.zring) {
+        s.zbuf = 1;
+        s.nzrow = trc_pixsamp_vstep(ps) + 1;
+        s.zimg = st->zimg;
+        if (!s.zimg)
+            s.zring = rc_alloc((size_t)s.nzrow * (size_t)p->xres * sizeof(float));
+        if (!s.zimg && !s.zring) {
             rc_free(s.dens);
             return -1;
         }
@@ -239,8 +248,8 @@ long trc_pixsamp_frame_ex(const TrcPixParams *p, float *img, TrcPixFn fn,
 long trc_pixsamp_frame(const TrcPixParams *p, float *img, TrcPixFn fn,
                        TrcPixBarFn bar, void *ctx)
 {
-    int nc = 0;
-    return trc_pixsamp_frame_ex(p, img, fn, bar, ctx, &nc, 0);
+    TrcPixState st = { 0, 0, NULL };
+    return trc_pixsamp_frame_ex(p, img, fn, bar, ctx, &st);
 }
 
 typedef struct KnownImage {
@@ -266,8 +275,8 @@ long trc_pixsamp_count(const TrcPixParams *p, const float *vals,
     if (!img)
         return -1;
     KnownImage k = { vals, zvals, p->xres, p->yres };
-    int nc = 0;
-    long n = trc_pixsamp_frame_ex(p, img, copy_known, NULL, &k, &nc, stray);
+    TrcPixState st = { 0, stray, NULL };
+    long n = trc_pixsamp_frame_ex(p, img, copy_known, NULL, &k, &st);
     rc_free(img);
     return n;
 }

@@ -9,7 +9,9 @@
 
 /* Trace pixel (x, y) of the frame, y = 0 the bottom row (rpict's
 ** numbering), and give its colour; z (may be NULL when depth is not
-** asked for) receives the primary ray's distance. */
+** asked for) receives the primary ray's distance.  Where the jittered
+** sample falls (-pj) is the callback's business.  A sample outside the
+** view gives colour 0 and z 0 and traces no ray, as rpict's pixvalue. */
 typedef void (*TrcPixFn)(void *ctx, int x, int y, float col[3], float *z);
 /* Rows ylo..yhi (inclusive, bottom-up numbering) of a bar are complete:
 ** rpict's small-source touch-up runs here.  May be NULL.  ylo..yhi are the
@@ -34,15 +36,26 @@ typedef struct TrcPixParams {
 long trc_pixsamp_frame(const TrcPixParams *p, float *img, TrcPixFn fn,
                        TrcPixBarFn bar, void *ctx);
 
-/* trc_pixsamp_frame with rpict's two hidden inputs made explicit.  *nc is
-** the static call counter of rpict's fillscanline: 0 before the first
-** frame; rpict never resets it, so a sequence of frames passes the same
-** counter on (its parity decides the quincunx offset of each base line).
-** stray is the byte rpict reads one past its sample-density array on some
-** lines (uninitialised heap there, §3.3); trc_pixsamp_frame uses 0.
-** Values outside 0..127 are clamped (rpict's char cannot go above). */
+/* What trc_pixsamp_frame_ex takes beyond trc_pixsamp_frame. */
+typedef struct TrcPixState {
+    int    nc;      /* in/out: rpict's fillscanline call counter, 0 before
+                    ** the first frame; rpict never resets it, so a sequence
+                    ** of frames passes it on (its parity decides the
+                    ** quincunx offset of each base line) */
+    int    stray;   /* the byte rpict reads one past its sample-density
+                    ** array on some lines (uninitialised heap there, §3.3);
+                    ** 0 in trc_pixsamp_frame; clamped to 0..127 (a char) */
+    float *zimg;    /* NULL, or with p->zbuf the caller's depth image
+                    ** (xres*yres floats, row 0 = top): the sampler keeps
+                    ** traced and interpolated depths there instead of in
+                    ** its own bar-high rows, so the caller can write
+                    ** rpict's -z file and the bar callback can lower a
+                    ** depth as rpict's touch-up does */
+} TrcPixState;
+
+/* trc_pixsamp_frame with rpict's hidden inputs made explicit. */
 long trc_pixsamp_frame_ex(const TrcPixParams *p, float *img, TrcPixFn fn,
-                          TrcPixBarFn bar, void *ctx, int *nc, int stray);
+                          TrcPixBarFn bar, void *ctx, TrcPixState *st);
 
 /* The number of samples rpict traces for an image known beforehand:
 ** vals holds its pixels (3 floats each, row 0 = top, as img above) and,

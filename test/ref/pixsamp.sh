@@ -95,6 +95,28 @@ values() {      # NAME RES
     } > "$OUT/$1.txt"
 }
 
+# order NAME RES PS Z: the sequence of pixels the logging rpict traced, as
+# its count and the FNV-1a 64 hash of the (x, y) pairs (int32 little-endian).
+order() {
+    v=$(view_of "$1")
+    zopt=""
+    [ "$4" = 1 ] && zopt="-z $tmp/z"
+    rm -f "$tmp/log.bin"
+    PIXLOG=$tmp/log.bin nice -n 19 "$tmp/rpict" $v -x "$2" -y "$2" -pj 0 -ps "$3" \
+        $zopt $OPTS "$FIX/octrees/$1.oct" > /dev/null
+    python3 -c '
+import struct, sys
+b = open(sys.argv[1], "rb").read()
+h = 0xcbf29ce484222325
+for i in range(len(b) // 24):
+    x, y = struct.unpack_from("<2f", b, 24 * i)
+    for byte in struct.pack("<2i", int(x), int(y)):
+        h = ((h ^ byte) * 0x100000001b3) & 0xffffffffffffffff
+print("%s\t%s\t%s\t%s\t%d\t%016x" % (sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5],
+      len(b) // 24, h))
+' "$tmp/log.bin" "$1" "$2" "$3" "$4"
+}
+
 counts() {      # NAME RES: one line per -ps/-pt/-z case
     v=$(view_of "$1")
     oct="$FIX/octrees/$1.oct"
@@ -116,6 +138,14 @@ one() {         # NAME RES PS PT Z
 logging_rpict
 values office 120
 values prims 80
+{
+    echo "# the logging rpict's pixel samples at -pt .05 (see order() above)"
+    printf 'scene\tres\tps\tz\tsamples\tfnv1a64\n'
+    for ps in 1 2 4 8; do order office 120 $ps 0; done
+    order office 120 6 1
+    for ps in 3 6 16; do order prims 80 $ps 0; done
+    order prims 80 4 1
+} > "$OUT/order.tsv"
 {
     echo "# rpict VIEW -x RES -y RES -pj 0 -ps PS -pt PT [-z file] $OPTS NAME.oct"
     echo "# (counting build); start = primary of -x 1 -y 1 -pa 0 minus its one pixel"
