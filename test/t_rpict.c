@@ -103,7 +103,7 @@ static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
     }
     snprintf(oct, sizeof oct, "octrees/%s.oct", r->scene);
     const char *fx = tst_fixture(oct);
-    char path[1024], here[1024];
+    char path[2100], here[1024];
     if (!fx || !getcwd(here, sizeof here))
         return -1;
     if (fx[0] == '/')
