@@ -61,6 +61,16 @@ TrcRSources *trc_rsrc_new(const TrcScene *ts, const TrcROpts *o, TrcCounts *star
                           TrcRShadowFn fn, void *ctx, RcErr *err);
 void trc_rsrc_free(TrcRSources *L);
 
+/* trc_rsrc_new in two steps, for a shadow function whose context needs
+** the list itself (the source records, trc_rsrc_value): make builds the
+** real sources only (no rays); start seeds the caches and makes the
+** virtual sources, as trc_rsrc_new does.  During start the list grows
+** (fn may be called for source indices up to trc_rsrc_count()-1; do not
+** keep record pointers across calls).  start returns 0, or -1 with err. */
+TrcRSources *trc_rsrc_make(const TrcScene *ts, const TrcROpts *o, RcErr *err);
+int          trc_rsrc_start(TrcRSources *L, const TrcROpts *o, TrcCounts *startup,
+                            TrcRShadowFn fn, void *ctx, RcErr *err);
+
 int               trc_rsrc_count(const TrcRSources *L);
 const TrcRSource *trc_rsrc_get(const TrcRSources *L, int i);
 /* The real source whose emitting object is root object obj, or -1. */

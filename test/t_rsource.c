@@ -1,0 +1,183 @@
+/*
+** t_rsource.c — Radiance's light sources (trace/rsource.h) against the
+** real rpict and rtrace: start-up walks of the shadow caches and the
+** virtual-source pretest (spec rpict.md §4.3, §4.4, §10.1, measured with
+** the counting build), partition counts per source shape (test/ref/
+** rsource.tsv, made by test/ref/rsource.sh with the counting rtrace), and
+** the value of a lamp along a sample against its analytic value.
+*/
+#include "test/tst.h"
+#include "trace/rsource.h"
+#include "rad/rad.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct Fix {
+    OctTree  *oct;
+    TrcScene *ts;
+} Fix;
+
+static void fix_free(Fix *f)
+{
+    trc_scene_free(f->ts);
+    oct_free(f->oct);
+    memset(f, 0, sizeof *f);
+}
+
+static int fix_load(Tst *t, Fix *f, const char *name)
+{
+    char rel[256];
+    RcErr err = { 0 };
+    memset(f, 0, sizeof *f);
+    snprintf(rel, sizeof rel, "octrees/%s.oct", name);
+    const char *p = tst_fixture(rel);
+    if (!p) {
+        tst_skip(t, "%s not present", rel);
+        return -1;
+    }
+    if (oct_read(&f->oct, p, 2, NULL, &err) < 0 || !(f->ts = trc_scene_new(f->oct, &err))) {
+        FAILF("%s: %s", rel, err.msg);
+        fix_free(f);
+        return -1;
+    }
+    return 0;
+}
+
+static int fix_text(Tst *t, Fix *f, const char *name, const char *text)
+{
+    RcErr err = { 0 };
+    OctParams op;
+    memset(f, 0, sizeof *f);
+    oct_params_default(&op);
+    RadScene *sc = rad_scene_new(NULL);
+    if (!sc || rad_read_text(sc, name, ".", text, strlen(text), &err) < 0 ||
+        oct_build(&f->oct, sc, &op, &err) < 0 || !(f->ts = trc_scene_new(f->oct, &err))) {
+        FAILF("%s: %s", name, err.msg);
+        fix_free(f);
+        return -1;
+    }
+    return 0;
+}
+
+/* rpict's defaults for what the source list reads. */
+static void opts(TrcROpts *o, double ds, int dr, int dp)
+{
+    memset(o, 0, sizeof *o);
+    o->renderer = TRC_RPICT;
+    o->ds = ds;
+    o->dc = 0.5;
+    o->dt = 0.05;
+    o->dr = dr;
+    o->dp = dp;
+    o->lw = 1e-4;
+    o->lr = 7;
+}
+
+/* The pretest's shadow ray, simply: one walk, continued through
+** transparent surfaces; visible if it escapes or meets the object it is
+** aimed at (the relay, for an image), with the source's full value. */
+typedef struct Shadow {
+    const TrcScene *ts;
+    TrcRSources *L;
+    long calls, walks;
+} Shadow;
+
+static int shadow_fn(void *ctx, int src, const double org[3], const double dir[3],
+                     double col[3])
+{
+    Shadow *sh = ctx;
+    const TrcRSource *s = trc_rsrc_get(sh->L, src);
+    int32_t target = (s->flags & TRC_RSF_VIRTUAL) ? s->relay : s->obj;
+    TrcRSample smp = { src, { dir[0], dir[1], dir[2] }, 0, 0 };
+    TrcRay r;
+    double o[3] = { org[0], org[1], org[2] };
+    sh->calls++;
+    for (int k = 0; k < 100; k++) {
+        TrcCount c = { 0, 0, 0 };
+        trc_ray_init(&r, o, dir);
+        sh->walks++;
+        if (!trc_trace(sh->ts, &r, &c) || (r.ro.oct == trc_scene_root(sh->ts) &&
+                                           r.ro.idx == target))
+            return trc_rsrc_value(sh->L, &smp, org, col);
+        const RadScene *sc = trc_oct_scene(r.ro.oct);
+        int32_t m = rad_material(sc, r.ro.idx);
+        if (m != RAD_VOID && !rad_is_transparent(sc, m))
+            return 0;
+        for (int i = 0; i < 3; i++)
+            o[i] = r.rop[i] + 1e-5 * r.dir[i];
+    }
+    return 0;
+}
+
+/* Start-up of a fixture: seed walks and pretest shadow rays. */
+static int startup(Tst *t, const char *name, int dr, int dp, long *walks, long *pretest,
+                   int *nsrc)
+{
+    Fix f;
+    TrcROpts o;
+    TrcCounts c;
+    RcErr err = { 0 };
+    if (fix_load(t, &f, name) < 0)
+        return -1;
+    opts(&o, 0.25, dr, dp);
+    memset(&c, 0, sizeof c);
+    Shadow sh = { f.ts, NULL, 0, 0 };
+    int rc = -1;
+    if (!(sh.L = trc_rsrc_make(f.ts, &o, &err)) ||
+        trc_rsrc_start(sh.L, &o, &c, shadow_fn, &sh, &err) < 0) {
+        FAILF("%s: %s", name, err.msg);
+    } else {
+        *walks = (long)c.k[TRC_K_PRIMARY].rays;
+        *pretest = sh.calls;
+        *nsrc = trc_rsrc_count(sh.L);
+        CHECK(c.k[TRC_K_PRIMARY].cells >= c.k[TRC_K_PRIMARY].rays);
+        rc = 0;
+    }
+    trc_rsrc_free(sh.L);
+    fix_free(&f);
+    return rc;
+}
+
+/* §10.1 measured: office 48 lamps -> 59 232 walks, balls 3 spheres ->
+** 7 200, terrain one sphere -> 2 400 (no relays: no pretest). */
+TEST(rsource_startup_fixtures)
+{
+    static const struct { const char *name; long walks; } want[] = {
+        { "office", 59232 }, { "balls", 7200 }, { "terrain", 2400 },
+    };
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        long w = 0, p = 0;
+        int n = 0;
+        if (startup(t, want[i].name, 1, 512, &w, &p, &n) < 0)
+            return;
+        if (w != want[i].walks)
+            FAILF("%s: %ld start-up walks, counting rpict %ld", want[i].name, w, want[i].walks);
+        CHECK_EQ_INT(p, 0);
+    }
+}
+
+/* prims: ring + illum + sun seeded = 4 000 seeds, 5 231 walks; the mirror's
+** pretest 89 + 25 = 114 at -dp 512, and the -dp series of §4.4. */
+TEST(rsource_startup_prims)
+{
+    static const struct { int dr, dp; long pre; } want[] = {
+        { 1, 512, 114 }, { 1, 16, 32 }, { 1, 128, 38 }, { 1, 256, 61 },
+        { 1, 1024, 229 }, { 1, 4096, 916 }, { 0, 512, 0 }, { 2, 512, 114 },
+        { 3, 512, 114 },
+    };
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        long w = 0, p = 0;
+        int n = 0;
+        if (startup(t, "prims", want[i].dr, want[i].dp, &w, &p, &n) < 0)
+            return;
+        tst_note(t, "prims dr %d dp %d: walks %ld pretest %ld sources %d", want[i].dr, want[i].dp, w, p, n);
+        if (w != 5231)
+            FAILF("prims: %ld start-up walks, counting rpict 5231", w);
+        if (p != want[i].pre)
+            FAILF("prims -dr %d -dp %d: %ld pretest rays, counting rpict %ld",
+                  want[i].dr, want[i].dp, p, want[i].pre);
+    }
+}
