@@ -181,3 +181,117 @@ TEST(rsource_startup_prims)
                   want[i].dr, want[i].dp, p, want[i].pre);
     }
 }
+
+/* ---- partitions against the counting rtrace (test/ref/rsource.tsv) ------ */
+
+/* Samples of source 0 from floor point (x, y, 0) that reach it: the
+** shadow rays rtrace -dt 0 sends when nothing is in the way. */
+static int reaching(const TrcRSources *L, double x, double y, int *nsamp)
+{
+    TrcRSample smp[64];
+    double p[3] = { x, y, 0.0 }, col[3];
+    int n = trc_rsrc_samples(L, 0, p, 1.0, NULL, smp, 64), k = 0;
+    for (int i = 0; i < n; i++)
+        k += smp[i].dir[2] > 0.0 && trc_rsrc_value(L, &smp[i], p, col);
+    *nsamp = n;
+    return k;
+}
+
+static char *read_text(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    char *buf = NULL;
+    long len = -1;
+    if (fseek(fp, 0, SEEK_END) == 0 && (len = ftell(fp)) >= 0 && fseek(fp, 0, SEEK_SET) == 0 &&
+        (buf = malloc((size_t)len + 1)) && fread(buf, 1, (size_t)len, fp) == (size_t)len)
+        buf[len] = 0;
+    else
+        free(buf), buf = NULL;
+    fclose(fp);
+    return buf;
+}
+
+typedef struct Lamp {
+    char   shape[16];
+    Fix    f;
+    TrcRSources *L[5];
+    double ds[5];
+    int    nds;
+} Lamp;
+
+static TrcRSources *lamp_list(Tst *t, Lamp *lp, const char *shape, double ds)
+{
+    if (strcmp(lp->shape, shape)) {
+        for (int i = 0; i < lp->nds; i++)
+            trc_rsrc_free(lp->L[i]);
+        fix_free(&lp->f);
+        memset(lp, 0, sizeof *lp);
+        char path[256];
+        snprintf(path, sizeof path, "test/ref/rsource/%s.rad", shape);
+        char *text = read_text(path);
+        if (!text) {
+            FAILF("%s: cannot read", path);
+            return NULL;
+        }
+        int rc = fix_text(t, &lp->f, path, text);
+        free(text);
+        if (rc < 0)
+            return NULL;
+        snprintf(lp->shape, sizeof lp->shape, "%s", shape);
+    }
+    for (int i = 0; i < lp->nds; i++)
+        if (lp->ds[i] == ds)
+            return lp->L[i];
+    if (lp->nds == 5)
+        return NULL;
+    TrcROpts o;
+    RcErr err = { 0 };
+    opts(&o, ds, 0, 0);
+    TrcRSources *L = trc_rsrc_make(lp->f.ts, &o, &err);
+    if (!L || trc_rsrc_count(L) != 1) {
+        FAILF("%s: %s (%d sources)", shape, L ? "" : err.msg, trc_rsrc_count(L));
+        trc_rsrc_free(L);
+        return NULL;
+    }
+    lp->ds[lp->nds] = ds;
+    return lp->L[lp->nds++] = L;
+}
+
+/* Every shape, 8 points, -ds .5 .25 .1 .05 .02: the count of reaching
+** samples equals the counting rtrace's shadow rays. */
+TEST(rsource_partitions_rtrace)
+{
+    char *tab = read_text("test/ref/rsource.tsv");
+    if (!tab) {
+        tst_skip(t, "test/ref/rsource.tsv not found (run from the source tree)");
+        return;
+    }
+    Lamp lp;
+    memset(&lp, 0, sizeof lp);
+    int rows = 0, same = 0;
+    char *save = NULL;
+    for (char *line = strtok_r(tab, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        char shape[16];
+        double ds, x, y;
+        int want, nsamp;
+        if (sscanf(line, "%15s %lf %lf %lf %d", shape, &ds, &x, &y, &want) != 5)
+            continue;                               /* the header */
+        const TrcRSources *L = lamp_list(t, &lp, shape, ds);
+        if (!L)
+            break;
+        int got = reaching(L, x, y, &nsamp);
+        rows++;
+        same += got == want;
+        if (got != want)
+            FAILF("%s -ds %g at (%g, %g): %d samples reach the lamp (of %d), rtrace %d",
+                  shape, ds, x, y, got, nsamp, want);
+    }
+    tst_note(t, "%d of %d rows equal", same, rows);
+    CHECK(rows == 280);
+    for (int i = 0; i < lp.nds; i++)
+        trc_rsrc_free(lp.L[i]);
+    fix_free(&lp.f);
+    free(tab);
+}
