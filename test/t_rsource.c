@@ -295,3 +295,124 @@ TEST(rsource_partitions_rtrace)
     fix_free(&lp.f);
     free(tab);
 }
+
+/* ---- trc_rsrc_value ----------------------------------------------------- */
+
+/* Irradiance at a point under the corner of a w x h rectangle of unit
+** radiance, parallel, at height z (the differential form factor times pi). */
+static double corner_irradiance(double w, double h, double z)
+{
+    double x = w / z, y = h / z, ax = sqrt(1 + x * x), ay = sqrt(1 + y * y);
+    return 0.5 * (x / ax * atan(y / ax) + y / ay * atan(x / ay));
+}
+
+/* A 1 x 1 lamp of radiance 10 at height 1.5: the samples' value times
+** cosine times solid angle sum to the analytic irradiance; a sample aimed
+** beside the lamp gets nothing. */
+TEST(rsource_value_square)
+{
+    static const char text[] =
+        "void light lm 0 0 3 10 10 10\n"
+        "lm polygon sq 0 0 12 -0.5 -0.5 1.5 -0.5 0.5 1.5 0.5 0.5 1.5 0.5 -0.5 1.5\n"
+        "void plastic grey 0 0 5 .5 .5 .5 0 0\n"
+        "grey polygon floor 0 0 12 -5 -5 0 5 -5 0 5 5 0 -5 5 0\n";
+    Fix f;
+    TrcROpts o;
+    RcErr err = { 0 };
+    if (fix_text(t, &f, "square.rad", text) < 0)
+        return;
+    opts(&o, 0.02, 0, 0);
+    TrcRSources *L = trc_rsrc_make(f.ts, &o, &err);
+    if (!L || trc_rsrc_count(L) != 1) {
+        FAILF("square.rad: %s", err.msg);
+    } else {
+        static const double pts[][2] = { { 0, 0 }, { 0.5, 0 }, { 1.2, -0.7 } };
+        for (int k = 0; k < 3; k++) {
+            double x = pts[k][0], y = pts[k][1], p[3] = { x, y, 0 }, col[3], e = 0;
+            TrcRSample smp[64];
+            int n = trc_rsrc_samples(L, 0, p, 1.0, NULL, smp, 64);
+            for (int i = 0; i < n; i++)
+                if (trc_rsrc_value(L, &smp[i], p, col))
+                    e += col[1] * smp[i].dir[2] * smp[i].dom;
+            /* the lamp as signed corner rectangles seen from (x, y) */
+            double x0 = -0.5 - x, x1 = 0.5 - x, y0 = -0.5 - y, y1 = 0.5 - y, want = 0;
+            double xs[2] = { x0, x1 }, ys[2] = { y0, y1 };
+            for (int a = 0; a < 2; a++)
+                for (int b = 0; b < 2; b++) {
+                    double s = (a ? 1 : -1) * (b ? 1 : -1) * (xs[a] < 0 ? -1 : 1) * (ys[b] < 0 ? -1 : 1);
+                    if (xs[a] != 0 && ys[b] != 0)
+                        want += s *
+                                corner_irradiance(fabs(xs[a]), fabs(ys[b]), 1.5);
+                }
+            want *= 10.0;
+            if (!(fabs(e - want) <= 0.01 * want))
+                FAILF("at (%g, %g): irradiance %.5g, analytic %.5g", x, y, e, want);
+        }
+        TrcRSample miss = { 0, { 0.8, 0, 0.6 }, 1, 0.01 };
+        double p[3] = { 0, 0, 0 }, col[3] = { 1, 1, 1 };
+        CHECK(trc_rsrc_value(L, &miss, p, col) == 0 && col[0] == 0);
+        TrcRSample up = { 0, { 0, 0, 1 }, 1.5, 0.01 };
+        CHECK(trc_rsrc_value(L, &up, p, col) == 1 && col[0] == 10 && col[2] == 10);
+        double above[3] = { 0, 0, 2 };     /* behind the lamp: its back is black */
+        TrcRSample down = { 0, { 0, 0, -1 }, 0.5, 0.01 };
+        CHECK(trc_rsrc_value(L, &down, above, col) == 0);
+    }
+    trc_rsrc_free(L);
+    fix_free(&f);
+}
+
+/* A spotlight's value is its colour inside the cone, nothing outside; a
+** mirror's image of a sphere lamp is worth the lamp times the mirror. */
+TEST(rsource_value_spot_mirror)
+{
+    static const char text[] =
+        "void spotlight sp 0 0 7 5 5 5 60 0 0 -1\n"
+        "sp sphere bulb 0 0 4 0 0 3 0.1\n"
+        "void light lm 0 0 3 8 8 8\n"
+        "lm sphere ball 0 0 4 4 0 2 0.1\n"
+        "void mirror mir 0 0 3 .5 .6 .7\n"
+        "mir polygon wall 0 0 12 6 -3 0 6 -3 4 6 3 4 6 3 0\n"
+        "void plastic grey 0 0 5 .5 .5 .5 0 0\n"
+        "grey polygon floor 0 0 12 -9 -9 0 9 -9 0 9 9 0 -9 9 0\n";
+    Fix f;
+    TrcROpts o;
+    TrcCounts c;
+    RcErr err = { 0 };
+    if (fix_text(t, &f, "spot.rad", text) < 0)
+        return;
+    opts(&o, 0.2, 1, 0);                    /* -dp 0: images made without a pretest */
+    memset(&c, 0, sizeof c);
+    TrcRSources *L = trc_rsrc_new(f.ts, &o, &c, NULL, NULL, &err);
+    if (!L) {
+        FAILF("spot.rad: %s", err.msg);
+        fix_free(&f);
+        return;
+    }
+    double col[3], p[3] = { 0, 0, 0 };
+    TrcRSample in = { 0, { 0, 0, 1 }, 3, 0.001 };
+    CHECK(trc_rsrc_value(L, &in, p, col) == 1 && col[0] == 5);
+    double q[3] = { 3, 0, 1.5 }, d[3] = { -3, 0, 1.5 };  /* 63 degrees off its axis */
+    rc_normalize(d);
+    TrcRSample out = { 0, { d[0], d[1], d[2] }, 3, 0.001 };
+    CHECK(trc_rsrc_value(L, &out, q, col) == 0);
+    CHECK(trc_rsrc_count(L) >= 3);
+    int v = -1;
+    for (int i = 0; i < trc_rsrc_count(L); i++)
+        if ((trc_rsrc_get(L, i)->flags & TRC_RSF_VIRTUAL) && trc_rsrc_get(L, i)->parent == 1)
+            v = i;
+    CHECK(v >= 0);
+    if (v >= 0) {
+        const TrcRSource *s = trc_rsrc_get(L, v);
+        CHECK_NEAR(s->loc[0], 8.0, 1e-9);   /* the ball mirrored in x = 6 */
+        double from[3] = { 4, 0, 0.5 }, w[3];
+        for (int i = 0; i < 3; i++)
+            w[i] = s->loc[i] - from[i];
+        rc_normalize(w);
+        TrcRSample img = { v, { w[0], w[1], w[2] }, 4, 0.001 };
+        CHECK(trc_rsrc_value(L, &img, from, col) == 1);
+        CHECK_NEAR(col[0], 8 * .5, 1e-12);
+        CHECK_NEAR(col[2], 8 * .7, 1e-12);
+    }
+    trc_rsrc_free(L);
+    fix_free(&f);
+}
