@@ -416,3 +416,101 @@ TEST(rsource_value_spot_mirror)
     trc_rsrc_free(L);
     fix_free(&f);
 }
+
+/* ---- seeds in a closed room (spec §4.3, checked with the counting rtrace) */
+
+/* Start-up walks of a closed 6 x 5 x 3 plastic room with a 1 x 1 downward
+** lamp of material `lamp` (defined in `mats`), optionally boxed in a
+** 2 x 2 x 0.95 box of material `box`. */
+static long room_walks(Tst *t, const char *mats, const char *lamp, const char *box)
+{
+    char text[4096];
+    int n = snprintf(text, sizeof text,
+        "void plastic wall 0 0 5 .6 .6 .55 0 0\n!genbox wall room 6 5 3 -i\n%s\n"
+        "%s polygon lamp 0 0 12 2.5 2 2.99 2.5 3 2.99 3.5 3 2.99 3.5 2 2.99\n",
+        mats, lamp);
+    if (box)
+        snprintf(text + n, sizeof text - n,
+                 "!genbox %s box 2 2 .95 | xform -t 2 1.5 2.045\n", box);
+    Fix f;
+    TrcROpts o;
+    TrcCounts c;
+    RcErr err = { 0 };
+    if (fix_text(t, &f, "room.rad", text) < 0)
+        return -1;
+    opts(&o, 0.25, 0, 0);
+    memset(&c, 0, sizeof c);
+    TrcRSources *L = trc_rsrc_new(f.ts, &o, &c, NULL, NULL, &err);
+    if (!L)
+        FAILF("room.rad: %s", err.msg);
+    trc_rsrc_free(L);
+    fix_free(&f);
+    return L ? (long)c.k[TRC_K_PRIMARY].rays : -1;
+}
+
+TEST(rsource_startup_room)
+{
+    static const char mats[] =
+        "void light li 0 0 3 10 10 10\n"
+        "void illum il 0 0 3 10 10 10\n"
+        "void spotlight sp 0 0 7 10 10 10 60 0 0 -1\n"
+        "void glow g2 0 0 4 10 10 10 2\n"
+        "void glow g0 0 0 4 10 10 10 0\n"
+        "void light black 0 0 3 0 0 0\n"
+        "void glass gl 0 0 3 .9 .9 .9\n"
+        "void mirror mi 0 0 3 .9 .9 .9\n"
+        "void trans tr 0 0 7 .5 .5 .5 0 0 .5 .5\n"
+        "void dielectric di 0 0 5 .9 .9 .9 1.5 0\n"
+        "void mist mt 0 0 0\n"
+        "void metal me 0 0 5 .5 .5 .5 .9 0\n"
+        "void BRTDfunc bt 10 0 0 0 .5 .5 .5 0 0 0 . 0 9 0 0 0 0 0 0 0 0 0\n"
+        "void BRTDfunc bz 10 0 0 0 0 0 0 0 0 0 . 0 9 .1 .1 .1 0 0 0 0 0 0\n";
+    static const struct { const char *lamp, *box; long want; } cases[] = {
+        { "li", NULL, 1200 }, { "il", NULL, 1200 }, { "sp", NULL, 0 }, { "g2", NULL, 0 },
+        { "g0", NULL, 0 }, { "black", NULL, 0 },
+        { "li", "gl", 2400 }, { "li", "mi", 2400 }, { "li", "tr", 2400 },
+        { "li", "di", 2400 }, { "li", "mt", 2400 }, { "li", "bt", 2400 },
+        { "li", "wall", 1200 }, { "li", "me", 1200 }, { "li", "bz", 1200 },
+        { "li", "il", 9600 },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        long w = room_walks(t, mats, cases[i].lamp, cases[i].box);
+        if (w < 0)
+            return;
+        if (w != cases[i].want)
+            FAILF("%s lamp, %s box: %ld start-up walks, counting rtrace %ld", cases[i].lamp,
+                  cases[i].box ? cases[i].box : "no", w, cases[i].want);
+    }
+}
+
+/* 210 lamps: only the first 200 are seeded, 200 x 1 200. */
+TEST(rsource_startup_limit)
+{
+    RcBuf b = { 0 };
+    rc_buf_puts(&b, "void plastic wall 0 0 5 .6 .6 .55 0 0\n!genbox wall room 6 5 3 -i\n"
+                    "void light li 0 0 3 10 10 10\n");
+    for (int k = 0; k < 210; k++) {
+        double x = 0.2 + 0.4 * (k % 14), y = 0.2 + 0.3 * (k / 14);
+        rc_buf_printf(&b, "li polygon l%d 0 0 12 %g %g 2.99 %g %g 2.99 %g %g 2.99 %g %g 2.99\n",
+                      k, x, y, x, y + 0.2, x + 0.2, y + 0.2, x + 0.2, y);
+    }
+    Fix f;
+    TrcROpts o;
+    TrcCounts c;
+    RcErr err = { 0 };
+    int ok = b.s && !b.oom && fix_text(t, &f, "lamps.rad", b.s) == 0;
+    rc_buf_free(&b);
+    if (!ok)
+        return;
+    opts(&o, 0.25, 0, 0);
+    memset(&c, 0, sizeof c);
+    TrcRSources *L = trc_rsrc_new(f.ts, &o, &c, NULL, NULL, &err);
+    if (!L) {
+        FAILF("lamps.rad: %s", err.msg);
+    } else {
+        CHECK_EQ_INT(trc_rsrc_count(L), 210);
+        CHECK_EQ_INT(c.k[TRC_K_PRIMARY].rays, 240000);
+    }
+    trc_rsrc_free(L);
+    fix_free(&f);
+}
