@@ -514,3 +514,108 @@ TEST(rsource_startup_limit)
     trc_rsrc_free(L);
     fix_free(&f);
 }
+
+/* ---- the virtual-source pretest against the counting rtrace ------------- */
+
+typedef struct PreCount {
+    Shadow sh;
+    long   bysrc[8];
+} PreCount;
+
+static int count_fn(void *ctx, int src, const double org[3], const double dir[3],
+                    double col[3])
+{
+    PreCount *pc = ctx;
+    if (src >= 0 && src < 8)
+        pc->bysrc[src]++;
+    return shadow_fn(&pc->sh, src, org, dir, col);
+}
+
+/* Pretest rays of a reference scene at -dr 1 -dp dp, per target source. */
+static int pretest_run(Tst *t, const char *scene, int dp, PreCount *pc, int *follow)
+{
+    char path[256];
+    snprintf(path, sizeof path, "test/ref/rsource/%s.rad", scene);
+    char *text = read_text(path);
+    Fix f;
+    if (!text) {
+        FAILF("%s: cannot read", path);
+        return -1;
+    }
+    int rc = fix_text(t, &f, path, text);
+    free(text);
+    if (rc < 0)
+        return -1;
+    TrcROpts o;
+    TrcCounts c;
+    RcErr err = { 0 };
+    opts(&o, 0.2, 1, dp);
+    memset(&c, 0, sizeof c);
+    memset(pc, 0, sizeof *pc);
+    pc->sh.ts = f.ts;
+    if (!(pc->sh.L = trc_rsrc_make(f.ts, &o, &err)) ||
+        trc_rsrc_start(pc->sh.L, &o, &c, count_fn, pc, &err) < 0) {
+        FAILF("%s: %s", path, err.msg);
+        rc = -1;
+    } else {
+        *follow = 0;                /* which real sources' images must be followed */
+        for (int i = 0; i < trc_rsrc_count(pc->sh.L); i++) {
+            const TrcRSource *s = trc_rsrc_get(pc->sh.L, i);
+            if ((s->flags & TRC_RSF_VIRTUAL) && (s->flags & TRC_RSF_FOLLOW))
+                *follow |= 1 << s->parent;
+        }
+        rc = trc_rsrc_count(pc->sh.L);
+    }
+    trc_rsrc_free(pc->sh.L);
+    fix_free(&f);
+    return rc;
+}
+
+/* mirror: every ray of lamp, bulb and sun gets through, so the counts are
+** the formula's (the spec's checked 48 ... 5 300); mirror-shade: the lamps
+** shade part of the mirror from the sun, the sun's pretest stops at the
+** first partial occlusion (rtrace: after 4 rays; ours is random, so only
+** "early") and its image is kept as one to follow. */
+TEST(rsource_pretest_rtrace)
+{
+    char *tab = read_text("test/ref/rsource-pretest.tsv");
+    if (!tab) {
+        tst_skip(t, "test/ref/rsource-pretest.tsv not found (run from the source tree)");
+        return;
+    }
+    long full[8192] = { 0 }, sunfull[8192] = { 0 };
+    int rows = 0;
+    char *save = NULL;
+    for (char *line = strtok_r(tab, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        char scene[32];
+        int dp, want, follow = 0;
+        long n;
+        PreCount pc;
+        if (sscanf(line, "%31s %d %d", scene, &dp, &want) != 3 || dp <= 0 || dp >= 8192)
+            continue;
+        int nsrc = pretest_run(t, scene, dp, &pc, &follow);
+        if (nsrc < 0)
+            break;
+        rows++;
+        n = pc.sh.calls;
+        long sun = pc.bysrc[2];         /* sources: lamp 0, bulb 1, sun 2 */
+        if (!strcmp(scene, "mirror")) {
+            full[dp] = n, sunfull[dp] = sun;
+            if (n != want)
+                FAILF("mirror -dp %d: %ld pretest rays, rtrace %d", dp, n, want);
+            CHECK_EQ_INT(nsrc, 6);      /* three real, three images */
+            CHECK_EQ_INT(follow, 0);
+        } else {
+            if (n - sun != full[dp] - sunfull[dp])
+                FAILF("%s -dp %d: %ld rays to the lamps, %ld in mirror", scene, dp, n - sun,
+                      full[dp] - sunfull[dp]);
+            if (dp >= 64 && !(sun >= 2 && sun < sunfull[dp]))
+                FAILF("%s -dp %d: the sun's pretest took %ld rays of %ld", scene, dp, sun,
+                      sunfull[dp]);
+            CHECK_EQ_INT(follow, 1 << 2);
+            tst_note(t, "%s -dp %d: %ld pretest rays (rtrace %d)", scene, dp, n, want);
+        }
+    }
+    CHECK(rows == 12);
+    free(tab);
+}
