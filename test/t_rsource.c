@@ -619,3 +619,74 @@ TEST(rsource_pretest_rtrace)
     CHECK(rows == 12);
     free(tab);
 }
+
+/* ---- the shadow cache while rendering ----------------------------------- */
+
+/* Lamp 0 (seeded at start-up) and lamp 200 (past the seeding limit, its
+** cache empty) each hang 3 above a plastic shade at 1.5, with a glass
+** pane at 1 under the second one; 199 tiny lamps far away fill the list. */
+TEST(rsource_cache_runtime)
+{
+    RcBuf b = { 0 };
+    rc_buf_puts(&b, "void light li 0 0 3 10 10 10\nvoid plastic pl 0 0 5 .5 .5 .5 0 0\n"
+                    "void glass gl 0 0 3 .9 .9 .9\n"
+                    "li polygon seeded 0 0 12 19.5 -.5 3 19.5 .5 3 20.5 .5 3 20.5 -.5 3\n"
+                    "pl polygon shade0 0 0 12 19.8 -.2 1.5 20.2 -.2 1.5 20.2 .2 1.5 19.8 .2 1.5\n");
+    for (int k = 1; k < 200; k++) {
+        double x = -30 + 0.3 * (k % 200);
+        rc_buf_printf(&b, "li polygon l%d 0 0 12 %g 30 5 %g 30.1 5 %g 30.1 5 %g 30 5\n", k,
+                      x, x, x + 0.1, x + 0.1);
+    }
+    rc_buf_puts(&b, "li polygon late 0 0 12 -.5 -.5 3 -.5 .5 3 .5 .5 3 .5 -.5 3\n"
+                    "pl polygon shade 0 0 12 -.2 -.2 1.5 .2 -.2 1.5 .2 .2 1.5 -.2 .2 1.5\n"
+                    "gl polygon pane 0 0 12 -.1 -.1 1 .1 -.1 1 .1 .1 1 -.1 .1 1\n");
+    Fix f;
+    TrcROpts o;
+    TrcCounts c;
+    RcErr err = { 0 };
+    int ok = b.s && !b.oom && fix_text(t, &f, "cache.rad", b.s) == 0;
+    rc_buf_free(&b);
+    if (!ok)
+        return;
+    opts(&o, 0.0, 0, 0);                        /* -ds 0: one sample per lamp */
+    memset(&c, 0, sizeof c);
+    TrcRSources *L = trc_rsrc_new(f.ts, &o, &c, NULL, NULL, &err);
+    if (!L || trc_rsrc_count(L) != 201) {
+        FAILF("cache.rad: %s (%d sources)", err.msg, trc_rsrc_count(L));
+        trc_rsrc_free(L);
+        fix_free(&f);
+        return;
+    }
+    TrcRSample s;
+    const RadScene *sc = trc_oct_scene(trc_scene_root(f.ts));
+    int32_t shade = -1, pane = -1, late = -1;
+    for (int32_t i = 0; i < sc->nobj; i++) {
+        if (!strcmp(sc->obj[i].id, "shade")) shade = i;
+        if (!strcmp(sc->obj[i].id, "pane")) pane = i;
+        if (!strcmp(sc->obj[i].id, "late")) late = i;
+    }
+    CHECK(trc_rsrc_of_object(L, late) == 200);
+    double p0[3] = { 20, 0, 0 }, p[3] = { 0, 0, 0 };
+    /* seeded: the seed straight down met shade0 */
+    CHECK(trc_rsrc_samples(L, 0, p0, 1.0, NULL, &s, 1) == 1);
+    CHECK(trc_rsrc_cached_blocked(L, &s, p0) == 1);
+    double beside[3] = { 20, 3, 0 };        /* its ray passes the shade */
+    CHECK(trc_rsrc_samples(L, 0, beside, 1.0, NULL, &s, 1) == 1);
+    CHECK(trc_rsrc_cached_blocked(L, &s, beside) == 0);
+    /* past the limit: nothing until a shadow ray records its blocker */
+    CHECK(trc_rsrc_samples(L, 200, p, 1.0, NULL, &s, 1) == 1);
+    CHECK(trc_rsrc_cached_blocked(L, &s, p) == 0);
+    TrcObj o_pane = { trc_scene_root(f.ts), pane }, o_shade = { trc_scene_root(f.ts), shade };
+    TrcObj o_late = { trc_scene_root(f.ts), late };
+    trc_rsrc_note_blocker(L, 200, p, s.dir, o_pane);    /* glass: not a reliable blocker */
+    CHECK(trc_rsrc_cached_blocked(L, &s, p) == 0);
+    trc_rsrc_note_blocker(L, 200, p, s.dir, o_late);    /* the source itself */
+    CHECK(trc_rsrc_cached_blocked(L, &s, p) == 0);
+    trc_rsrc_note_blocker(L, 200, p, s.dir, o_shade);
+    CHECK(trc_rsrc_cached_blocked(L, &s, p) == 1);
+    double above[3] = { 0, 0, 2 };          /* above the shade: not in the way */
+    CHECK(trc_rsrc_samples(L, 200, above, 1.0, NULL, &s, 1) == 1);
+    CHECK(trc_rsrc_cached_blocked(L, &s, above) == 0);
+    trc_rsrc_free(L);
+    fix_free(&f);
+}
