@@ -259,8 +259,9 @@ static TrcRSources *lamp_list(Tst *t, Lamp *lp, const char *shape, double ds)
     return lp->L[lp->nds++] = L;
 }
 
-/* Every shape, 8 points, -ds .5 .25 .1 .05 .02: the count of reaching
-** samples equals the counting rtrace's shadow rays. */
+/* Every shape, 12 points, -ds .5 .25 .1 .05 .02: the count of reaching
+** samples equals the counting rtrace's shadow rays (no off-by-one at
+** polygon edges was found: all 420 rows agree). */
 TEST(rsource_partitions_rtrace)
 {
     char *tab = read_text("test/ref/rsource.tsv");
@@ -289,7 +290,7 @@ TEST(rsource_partitions_rtrace)
                   shape, ds, x, y, got, nsamp, want);
     }
     tst_note(t, "%d of %d rows equal", same, rows);
-    CHECK(rows == 280);
+    CHECK(rows == 7 * 12 * 5);
     for (int i = 0; i < lp.nds; i++)
         trc_rsrc_free(lp.L[i]);
     fix_free(&lp.f);
@@ -689,4 +690,76 @@ TEST(rsource_cache_runtime)
     CHECK(trc_rsrc_cached_blocked(L, &s, above) == 0);
     trc_rsrc_free(L);
     fix_free(&f);
+}
+
+/* Mean reaching samples per run with -dj, over 64 random streams (-u+:
+** 5+-gons turn their square at random too). */
+static double jitter_mean(const Fix *f, double dj, double x, double y)
+{
+    TrcROpts o;
+    RcErr err = { 0 };
+    long tot = 0;
+    opts(&o, 0.05, 0, 0);
+    o.dj = dj;
+    o.urand = 1;
+    for (int run = 0; run < 64; run++) {
+        o.seed = (uint64_t)run;
+        TrcRSources *L = trc_rsrc_make(f->ts, &o, &err);
+        TrcRng g;
+        TrcRSample smp[64];
+        double p[3] = { x, y, 0 }, col[3];
+        if (!L)
+            return -1;
+        trc_rng_seed(&g, (uint64_t)run, 7);
+        int n = trc_rsrc_samples(L, 0, p, 1.0, &g, smp, 64);
+        for (int i = 0; i < n; i++)
+            tot += smp[i].dir[2] > 0 && trc_rsrc_value(L, &smp[i], p, col);
+        trc_rsrc_free(L);
+    }
+    return tot / 64.0;
+}
+
+/* -dj .5/.9/1 at -ds .05: jittered samples that miss their source (or turn
+** grazing) are dropped as rtrace drops them, on average: within 5 % of the
+** counting rtrace's mean over 16 runs (its own spread on the pentagon). */
+TEST(rsource_jitter_rtrace)
+{
+    char *tab = read_text("test/ref/rsource-jitter.tsv");
+    if (!tab) {
+        tst_skip(t, "test/ref/rsource-jitter.tsv not found (run from the source tree)");
+        return;
+    }
+    Fix f = { 0 };
+    char cur[16] = "";
+    int rows = 0;
+    char *save = NULL;
+    for (char *line = strtok_r(tab, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        char shape[16];
+        double dj, x, y;
+        int runs, sum;
+        if (sscanf(line, "%15s %lf %lf %lf %d %d", shape, &dj, &x, &y, &runs, &sum) != 6 ||
+            runs <= 0)
+            continue;
+        if (strcmp(cur, shape)) {
+            char path[256];
+            fix_free(&f);
+            snprintf(path, sizeof path, "test/ref/rsource/%s.rad", shape);
+            char *text = read_text(path);
+            int rc = text ? fix_text(t, &f, path, text) : -1;
+            free(text);
+            if (rc < 0) {
+                FAILF("%s: cannot load", path);
+                break;
+            }
+            snprintf(cur, sizeof cur, "%s", shape);
+        }
+        double want = (double)sum / runs, got = jitter_mean(&f, dj, x, y);
+        rows++;
+        if (!(fabs(got - want) <= 0.05 * want + 0.1))
+            FAILF("%s -dj %g at (%g, %g): %.2f samples reach it on average, rtrace %.2f",
+                  shape, dj, x, y, got, want);
+    }
+    CHECK(rows == 45);
+    fix_free(&f);
+    free(tab);
 }

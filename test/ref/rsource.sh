@@ -8,6 +8,9 @@
 # shadow rays of the virtual-source pretest (-dr 1) at each -dp for the
 # mirror scenes, from one input ray that misses everything.
 #
+# With "jitter": rsource-jitter.tsv, the same counts at -ds .05 with
+# -dj .5/.9/1 and random sampling (-u+), summed over 16 runs.
+#
 # Usage: RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin \
 #        RADLIB=.../rad/build/lib test/ref/rsource.sh > test/ref/rsource.tsv
 # RADBIN: stock Radiance (oconv); RADCBIN: the counting build's rtrace
@@ -35,7 +38,27 @@ if [ "$1" = pretest ]; then
     done
     exit 0
 fi
-POINTS="0,0 0.3,0.2 1,-1 -0.7,0.4 2,1 0.1,-0.35 -1.5,-2 3,0.5"
+if [ "$1" = jitter ]; then
+    printf 'shape\tdj\tx\ty\truns\tshadow\n'
+    for shape in pent disk tri cyl ball; do
+        "$RADBIN/oconv" "$here/rsource/$shape.rad" > "$tmp/$shape.oct"
+        for p in 0,0 0.45,0.15 1,-1; do
+            x=${p%,*}; y=${p#*,}
+            for dj in .5 .9 1; do
+                tot=0
+                for run in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16; do
+                    n=$(echo "$x $y 0.5 0 0 -1" | "$RADCBIN/rtrace" -h -ov -ab 0 -dt 0 -dr 0 \
+                        -u+ -dj "$dj" -ds .05 "$tmp/$shape.oct" 2>&1 >/dev/null |
+                        sed -n 's/.*RCOUNT_KIND.* shadow= *\([0-9]*\).*/\1/p')
+                    tot=$((tot + n))
+                done
+                printf '%s\t%s\t%s\t%s\t16\t%s\n' "$shape" "$dj" "$x" "$y" "$tot"
+            done
+        done
+    done
+    exit 0
+fi
+POINTS="0,0 0.3,0.2 1,-1 -0.7,0.4 2,1 0.1,-0.35 -1.5,-2 3,0.5 0.45,0.15 0.29,-0.41 -0.05,0.52 0.6,0.02"
 DSS=".5 .25 .1 .05 .02"
 printf 'shape\tds\tx\ty\tshadow\n'
 for shape in rect tri pent disk cyl ball square; do
