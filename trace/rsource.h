@@ -37,8 +37,12 @@ typedef struct TrcRSource {
     double  srad;           /* radius */
     double  prox;           /* TRC_RSF_PROX: the glow radius */
     int     parent;         /* virtual: the source it is an image of; else -1 */
-    int32_t relay;          /* virtual: the relay object (root octree) */
+    int32_t relay;          /* virtual: the relay object (root octree); else -1 */
 } TrcRSource;
+/* A virtual source copies its parent's obj, mat, mtype, col, shape and
+** radii (obj is then the real emitter at the end of the relay chain); the
+** object a shadow ray must hit to see it is `relay` (Radiance's so), the
+** real source's `obj`.  Flat sources keep the unit normal in ss[2]. */
 
 typedef struct TrcRSources TrcRSources;
 
@@ -81,12 +85,15 @@ typedef struct TrcRSample {
     int    src;             /* source index */
     double dir[3];          /* unit, from the hit point */
     double dist;            /* to the sample point; RC_FHUGE if distant */
-    double dom;             /* solid angle it stands for */
+    double dom;             /* solid angle it stands for (spotlights: after
+                            ** the focal-length adjustment) */
 } TrcRSample;
 
 /* The samples of source si seen from p by a ray of weight rweight:
 ** partitions by -ds, jittered by -dj, with the drops of steps 1–4.
-** Returns how many were written (at most max). */
+** Returns how many were written (at most max; 64 always suffice).  rng
+** may be NULL when -dj is 0.  The jitter positions are random, not
+** Radiance's quasi-random sequence (counts agree on average). */
 int trc_rsrc_samples(const TrcRSources *L, int si, const double p[3], double rweight,
                      TrcRng *rng, TrcRSample *out, int max);
 
@@ -96,11 +103,16 @@ int trc_rsrc_samples(const TrcRSources *L, int si, const double p[3], double rwe
 int trc_rsrc_value(const TrcRSources *L, const TrcRSample *s, const double p[3],
                    double col[3]);
 
+/* The shadow cache (Radiance's obstruction cache) is mutable state of one
+** render: not for concurrent use.  Sources that are SKIP, PROX, SPOT or
+** virtual have none (both calls below then do nothing). */
 /* Step 5, for a source with one sample: does the cached blocker of this
 ** direction stop the ray from p?  (An intersection, not a walk.) */
 int  trc_rsrc_cached_blocked(const TrcRSources *L, const TrcRSample *s, const double p[3]);
 /* A shadow ray of one-sample source si from org along dir was blocked by
-** `blocker` (the surface hit): remember it if it can be recorded. */
+** `blocker` (the first surface it hit, Radiance's sr.ro): remember it if
+** it can be recorded (a plain root-octree surface, not the source, not
+** listed by an antimatter, opaque material: §4.3). */
 void trc_rsrc_note_blocker(TrcRSources *L, int si, const double org[3],
                            const double dir[3], TrcObj blocker);
 

@@ -143,7 +143,7 @@ int rs_partition(const TrcRSources *L, int si, const double p[3], double w,
     if (s->flags & TRC_RSF_SKIP)
         return 0;
     if ((s->flags & TRC_RSF_PROX) && s->shape != TRC_RS_DISTANT) {
-        double r = s->prox + s->srad;
+        float r = (float)s->prox + (float)s->srad;     /* single precision, as Radiance */
         if (dist2(p, s->loc) > r * r)
             return 0;
     }
