@@ -91,7 +91,7 @@ static int shadow_fn(void *ctx, int src, const double org[3], const double dir[3
     Shadow *sh = ctx;
     const TrcRSource *s = trc_rsrc_get(sh->L, src);
     int32_t target = (s->flags & TRC_RSF_VIRTUAL) ? s->relay : s->obj;
-    TrcRSample smp = { src, { dir[0], dir[1], dir[2] }, 0, 0 };
+    TrcRSample smp = { src, { dir[0], dir[1], dir[2] }, 0, 0, 1 };
     TrcRay r;
     double o[3] = { org[0], org[1], org[2] };
     sh->calls++;
@@ -349,13 +349,13 @@ TEST(rsource_value_square)
             if (!(fabs(e - want) <= 0.01 * want))
                 FAILF("at (%g, %g): irradiance %.5g, analytic %.5g", x, y, e, want);
         }
-        TrcRSample miss = { 0, { 0.8, 0, 0.6 }, 1, 0.01 };
+        TrcRSample miss = { 0, { 0.8, 0, 0.6 }, 1, 0.01, 1 };
         double p[3] = { 0, 0, 0 }, col[3] = { 1, 1, 1 };
         CHECK(trc_rsrc_value(L, &miss, p, col) == 0 && col[0] == 0);
-        TrcRSample up = { 0, { 0, 0, 1 }, 1.5, 0.01 };
+        TrcRSample up = { 0, { 0, 0, 1 }, 1.5, 0.01, 1 };
         CHECK(trc_rsrc_value(L, &up, p, col) == 1 && col[0] == 10 && col[2] == 10);
         double above[3] = { 0, 0, 2 };     /* behind the lamp: its back is black */
-        TrcRSample down = { 0, { 0, 0, -1 }, 0.5, 0.01 };
+        TrcRSample down = { 0, { 0, 0, -1 }, 0.5, 0.01, 1 };
         CHECK(trc_rsrc_value(L, &down, above, col) == 0);
     }
     trc_rsrc_free(L);
@@ -390,11 +390,11 @@ TEST(rsource_value_spot_mirror)
         return;
     }
     double col[3], p[3] = { 0, 0, 0 };
-    TrcRSample in = { 0, { 0, 0, 1 }, 3, 0.001 };
+    TrcRSample in = { 0, { 0, 0, 1 }, 3, 0.001, 1 };
     CHECK(trc_rsrc_value(L, &in, p, col) == 1 && col[0] == 5);
     double q[3] = { 3, 0, 1.5 }, d[3] = { -3, 0, 1.5 };  /* 63 degrees off its axis */
     rc_normalize(d);
-    TrcRSample out = { 0, { d[0], d[1], d[2] }, 3, 0.001 };
+    TrcRSample out = { 0, { d[0], d[1], d[2] }, 3, 0.001, 1 };
     CHECK(trc_rsrc_value(L, &out, q, col) == 0);
     CHECK(trc_rsrc_count(L) >= 3);
     int v = -1;
@@ -409,7 +409,7 @@ TEST(rsource_value_spot_mirror)
         for (int i = 0; i < 3; i++)
             w[i] = s->loc[i] - from[i];
         rc_normalize(w);
-        TrcRSample img = { v, { w[0], w[1], w[2] }, 4, 0.001 };
+        TrcRSample img = { v, { w[0], w[1], w[2] }, 4, 0.001, 1 };
         CHECK(trc_rsrc_value(L, &img, from, col) == 1);
         CHECK_NEAR(col[0], 8 * .5, 1e-12);
         CHECK_NEAR(col[2], 8 * .7, 1e-12);

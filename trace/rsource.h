@@ -87,6 +87,9 @@ typedef struct TrcRSample {
     double dist;            /* to the sample point; RC_FHUGE if distant */
     double dom;             /* solid angle it stands for (spotlights: after
                             ** the focal-length adjustment) */
+    int    np;              /* partitions of its source in this call
+                            ** (Radiance's si.np, before drops): the shadow
+                            ** cache of step 5 is consulted when it is 1 */
 } TrcRSample;
 
 /* The samples of source si seen from p by a ray of weight rweight:
@@ -106,8 +109,10 @@ int trc_rsrc_value(const TrcRSources *L, const TrcRSample *s, const double p[3],
 /* The shadow cache (Radiance's obstruction cache) is mutable state of one
 ** render: not for concurrent use.  Sources that are SKIP, PROX, SPOT or
 ** virtual have none (both calls below then do nothing). */
-/* Step 5, for a source with one sample: does the cached blocker of this
-** direction stop the ray from p?  (An intersection, not a walk.) */
+/* Step 5, for a sample with np == 1: does the cached blocker of this
+** direction stop the ray from p?  (An intersection, not a walk.)  Radiance
+** records blockers (trc_rsrc_note_blocker) when the source gave exactly
+** one sample in the call, which is not always the same test. */
 int  trc_rsrc_cached_blocked(const TrcRSources *L, const TrcRSample *s, const double p[3]);
 /* A shadow ray of one-sample source si from org along dir was blocked by
 ** `blocker` (the first surface it hit, Radiance's sr.ro): remember it if

@@ -245,6 +245,7 @@ int rs_sample(const TrcRSources *L, int si, const RsPart *pt, int np, const doub
               (1.0 / RS_MAXSPART / RS_MAXSPART / RS_MAXSPART);
     }
     out->src = si;
+    out->np = np;
     if (s->shape == TRC_RS_DISTANT) {
         out->dom = dom * s->ss2;
         out->dist = RC_FHUGE;
