@@ -671,6 +671,7 @@ TEST(rsource_cache_runtime)
     /* seeded: the seed straight down met shade0 */
     CHECK(trc_rsrc_samples(L, 0, p0, 1.0, NULL, &s, 1) == 1);
     CHECK(trc_rsrc_cached_blocked(L, &s, p0) == 1);
+    CHECK_EQ_INT(s.np, 1);
     double beside[3] = { 20, 3, 0 };        /* its ray passes the shade */
     CHECK(trc_rsrc_samples(L, 0, beside, 1.0, NULL, &s, 1) == 1);
     CHECK(trc_rsrc_cached_blocked(L, &s, beside) == 0);
@@ -762,4 +763,32 @@ TEST(rsource_jitter_rtrace)
     CHECK(rows == 45);
     fix_free(&f);
     free(tab);
+}
+
+/* rpict's fatal source errors come back as file:line messages. */
+TEST(rsource_errors)
+{
+    static const struct { const char *text, *msg; } cases[] = {
+        { "void light lm 0 0 2 1 1\nlm sphere s 0 0 4 0 0 1 .1\n", "bad # arguments" },
+        { "void light lm 0 0 3 1 1 1\nlm cone c 0 0 8 0 0 0 0 0 1 .2 .1\n", "cannot be a light source" },
+        { "void spotlight sp 0 0 7 1 1 1 0 0 0 -1\nsp sphere s 0 0 4 0 0 1 .1\n", "zero angle" },
+        { "void light lm 0 0 3 1 1 1\nlm ring r 0 0 8 0 0 1 0 0 -1 .1 .2\n", "ring with a hole" },
+        { "void light lm 0 0 3 1 1 1\nlm polygon u 0 0 18 0 0 1 2 0 1 2 2 1 1.9 2 1 1.9 .1 1 0 .1 1\n",
+          "centre is outside" },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        Fix f;
+        TrcROpts o;
+        RcErr err = { 0 };
+        if (fix_text(t, &f, "bad.rad", cases[i].text) < 0)
+            return;
+        opts(&o, 0.2, 1, 512);
+        TrcRSources *L = trc_rsrc_make(f.ts, &o, &err);
+        if (L)
+            FAILF("case %zu: no error", i);
+        else if (!strstr(err.msg, cases[i].msg) || strcmp(err.file, "bad.rad") || err.line < 1)
+            FAILF("case %zu: %s:%d: %s", i, err.file, err.line, err.msg);
+        trc_rsrc_free(L);
+        fix_free(&f);
+    }
 }
