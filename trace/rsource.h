@@ -37,8 +37,12 @@ typedef struct TrcRSource {
     double  srad;           /* radius */
     double  prox;           /* TRC_RSF_PROX: the glow radius */
     int     parent;         /* virtual: the source it is an image of; else -1 */
-    int32_t relay;          /* virtual: the relay object (root octree) */
+    int32_t relay;          /* virtual: the relay object (root octree); else -1 */
 } TrcRSource;
+/* A virtual source copies its parent's obj, mat, mtype, col, shape and
+** radii (obj is then the real emitter at the end of the relay chain); the
+** object a shadow ray must hit to see it is `relay` (Radiance's so), the
+** real source's `obj`.  Flat sources keep the unit normal in ss[2]. */
 
 typedef struct TrcRSources TrcRSources;
 
@@ -61,6 +65,16 @@ TrcRSources *trc_rsrc_new(const TrcScene *ts, const TrcROpts *o, TrcCounts *star
                           TrcRShadowFn fn, void *ctx, RcErr *err);
 void trc_rsrc_free(TrcRSources *L);
 
+/* trc_rsrc_new in two steps, for a shadow function whose context needs
+** the list itself (the source records, trc_rsrc_value): make builds the
+** real sources only (no rays); start seeds the caches and makes the
+** virtual sources, as trc_rsrc_new does.  During start the list grows
+** (fn may be called for source indices up to trc_rsrc_count()-1; do not
+** keep record pointers across calls).  start returns 0, or -1 with err. */
+TrcRSources *trc_rsrc_make(const TrcScene *ts, const TrcROpts *o, RcErr *err);
+int          trc_rsrc_start(TrcRSources *L, const TrcROpts *o, TrcCounts *startup,
+                            TrcRShadowFn fn, void *ctx, RcErr *err);
+
 int               trc_rsrc_count(const TrcRSources *L);
 const TrcRSource *trc_rsrc_get(const TrcRSources *L, int i);
 /* The real source whose emitting object is root object obj, or -1. */
@@ -71,12 +85,18 @@ typedef struct TrcRSample {
     int    src;             /* source index */
     double dir[3];          /* unit, from the hit point */
     double dist;            /* to the sample point; RC_FHUGE if distant */
-    double dom;             /* solid angle it stands for */
+    double dom;             /* solid angle it stands for (spotlights: after
+                            ** the focal-length adjustment) */
+    int    np;              /* partitions of its source in this call
+                            ** (Radiance's si.np, before drops): the shadow
+                            ** cache of step 5 is consulted when it is 1 */
 } TrcRSample;
 
 /* The samples of source si seen from p by a ray of weight rweight:
 ** partitions by -ds, jittered by -dj, with the drops of steps 1–4.
-** Returns how many were written (at most max). */
+** Returns how many were written (at most max; 64 always suffice).  rng
+** may be NULL when -dj is 0.  The jitter positions are random, not
+** Radiance's quasi-random sequence (counts agree on average). */
 int trc_rsrc_samples(const TrcRSources *L, int si, const double p[3], double rweight,
                      TrcRng *rng, TrcRSample *out, int max);
 
@@ -86,11 +106,18 @@ int trc_rsrc_samples(const TrcRSources *L, int si, const double p[3], double rwe
 int trc_rsrc_value(const TrcRSources *L, const TrcRSample *s, const double p[3],
                    double col[3]);
 
-/* Step 5, for a source with one sample: does the cached blocker of this
-** direction stop the ray from p?  (An intersection, not a walk.) */
+/* The shadow cache (Radiance's obstruction cache) is mutable state of one
+** render: not for concurrent use.  Sources that are SKIP, PROX, SPOT or
+** virtual have none (both calls below then do nothing). */
+/* Step 5, for a sample with np == 1: does the cached blocker of this
+** direction stop the ray from p?  (An intersection, not a walk.)  Radiance
+** records blockers (trc_rsrc_note_blocker) when the source gave exactly
+** one sample in the call, which is not always the same test. */
 int  trc_rsrc_cached_blocked(const TrcRSources *L, const TrcRSample *s, const double p[3]);
 /* A shadow ray of one-sample source si from org along dir was blocked by
-** `blocker` (the surface hit): remember it if it can be recorded. */
+** `blocker` (the first surface it hit, Radiance's sr.ro): remember it if
+** it can be recorded (a plain root-octree surface, not the source, not
+** listed by an antimatter, opaque material: §4.3). */
 void trc_rsrc_note_blocker(TrcRSources *L, int si, const double org[3],
                            const double dir[3], TrcObj blocker);
 
