@@ -102,7 +102,7 @@ static int gather(TrcRP *rp, DirState *ds, RpRay *r, RpCoefFn coef, void *ctx)
             return n;
         for (int j = 0; j < k; j++) {
             Cand *c = &ds->cand[n];
-            if (k == 1 && trc_rsrc_cached_blocked(rp->src, &tmp[j], r->w.rop)) {
+            if (tmp[j].np == 1 && trc_rsrc_cached_blocked(rp->src, &tmp[j], r->w.rop)) {
                 ds->ntests[si]++;           /* counted as a test, no ray */
                 continue;
             }

@@ -23,17 +23,14 @@ static double now(clockid_t c)
 }
 
 /* The pretest's shadow rays (virtual sources, at start-up). */
-static int pretest_ray(void *ctx, const TrcRSources *L, int src, const double org[3],
-                       const double dir[3], double col[3])
+static int pretest_ray(void *ctx, int src, const double org[3], const double dir[3],
+                       double col[3])
 {
     TrcRP *rp = ctx;
     TrcObj blk;
-    const TrcRSources *keep = rp->src;
-    rp->src = (TrcRSources *)L;
     int got = rp_shadow(rp, NULL, org, RP_RSHADOW, src, dir, col, &blk);
     if (got == 2)
-        memcpy(col, trc_rsrc_get(L, src)->col, 3 * sizeof *col);
-    rp->src = (TrcRSources *)keep;
+        memcpy(col, trc_rsrc_get(rp->src, src)->col, 3 * sizeof *col);
     return got != 0;
 }
 
@@ -82,8 +79,8 @@ static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
     memcpy(rp->cube_org, t->org, sizeof rp->cube_org);
     rp->cube_size = t->size;
     trc_rng_seed(&rp->rng, o->seed, 0);
-    rp->src = trc_rsrc_new(ts, o, &rp->cnt, pretest_ray, rp, err);
-    if (!rp->src)
+    rp->src = trc_rsrc_make(ts, o, err);      /* the pretest's rays need the list */
+    if (!rp->src || trc_rsrc_start(rp->src, o, &rp->cnt, pretest_ray, rp, err) < 0)
         return -1;
     if (rp_direct_init(rp) < 0)
         return rc_fail(err, NULL, 0, "out of memory");

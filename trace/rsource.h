@@ -52,8 +52,8 @@ typedef struct TrcRSources TrcRSources;
 ** arrives (the source's value times the transmission on the way), else 0.
 ** Supplied by the ray policy: the start-up pretest of virtual sources
 ** traces its rays with it (counted there as shadow rays). */
-typedef int (*TrcRShadowFn)(void *ctx, const TrcRSources *L, int src, const double org[3],
-                            const double dir[3], double col[3]);
+typedef int (*TrcRShadowFn)(void *ctx, int src, const double org[3], const double dir[3],
+                            double col[3]);
 
 /* The sources of the scene under the options' -ds -dj -dr -dp (-u for the
 ** sampling of 5+-gons): the list (real sources first, in object order,
