@@ -62,6 +62,15 @@ void trc_amb_multambient(TrcAmb *a, TrcRng *rng, const double coef[3],
                          TrcAmbRayFn fn, TrcAmbLeakFn leak, void *ctx,
                          double acol[3]);
 
+/* The same for either side: back != 0 samples the back side (diffuse
+** transmission; n then points away from the incident ray), so the
+** samples are TAMBIENT rays, which do not raise rlvl.
+** trc_amb_multambient is this with back = 0. */
+void trc_amb_multambient_side(TrcAmb *a, TrcRng *rng, const double coef[3],
+                              const double p[3], const double n[3], int back,
+                              double rweight, TrcAmbRayFn fn, TrcAmbLeakFn leak,
+                              void *ctx, double acol[3]);
+
 /* The hemisphere calculation in progress, if any: 0 at the top level;
 ** the ray policy uses it to tell ambient descendants (not needed for
 ** counting, kept for -i). */

@@ -1,0 +1,447 @@
+/*
+** t_ambient.c — the ambient calculation (trace/ambient.h) against the
+** figures real Radiance gave (spec rpict.md §5, numbers marked measured
+** or checked there, each obtained with a counting rtrace): the hemisphere
+** table, single-point ray totals in a closed room, record counts along a
+** line under a uniform sky, the level/weight reuse rule; plus the radius
+** bounds, -av/-aw, leak tests, the depth counter and determinism.
+**
+** The scene is simulated by the ray callback: it plays rayorigin's -lw
+** acceptance and returns radiance and distance, so no octree is needed.
+*/
+#include "test/tst.h"
+#include "trace/ambient.h"
+
+#include <math.h>
+#include <string.h>
+
+/* ---- a scene in a callback -------------------------------------------- */
+
+enum { ROOM, SKY, WALL };
+
+typedef struct Scene {
+    int     kind;
+    double  rweight;        /* weight of the ray whose hit is shaded */
+    double  lw;             /* -lw for the simulated rayorigin */
+    long    traced, refused;
+    /* nesting: the callback shades its own hit with another multambient */
+    TrcAmb *amb;
+    TrcRng *rng;
+    int     nest;
+    double  nestcoef;
+    int     blockleaks;     /* WALL: the leak callback sees the wall */
+} Scene;
+
+/* Distance to the inside of the room [0,6]x[0,5]x[0,3] from org along dir. */
+static double room_dist(const double o[3], const double d[3], int *face)
+{
+    static const double lo[3] = { 0, 0, 0 }, hi[3] = { 6, 5, 3 };
+    double best = RC_FHUGE;
+    for (int k = 0; k < 3; k++) {
+        if (d[k] == 0)
+            continue;
+        double t = ((d[k] > 0 ? hi[k] : lo[k]) - o[k]) / d[k];
+        if (t > 1e-9 && t < best) {
+            best = t;
+            *face = 2*k + (d[k] > 0);
+        }
+    }
+    return best;
+}
+
+static int ray_fn(void *ctx, const double org[3], const double dir[3],
+                  const double coef[3], int back, double col[3], double *dist)
+{
+    Scene *s = ctx;
+    (void)back;
+    double w = coef[0] > coef[1] ? coef[0] : coef[1];
+    w = w > coef[2] ? w : coef[2];
+    w = s->rweight * (w < 1 ? w : 1);
+    if (w < s->lw) {
+        s->refused++;
+        return 0;
+    }
+    s->traced++;
+    double v = 1;
+    *dist = RC_FHUGE;
+    if (s->kind == ROOM) {
+        int face = -1;
+        *dist = room_dist(org, dir, &face);
+        double p[3] = { org[0] + dir[0]**dist, org[1] + dir[1]**dist,
+                        org[2] + dir[2]**dist };
+        v = face == 5 ? 0.5 : 0.3;                  /* ceiling, walls */
+        if (face == 5 && p[0] > 2.5 && p[0] < 3.5 && p[1] > 2 && p[1] < 3)
+            v = 10;                                 /* the lamp */
+    } else if (s->kind == WALL && dir[0] != 0) {    /* x = 0.5, 0.1 high */
+        double t = (0.5 - org[0]) / dir[0];
+        if (t > 1e-9 && org[2] + t*dir[2] < 0.1) {
+            *dist = t;
+            v = 0.2;
+        }
+    }
+    col[0] = col[1] = col[2] = v;
+    if (s->nest) {              /* shade the hit: the next bounce */
+        double save = s->rweight, c[3] = { s->nestcoef, s->nestcoef, s->nestcoef };
+        double hp[3] = { org[0] + dir[0]**dist, org[1] + dir[1]**dist,
+                         org[2] + dir[2]**dist }, hn[3] = { 0, 0, 1 }, a[3] = { 0, 0, 0 };
+        s->rweight = w;
+        trc_amb_multambient(s->amb, s->rng, c, hp, hn, w, ray_fn, NULL, s, a);
+        s->rweight = save;
+        for (int k = 0; k < 3; k++)
+            col[k] += a[k];
+    }
+    return 1;
+}
+
+static int leak_fn(void *ctx, const double org[3], const double dir[3], double maxdist)
+{
+    const Scene *s = ctx;
+    if (!s->blockleaks || dir[0] == 0)
+        return 0;
+    double t = (0.5 - org[0]) / dir[0];
+    return t > 1e-9 && t < maxdist && org[2] + t*dir[2] < 0.1;
+}
+
+/* ---- helpers ------------------------------------------------------------ */
+
+/* Options as rtrace -h -ov would have them for these experiments. */
+static void opts(TrcROpts *o, int ab, double aa, int ar, int ad, int as, double lw)
+{
+    memset(o, 0, sizeof *o);
+    o->renderer = TRC_RTRACE;
+    o->ab = ab;  o->aa = aa;  o->ar = ar;  o->ad = ad;  o->as = as;
+    o->lw = lw;
+    o->lr = 8;
+}
+
+static TrcAmb *new_amb(Tst *t, const TrcROpts *o, double cube)
+{
+    RcErr err = { 0 };
+    double org[3] = { -cube/2, -cube/2, -cube/2 };
+    TrcAmb *a = trc_amb_new(o, org, cube, &err);
+    if (!a)
+        FAILF("trc_amb_new: %s", err.msg);
+    return a;
+}
+
+/* Rays traced for one floor point of the room, seen by a ray of weight
+** rweight, with options o; coefficient: plastic .6 (its diffuse part). */
+static long point_rays(Tst *t, const TrcROpts *o, double rweight, int kind)
+{
+    TrcAmb *a = new_amb(t, o, 20);
+    if (!a)
+        return -1;
+    TrcRng rng;
+    trc_rng_seed(&rng, 7, 1);
+    Scene s = { .kind = kind, .rweight = rweight, .lw = o->lw };
+    double p[3] = { 1, 1, 0 }, n[3] = { 0, 0, 1 }, c[3] = { .6, .6, .6 }, acol[3] = { 0 };
+    trc_amb_multambient(a, &rng, c, p, n, rweight, ray_fn, leak_fn, &s, acol);
+    TrcAmbStats st;
+    trc_amb_stats(a, &st);
+    if (st.samples != s.traced + s.refused)
+        FAILF("stats: %lld samples, callback saw %ld", (long long)st.samples,
+              s.traced + s.refused);
+    trc_amb_free(a);
+    return s.traced;
+}
+
+/* ---- §5.2 ---------------------------------------------------------------- */
+
+/* The hemisphere cost table of spec §5.2 (all samples traced, variance). */
+TEST(ambient_hemisphere_table)
+{
+    static const struct { int ad, as; double wt; int cached, n, ss; } rows[] = {
+        { 512, 128, 1,      1, 23, 128 }, { 512, 128, .5,     1, 16, 64 },
+        { 512, 128, .25,    1, 11, 0 },   { 512, 128, .125,   1, 8, 0 },
+        { 512, 128, .0625,  1, 7, 0 },
+        { 1024, 512, 1,     1, 32, 512 }, { 1024, 512, .5,    1, 23, 256 },
+        { 1024, 512, .25,   1, 16, 128 }, { 1024, 512, .125,  1, 11, 64 },
+        { 1024, 512, .0625, 1, 8, 32 },   { 1024, 512, .03125, 1, 7, 0 },
+        { 64, 0, 1,         0, 8, 0 },    { 64, 0, .5,        0, 6, 0 },
+        { 64, 0, .5,        1, 7, 0 },    { 64, 0, .25,       0, 4, 0 },
+        { 64, 0, .125,      0, 3, 0 },    { 64, 0, .125,      1, 7, 0 },
+        { 64, 0, .001,      0, 1, 0 },
+        { 100, 40, 1,       1, 10, 40 },  { 100, 39, 1,       1, 10, 0 },
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        int n = trc_amb_divisions(rows[i].ad, rows[i].wt, rows[i].cached);
+        int ss = trc_amb_supersamples(rows[i].as, n, rows[i].wt);
+        if (n != rows[i].n || ss != rows[i].ss)
+            FAILF("-ad %d -as %d wt %g%s: N %d S %d, want %d %d", rows[i].ad,
+                  rows[i].as, rows[i].wt, rows[i].cached ? " cached" : "",
+                  n, ss, rows[i].n, rows[i].ss);
+    }
+    CHECK_EQ_INT(trc_amb_supersamples(512, 7, 1), 0);   /* N = 7: never */
+}
+
+/* Single floor point of a closed room at -ab 1, the totals rtrace
+** counted (spec §5.2, measured and checked). */
+TEST(ambient_single_point_totals)
+{
+    static const struct { double aa; int ad, as; double lw, rw; long want; } rows[] = {
+        { .2, 512, 128, 1e-4, 1, 657 },  { .2, 512, 91, 1e-4, 1, 529 },
+        { .2, 512, 92, 1e-4, 1, 621 },   { .2, 30, 128, 1e-4, 1, 49 },
+        { .2, 1024, 512, 1e-4, 1, 1536 }, { .2, 256, 64, 1e-4, 1, 320 },
+        { .2, 100, 40, 1e-4, 1, 140 },   { .2, 100, 39, 1e-4, 1, 100 },
+        { 0, 64, 0, 1e-4, 1, 64 },       { 0, 64, 512, 1e-4, 1, 576 },
+        { 0, 50, 512, 1e-4, 1, 49 },     { 0, 64, 512, .01, 1, 49 },
+        { 0, 200, 512, .01, 1, 49 },
+        /* a ray of weight .05 (after a .05 mirror) reaching the floor */
+        { .2, 512, 128, 1e-4, .05, 49 }, { .2, 4096, 128, 1e-4, .05, 256 },
+        { 0, 512, 128, 1e-4, .05, 25 },
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        TrcROpts o;
+        opts(&o, 1, rows[i].aa, 64, rows[i].ad, rows[i].as, rows[i].lw);
+        long n = point_rays(t, &o, rows[i].rw, ROOM);
+        if (n != rows[i].want)
+            FAILF("-aa %g -ad %d -as %d -lw %g, ray weight %g: %ld rays, Radiance %ld",
+                  rows[i].aa, rows[i].ad, rows[i].as, rows[i].lw, rows[i].rw,
+                  n, rows[i].want);
+    }
+    /* under a uniform sky no cell differs: no super-samples */
+    TrcROpts o;
+    opts(&o, 1, .2, 64, 512, 128, 1e-4);
+    CHECK_EQ_INT(point_rays(t, &o, 1, SKY), 529);
+}
+
+/* -ab 0, -ad 0: no rays, the constant; -ab 2 uncached: a second bounce
+** per first-bounce ray, with its weight-derived divisions, then no more. */
+TEST(ambient_bounce_counter)
+{
+    TrcROpts o;
+    opts(&o, 0, .2, 64, 512, 128, 1e-4);
+    o.av[0] = o.av[1] = o.av[2] = .25;
+    TrcAmb *a = new_amb(t, &o, 20);
+    if (!a)
+        return;
+    TrcRng rng;
+    trc_rng_seed(&rng, 1, 1);
+    Scene s = { .kind = ROOM, .rweight = 1, .lw = 1e-4 };
+    double p[3] = { 1, 1, 0 }, n[3] = { 0, 0, 1 }, c[3] = { .6, .4, .2 }, acol[3] = { 0 };
+    trc_amb_multambient(a, &rng, c, p, n, 1, ray_fn, leak_fn, &s, acol);
+    CHECK_EQ_INT(s.traced, 0);
+    CHECK_NEAR(acol[0], .15, 1e-12);
+    CHECK_NEAR(acol[2], .05, 1e-12);
+    trc_amb_free(a);
+
+    opts(&o, 2, 0, 64, 16, 0, 1e-4);
+    a = new_amb(t, &o, 20);
+    if (!a)
+        return;
+    Scene s2 = { .kind = ROOM, .rweight = 1, .lw = 1e-4, .amb = a, .rng = &rng,
+                 .nest = 1, .nestcoef = .5 };
+    double c2[3] = { .5, .5, .5 };
+    trc_amb_multambient(a, &rng, c2, p, n, 1, ray_fn, leak_fn, &s2, acol);
+    /* 4x4 = 16 first-bounce rays of weight .5/16, each of whose hits gets
+    ** int(sqrt(16 * .03125) + .5) = 1 division: 16 more, then -av */
+    CHECK_EQ_INT(s2.traced, 32);
+    CHECK_EQ_INT(trc_amb_depth(a), 0);
+    trc_amb_free(a);
+}
+
+/* ---- §5.3 ---------------------------------------------------------------- */
+
+TEST(ambient_radius_bounds)
+{
+    static const struct { int ar; double cube, lo, hi; } rows[] = {
+        { 16, 200, 12.5, 40 },        { 64, 200, 3.125, 40 },
+        { 256, 200, .78125, 40 },     { 1024, 200, .1953125, 12.5 },
+        { 4096, 200, .048828125, 3.125 }, { 0, 200, 1e-5, 40 },
+        { -3, 10, 1e-5, 2 },          { 4, 200, 50, 3200 },
+        { 512, 1, 1./512, 1./8 },
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        double lo, hi;
+        trc_amb_radius_bounds(rows[i].ar, rows[i].cube, &lo, &hi);
+        if (fabs(lo - rows[i].lo) > 1e-12*rows[i].lo || fabs(hi - rows[i].hi) > 1e-12*rows[i].hi)
+            FAILF("-ar %d cube %g: minarad %.9g maxarad %.9g, want %.9g %.9g",
+                  rows[i].ar, rows[i].cube, lo, hi, rows[i].lo, rows[i].hi);
+    }
+}
+
+/* 101 floor points 0.5 apart on a line under a uniform glow sky, cube
+** 200: the records Radiance made (spec §5.3, checked). */
+TEST(ambient_glow_sky_line)
+{
+    static const struct { int ar; int rec2, rec1; } rows[] = {
+        { 16, 7, 13 }, { 64, 7, 13 }, { 256, 7, 13 }, { 1024, 21, 34 }, { 4096, 51, 101 },
+    };
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++)
+        for (int k = 0; k < 2; k++) {
+            TrcROpts o;
+            opts(&o, 1, k ? .1 : .2, rows[i].ar, 512, 128, 1e-4);
+            TrcAmb *a = new_amb(t, &o, 200);
+            if (!a)
+                return;
+            TrcRng rng;
+            trc_rng_seed(&rng, 3, 1);
+            Scene s = { .kind = SKY, .rweight = 1, .lw = 1e-4 };
+            for (int j = 0; j <= 100; j++) {
+                double p[3] = { 0.5*j, 0, 0 }, n[3] = { 0, 0, 1 }, c[3] = { .5, .5, .5 },
+                       acol[3] = { 0 };
+                trc_amb_multambient(a, &rng, c, p, n, 1, ray_fn, leak_fn, &s, acol);
+                if (fabs(acol[0] - .5) > 1e-3)      /* gradients move it a little */
+                    FAILF("-ar %d point %d: value %g, want .5", rows[i].ar, j, acol[0]);
+            }
+            TrcAmbStats st;
+            trc_amb_stats(a, &st);
+            int want = k ? rows[i].rec1 : rows[i].rec2;
+            if (st.records != want)
+                FAILF("-aa %g -ar %d: %lld records, Radiance %d", o.aa, rows[i].ar,
+                      (long long)st.records, want);
+            CHECK_EQ_INT(s.traced, 529 * st.records);
+            CHECK_EQ_INT(st.hits, 101 - st.records);
+            trc_amb_free(a);
+        }
+}
+
+/* ---- §5.4 ---------------------------------------------------------------- */
+
+/* Weak ray first, then a primary ray at the same point: the primary
+** makes its own record; a weak ray after that reuses it.  Primary first,
+** then the weak ray: no new rays (spec §5.4, checked). */
+TEST(ambient_level_weight_rule)
+{
+    TrcROpts o;
+    opts(&o, 1, .2, 64, 512, 128, 1e-4);
+    for (int order = 0; order < 2; order++) {
+        TrcAmb *a = new_amb(t, &o, 20);
+        if (!a)
+            return;
+        TrcRng rng;
+        trc_rng_seed(&rng, 5, 1);
+        Scene s = { .kind = ROOM, .lw = 1e-4 };
+        static const double seq[2][3] = { { .05, 1, .05 }, { 1, .05, 0 } };
+        static const long want[2][3] = { { 49, 657, 0 }, { 657, 0, 0 } };
+        for (int k = 0; k < 3 && seq[order][k] > 0; k++) {
+            double p[3] = { 1, 1, 0 }, n[3] = { 0, 0, 1 }, c[3] = { .6, .6, .6 },
+                   acol[3] = { 0 };
+            long before = s.traced;
+            s.rweight = seq[order][k];
+            trc_amb_multambient(a, &rng, c, p, n, s.rweight, ray_fn, leak_fn, &s, acol);
+            if (s.traced - before != want[order][k])
+                FAILF("order %d, ray %d (weight %g): %ld rays, Radiance %ld", order, k,
+                      s.rweight, s.traced - before, want[order][k]);
+        }
+        trc_amb_free(a);
+    }
+}
+
+/* A record whose hemisphere saw a low wall close by marks the wall's
+** directions; lookups from just beyond the wall then cast leak-test
+** rays, and the blocked ones make their points take records of their
+** own. */
+TEST(ambient_leak_test)
+{
+    long recs[2], tests[2];
+    for (int block = 0; block < 2; block++) {
+        TrcROpts o;
+        opts(&o, 1, .2, 256, 512, 128, 1e-4);
+        TrcAmb *a = new_amb(t, &o, 200);
+        if (!a)
+            return;
+        TrcRng rng;
+        trc_rng_seed(&rng, 11, 1);
+        Scene s = { .kind = WALL, .rweight = 1, .lw = 1e-4, .blockleaks = block };
+        double c[3] = { .5, .5, .5 }, n[3] = { 0, 0, 1 }, acol[3] = { 0 };
+        double pa[3] = { 0, 0, 0 };
+        trc_amb_multambient(a, &rng, c, pa, n, 1, ray_fn, leak_fn, &s, acol);
+        for (int k = 0; k < 9; k++) {
+            double pb[3] = { 0.6, -0.2 + 0.05*k, 0 };
+            trc_amb_multambient(a, &rng, c, pb, n, 1, ray_fn, leak_fn, &s, acol);
+        }
+        TrcAmbStats st;
+        trc_amb_stats(a, &st);
+        recs[block] = st.records;
+        tests[block] = st.leaktests;
+        trc_amb_free(a);
+    }
+    CHECK(tests[0] >= 1 && tests[1] >= 1);
+    CHECK_EQ_INT(recs[0], 1);
+    CHECK(recs[1] > recs[0]);
+    tst_note(t, "leak tests %ld / %ld, records %ld / %ld (open / blocked)",
+             tests[0], tests[1], recs[0], recs[1]);
+}
+
+/* ---- the rest ------------------------------------------------------------ */
+
+/* -aw 1 with -av .1: once a record of value 2 exists, the constant is
+** the log-average of .1 and the record's value reflected at 0.5. */
+TEST(ambient_av_averaging)
+{
+    TrcROpts o;
+    opts(&o, 1, .2, 64, 64, 0, 1e-4);
+    o.av[0] = o.av[1] = o.av[2] = .1;
+    o.aw = 1;
+    TrcAmb *a = new_amb(t, &o, 20);
+    if (!a)
+        return;
+    TrcRng rng;
+    trc_rng_seed(&rng, 1, 1);
+    Scene s = { .kind = SKY, .rweight = 1, .lw = 1e-4, .amb = a, .rng = &rng,
+                .nest = 1, .nestcoef = 1 };
+    double p[3] = { 0, 0, 0 }, n[3] = { 0, 0, 1 }, c[3] = { 1, 1, 1 }, acol[3] = { 0 };
+    trc_amb_multambient(a, &rng, c, p, n, 1, ray_fn, NULL, &s, acol);
+    /* each sample saw 1 + .1 (sky plus the constant for its hit): the record is 1.1 */
+    CHECK_NEAR(acol[0], 1.1, 1e-9);
+    s.nest = 0;
+    TrcAmbStats st;
+    trc_amb_stats(a, &st);
+    CHECK_EQ_INT(st.records, 1);
+    /* at depth >= -ab the constant is now averaged with the record */
+    TrcROpts o0 = o;
+    (void)o0;
+    double b[3] = { 0 };
+    s.nest = 1;
+    double far[3] = { 5, 5, 0 };
+    trc_amb_multambient(a, &rng, c, far, n, 1, ray_fn, NULL, &s, b);
+    double want = 1 + exp((log(.1) + log(1.1) + log(.5)) / 2);
+    CHECK_NEAR(b[0], want, 1e-6);
+    trc_amb_free(a);
+}
+
+/* The same seed and call order give the same cache; -af is refused
+** clearly unless -aa 0 makes it irrelevant. */
+TEST(ambient_deterministic_and_af)
+{
+    long rays[2], recs[2];
+    for (int run = 0; run < 2; run++) {
+        TrcROpts o;
+        opts(&o, 1, .1, 256, 256, 64, 1e-4);
+        TrcAmb *a = new_amb(t, &o, 20);
+        if (!a)
+            return;
+        TrcRng rng;
+        trc_rng_seed(&rng, 42, 9);
+        Scene s = { .kind = ROOM, .rweight = 1, .lw = 1e-4 };
+        for (int j = 0; j < 60; j++) {
+            double p[3] = { 0.1 + 0.097*j, 0.3 + 0.071*j, 0 }, n[3] = { 0, 0, 1 },
+                   c[3] = { .5, .5, .5 }, acol[3] = { 0 };
+            trc_amb_multambient(a, &rng, c, p, n, 1, ray_fn, leak_fn, &s, acol);
+        }
+        TrcAmbStats st;
+        trc_amb_stats(a, &st);
+        rays[run] = s.traced;
+        recs[run] = st.records;
+        trc_amb_free(a);
+    }
+    CHECK_EQ_INT(rays[0], rays[1]);
+    CHECK_EQ_INT(recs[0], recs[1]);
+    CHECK(recs[0] > 1 && recs[0] < 60);
+    tst_note(t, "room floor, 60 points: %ld records, %ld rays", recs[0], rays[0]);
+
+    TrcROpts o;
+    RcErr err = { 0 };
+    double org[3] = { 0, 0, 0 };
+    opts(&o, 1, .1, 256, 256, 64, 1e-4);
+    strcpy(o.af, "scene.amb");
+    TrcAmb *a = trc_amb_new(&o, org, 10, &err);
+    CHECK(a == NULL && strstr(err.msg, "not supported"));
+    o.aa = 0;
+    a = trc_amb_new(&o, org, 10, &err);
+    CHECK(a != NULL);
+    trc_amb_free(a);
+    o.ad = 1 << 30;
+    CHECK(trc_amb_new(&o, org, 10, &err) == NULL);
+}
