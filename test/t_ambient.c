@@ -13,6 +13,7 @@
 #include "trace/ambient.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* ---- a scene in a callback -------------------------------------------- */
@@ -30,6 +31,7 @@ typedef struct Scene {
     int     nest;
     double  nestcoef;
     int     blockleaks;     /* WALL: the leak callback sees the wall */
+    int     refuse_east;    /* refuse every ray going +x (a -lr stand-in) */
 } Scene;
 
 /* Distance to the inside of the room [0,6]x[0,5]x[0,3] from org along dir. */
@@ -57,7 +59,7 @@ static int ray_fn(void *ctx, const double org[3], const double dir[3],
     double w = coef[0] > coef[1] ? coef[0] : coef[1];
     w = w > coef[2] ? w : coef[2];
     w = s->rweight * (w < 1 ? w : 1);
-    if (w < s->lw) {
+    if (w < s->lw || (s->refuse_east && dir[0] > 0)) {
         s->refused++;
         return 0;
     }
@@ -364,9 +366,220 @@ TEST(ambient_leak_test)
              tests[0], tests[1], recs[0], recs[1]);
 }
 
+/* ---- the counting rtrace's room (test/ref/ambient.txt) ------------------ */
+
+/* The room of test/ref/ambient.sh: 6 x 5 x 3 with a glowing ceiling
+** (radiance 1) and a 1 x 1 x 1 block at (2..3, 2..3); every other
+** surface is grey plastic, which an -ab 1 sample sees as black. */
+static const double room_lo[3] = { 0, 0, 0 }, room_hi[3] = { 6, 5, 3 };
+static const double block_lo[3] = { 2, 2, 0 }, block_hi[3] = { 3, 3, 1 };
+
+/* Slab test: the exit distance (inside = 1) or the entry distance
+** (> 1e-9) of a box along a ray; face = 2*axis + (high side). */
+static double box_hit(const double o[3], const double d[3], const double lo[3],
+                      const double hi[3], int inside, int *face)
+{
+    double t0 = -RC_FHUGE, t1 = RC_FHUGE;
+    int f0 = -1, f1 = -1;
+    for (int k = 0; k < 3; k++) {
+        if (d[k] == 0) {
+            if (o[k] < lo[k] || o[k] > hi[k])
+                return RC_FHUGE;
+            continue;
+        }
+        double a = (lo[k] - o[k]) / d[k], b = (hi[k] - o[k]) / d[k];
+        int fa = 2*k, fb = 2*k + 1;
+        if (a > b) {
+            double x = a; a = b; b = x;
+            int y = fa; fa = fb; fb = y;
+        }
+        if (a > t0) { t0 = a; f0 = fa; }
+        if (b < t1) { t1 = b; f1 = fb; }
+    }
+    if (t0 > t1)
+        return RC_FHUGE;
+    if (inside) {
+        *face = f1;
+        return t1;
+    }
+    *face = f0;
+    return t0 > 1e-9 ? t0 : RC_FHUGE;
+}
+
+static double block_room_dist(const double o[3], const double d[3], int *face)
+{
+    int fb = -1;
+    double t = box_hit(o, d, room_lo, room_hi, 1, face);
+    double tb = box_hit(o, d, block_lo, block_hi, 0, &fb);
+    if (tb < t) {
+        t = tb;
+        *face = -1;
+    }
+    return t;
+}
+
+static int block_room_fn(void *ctx, const double org[3], const double dir[3],
+                         const double coef[3], int back, double col[3], double *dist)
+{
+    long *traced = ctx;
+    int face = -1;
+    (void)coef; (void)back;
+    *dist = block_room_dist(org, dir, &face);
+    col[0] = col[1] = col[2] = face == 5 ? 1 : 0;
+    ++*traced;
+    return 1;
+}
+
+static int block_room_leak(void *ctx, const double org[3], const double dir[3],
+                           double maxdist)
+{
+    int face;
+    (void)ctx;
+    return block_room_dist(org, dir, &face) < maxdist;
+}
+
+/* The points of one set, in rtrace's input order; the block's top for
+** those above it. */
+static int ref_points(const char *set, double pts[][3], int max)
+{
+    int n = 0, nx = 30, ny = !strcmp(set, "grid") ? 25 : 12;
+    double x0 = !strcmp(set, "grid") ? 0.1 : 1.05, step = !strcmp(set, "grid") ? 0.2 : 0.1;
+    for (int j = 0; j < ny; j++)
+        for (int i = 0; i < nx && n < max; i++, n++) {
+            pts[n][0] = x0 + step*i;
+            pts[n][1] = x0 + step*j;
+            pts[n][2] = (pts[n][0] > 2 && pts[n][0] < 3 && pts[n][1] > 2 &&
+                         pts[n][1] < 3) ? 1 : 0;
+        }
+    return n;
+}
+
+/* Mean of the numbers after the n-th '|' of a table line. */
+static double field_mean(const char *line, int nbar, double *lo, double *hi)
+{
+    const char *s = line;
+    for (int k = 0; k < nbar && s; k++)
+        if ((s = strchr(s, '|')))
+            s++;
+    double sum = 0, v;
+    int n = 0, used;
+    *lo = RC_FHUGE;
+    *hi = 0;
+    while (s && sscanf(s, "%lf%n", &v, &used) == 1) {
+        sum += v;
+        n++;
+        if (v < *lo) *lo = v;
+        if (v > *hi) *hi = v;
+        s += used;
+    }
+    return n ? sum / n : -1;
+}
+
+/* Ambient rays and leak tests over whole sets of points, against what
+** the counting rtrace traced (means of its random runs): the radii,
+** the lookup and the super-sampling together. */
+TEST(ambient_room_reference)
+{
+    size_t len;
+    char *txt = tst_slurp("test/ref/ambient.txt", &len);
+    if (!txt) {
+        tst_skip(t, "test/ref/ambient.txt not present");
+        return;
+    }
+    static double pts[1000][3];
+    double cube_org[3] = { 0 }, cube = 0;
+    int rows = 0;
+    for (char *line = strtok(txt, "\n"); line; line = strtok(NULL, "\n")) {
+        if (!strncmp(line, "# cube:", 7)) {
+            if (sscanf(line + 7, "%lf %lf %lf %lf", &cube_org[0], &cube_org[1],
+                       &cube_org[2], &cube) != 4)
+                FAILF("bad cube line: %s", line);
+            continue;
+        }
+        char set[16];
+        double aa;
+        int ar, ad, as;
+        if (line[0] == '#' || sscanf(line, "%15s %lf %d %d %d", set, &aa, &ar, &ad, &as) != 5)
+            continue;
+        double amb_lo, amb_hi, leak_lo, leak_hi;
+        double amb = field_mean(line, 1, &amb_lo, &amb_hi);
+        double leaks = field_mean(line, 2, &leak_lo, &leak_hi);
+        int np = ref_points(set, pts, 1000);
+        TrcROpts o;
+        opts(&o, 1, aa, ar, ad, as, 1e-4);
+        double ours = 0, our_leaks = 0;
+        const int nseed = 2;
+        for (int seed = 1; seed <= nseed; seed++) {
+            RcErr err = { 0 };
+            TrcAmb *a = trc_amb_new(&o, cube_org, cube, &err);
+            if (!a) {
+                FAILF("trc_amb_new: %s", err.msg);
+                break;
+            }
+            TrcRng rng;
+            trc_rng_seed(&rng, seed, 2);
+            long traced = 0;
+            for (int i = 0; i < np; i++) {
+                double n[3] = { 0, 0, 1 }, c[3] = { .5, .5, .5 }, acol[3] = { 0 };
+                trc_amb_multambient(a, &rng, c, pts[i], n, 1, block_room_fn,
+                                    block_room_leak, &traced, acol);
+            }
+            TrcAmbStats st;
+            trc_amb_stats(a, &st);
+            ours += (double)traced / nseed;
+            our_leaks += (double)st.leaktests / nseed;
+            trc_amb_free(a);
+        }
+        rows++;
+        if (fabs(ours - amb) > 0.05*amb)
+            FAILF("%s -aa %g -ar %d -ad %d -as %d: %.0f ambient rays, rtrace %.0f (%.0f..%.0f)",
+                  set, aa, ar, ad, as, ours, amb, amb_lo, amb_hi);
+        if (our_leaks > 3*leak_hi + 5 || our_leaks < leak_lo/3 - 5)
+            FAILF("%s -aa %g -ar %d: %.1f leak tests, rtrace %.1f (%.0f..%.0f)",
+                  set, aa, ar, our_leaks, leaks, leak_lo, leak_hi);
+        tst_note(t, "%s -aa %g -ar %d -ad %d -as %d: ambient %+.1f %%, leak tests %.1f vs %.1f",
+                 set, aa, ar, ad, as, 100*(ours - amb)/amb, our_leaks, leaks);
+    }
+    CHECK(rows >= 10);
+    free(txt);
+}
+
 /* ---- the rest ------------------------------------------------------------ */
 
-/* -aw 1 with -av .1: once a record of value 2 exists, the constant is
+/* Refused samples (spec §5.3): some refused -> the value is used but no
+** record is kept, so the same point samples again; all refused -> -av. */
+TEST(ambient_refused_samples)
+{
+    TrcROpts o;
+    opts(&o, 1, .2, 64, 512, 128, 1e-4);
+    o.av[0] = o.av[1] = o.av[2] = .125;
+    TrcAmb *a = new_amb(t, &o, 20);
+    if (!a)
+        return;
+    TrcRng rng;
+    trc_rng_seed(&rng, 2, 1);
+    Scene s = { .kind = SKY, .rweight = 1, .lw = 1e-4, .refuse_east = 1 };
+    double p[3] = { 1, 1, 0 }, n[3] = { 0, 0, 1 }, c[3] = { .5, .5, .5 };
+    for (int k = 0; k < 2; k++) {
+        double acol[3] = { 0 };
+        trc_amb_multambient(a, &rng, c, p, n, 1, ray_fn, leak_fn, &s, acol);
+        CHECK(acol[0] > .1 && acol[0] < .4);    /* about half the sky's .5 */
+    }
+    TrcAmbStats st;
+    trc_amb_stats(a, &st);
+    CHECK_EQ_INT(st.records, 0);
+    CHECK_EQ_INT(st.hemispheres, 2);
+    CHECK_EQ_INT(s.traced + s.refused, 2*529);  /* no super-samples either */
+    /* a ray too weak for any sample: .5 * 1e-4 < -lw */
+    double acol[3] = { 0 };
+    s.refuse_east = 0;
+    s.rweight = 1e-4;
+    trc_amb_multambient(a, &rng, c, p, n, s.rweight, ray_fn, leak_fn, &s, acol);
+    CHECK_NEAR(acol[0], .5*.125, 1e-12);
+    trc_amb_free(a);
+}
+
+/* -aw 1 with -av .1: once a record (of value 1.1) exists, the constant is
 ** the log-average of .1 and the record's value reflected at 0.5. */
 TEST(ambient_av_averaging)
 {
