@@ -11,8 +11,10 @@
 */
 #include "test/tst.h"
 #include "trace/ambient.h"
+#include "rad/rc.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -614,8 +616,7 @@ TEST(ambient_av_averaging)
     trc_amb_free(a);
 }
 
-/* The same seed and call order give the same cache; -af is refused
-** clearly unless -aa 0 makes it irrelevant. */
+/* The same seed and call order give the same cache; -ad has a limit. */
 TEST(ambient_deterministic_and_af)
 {
     long rays[2], recs[2];
@@ -648,13 +649,147 @@ TEST(ambient_deterministic_and_af)
     RcErr err = { 0 };
     double org[3] = { 0, 0, 0 };
     opts(&o, 1, .1, 256, 256, 64, 1e-4);
-    strcpy(o.af, "scene.amb");
-    TrcAmb *a = trc_amb_new(&o, org, 10, &err);
-    CHECK(a == NULL && strstr(err.msg, "not supported"));
-    o.aa = 0;
-    a = trc_amb_new(&o, org, 10, &err);
-    CHECK(a != NULL);
-    trc_amb_free(a);
     o.ad = 1 << 30;
     CHECK(trc_amb_new(&o, org, 10, &err) == NULL);
+}
+
+/* ---- ambient files ------------------------------------------------------- */
+
+/* Runs the first 30 "near" points of the room through cache a: rays traced. */
+static long near30(TrcAmb *a, uint64_t seed)
+{
+    static double pts[1000][3];
+    ref_points("near", pts, 1000);
+    TrcRng rng;
+    trc_rng_seed(&rng, seed, 3);
+    long traced = 0;
+    for (int i = 0; i < 30; i++) {
+        double n[3] = { 0, 0, 1 }, c[3] = { .5, .5, .5 }, acol[3] = { 0 };
+        trc_amb_multambient(a, &rng, c, pts[i], n, 1, block_room_fn, block_room_leak,
+                            &traced, acol);
+    }
+    return traced;
+}
+
+/* The -af experiment of test/ref/ambient.sh: a file Radiance wrote loads
+** whole, and the points that made it then need no new rays, as in
+** rtrace's second run. */
+TEST(ambient_file_from_radiance)
+{
+    size_t len;
+    char *txt = tst_slurp("test/ref/ambient.txt", &len);
+    long first = -1, second = -1, size = -1;
+    for (char *l = txt ? strtok(txt, "\n") : NULL; l; l = strtok(NULL, "\n"))
+        if (!strncmp(l, "ambfile |", 9))
+            sscanf(l + 9, "%ld | %ld | %ld", &first, &second, &size);
+    free(txt);
+    if (first < 0 || !tst_slurp("test/ref/ambient.amb", &len)) {
+        tst_skip(t, "test/ref/ambient.txt or ambient.amb not present");
+        return;
+    }
+    CHECK_EQ_INT((long)len, size);
+    TrcROpts o;
+    opts(&o, 1, .2, 16, 256, 0, 1e-4);
+    strcpy(o.af, "test/ref/ambient.amb");
+    double cube_org[3] = { -9.99999999962e-06, -0.50001, -1.50001 };
+    RcErr err = { 0 };
+    TrcAmb *a = trc_amb_new(&o, cube_org, 6.00002, &err);
+    if (!a) {
+        FAILF("%s: %s", err.file, err.msg);
+        return;
+    }
+    TrcAmbStats st;
+    trc_amb_stats(a, &st);
+    CHECK_EQ_INT(st.loaded, first / 256);       /* 16 x 16 rays a record */
+    CHECK_EQ_INT(near30(a, 1), second);
+    CHECK_EQ_INT(trc_amb_close(a, &err), 0);
+    trc_amb_free(a);
+    /* without the file the same points cost what rtrace's first run did */
+    o.af[0] = 0;
+    a = trc_amb_new(&o, cube_org, 6.00002, &err);
+    long fresh = a ? near30(a, 1) : -1;
+    CHECK(fabs((double)fresh - first) <= 0.2*first);
+    tst_note(t, "first run %ld rays (rtrace %ld), %lld records loaded", fresh, first,
+             (long long)st.loaded);
+    trc_amb_free(a);
+}
+
+/* Our own file read back gives the same cache; bad files fail with the
+** file's name, a torn last record is dropped with a warning. */
+TEST(ambient_file_roundtrip_and_errors)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/room.amb", tst_tmpdir());
+    remove(path);
+    TrcROpts o;
+    opts(&o, 1, .2, 16, 256, 0, 1e-4);
+    snprintf(o.af, sizeof o.af, "%s", path);
+    double cube_org[3] = { -9.99999999962e-06, -0.50001, -1.50001 };
+    RcErr err = { 0 };
+    TrcAmb *a = trc_amb_new(&o, cube_org, 6.00002, &err);
+    if (!a) {
+        FAILF("%s", err.msg);
+        return;
+    }
+    trc_amb_append_file(a, 1);
+    CHECK(near30(a, 4) > 0);
+    TrcAmbStats st;
+    trc_amb_stats(a, &st);
+    CHECK_EQ_INT(trc_amb_close(a, &err), 0);
+    trc_amb_free(a);
+    a = trc_amb_new(&o, cube_org, 6.00002, &err);
+    if (!a) {
+        FAILF("reading our own file: %s", err.msg);
+        return;
+    }
+    TrcAmbStats st2;
+    trc_amb_stats(a, &st2);
+    CHECK_EQ_INT(st2.loaded, st.records);
+    CHECK_EQ_INT(near30(a, 5), 0);
+    trc_amb_free(a);
+
+    /* a torn last record */
+    size_t len;
+    char *bytes = tst_slurp(path, &len);
+    if (!bytes) {
+        FAILF("cannot read %s back", path);
+        return;
+    }
+    FILE *fp = fopen(path, "wb");
+    fwrite(bytes, 1, len - 10, fp);
+    fclose(fp);
+    long nw = rc_nwarnings;
+    rc_set_warnings(0);
+    a = trc_amb_new(&o, cube_org, 6.00002, &err);
+    rc_set_warnings(1);
+    CHECK(a != NULL && rc_nwarnings == nw + 1);
+    if (a) {
+        trc_amb_stats(a, &st2);
+        CHECK_EQ_INT(st2.loaded, st.records - 1);
+        trc_amb_free(a);
+    }
+    /* not an ambient file, no magic number, other colour channels */
+    static const char *bad[] = {
+        "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n\002\061",
+        "#?RADIANCE\nFORMAT=Radiance_ambval\n\n",
+        "#?RADIANCE\nNCOMP=6\nFORMAT=Radiance_ambval\n\n\002\061",
+        "#?RADIANCE\nno end of header",
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        fp = fopen(path, "wb");
+        fputs(bad[i], fp);
+        fclose(fp);
+        a = trc_amb_new(&o, cube_org, 6.00002, &err);
+        if (a || !strstr(err.file, "room.amb"))
+            FAILF("bad file %zu accepted (or no file name in the error)", i);
+        trc_amb_free(a);
+    }
+    /* -aa 0: the file is not used (Radiance warns) */
+    o.aa = 0;
+    rc_set_warnings(0);
+    a = trc_amb_new(&o, cube_org, 6.00002, &err);
+    rc_set_warnings(1);
+    CHECK(a != NULL);
+    trc_amb_free(a);
+    free(bytes);
 }

@@ -85,7 +85,6 @@ int amb_cache_insert(TrcAmb *a, const AmbRec *rec)
         a->avsum += log(l);
         a->navsum++;
     }
-    a->st.records++;
     return 0;
 }
 

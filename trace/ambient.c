@@ -7,6 +7,7 @@
 #include "trace/ambint.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 void trc_amb_radius_bounds(int ar, double cube_size, double *minarad, double *maxarad)
@@ -42,10 +43,6 @@ TrcAmb *trc_amb_new(const TrcROpts *o, const double cube_org[3], double cube_siz
         return NULL;
     }
     double aa = o->aa > 0 ? o->aa : 0;
-    if (o->af[0] && aa > RC_FTINY) {
-        rc_fail(err, o->af, 0, "ambient files (-af) are not supported yet");
-        return NULL;
-    }
     TrcAmb *a = rc_calloc(1, sizeof *a);
     if (!a || amb_cache_init(a) < 0) {
         rc_free(a);
@@ -56,19 +53,34 @@ TrcAmb *trc_amb_new(const TrcROpts *o, const double cube_org[3], double cube_siz
     a->ad = o->ad;
     a->as = o->as;
     a->aw = o->aw;
+    a->ar = o->ar;
     a->aa = aa;
     a->lw = o->lw;
     memcpy(a->av, o->av, sizeof a->av);
     memcpy(a->cube_org, cube_org, sizeof a->cube_org);
     a->cube_size = cube_size;
     trc_amb_radius_bounds(o->ar, cube_size, &a->minarad, &a->maxarad);
+    if (o->af[0] && aa <= RC_FTINY) {
+        rc_warn(o->af, 0, "zero ambient accuracy, so the ambient file is not used");
+    } else if (o->af[0]) {
+        snprintf(a->af, sizeof a->af, "%s", o->af);
+        if (amb_file_load(a, a->af, err) < 0) {
+            trc_amb_free(a);
+            return NULL;
+        }
+        a->st.loaded = (int64_t)a->nloaded;
+    }
     return a;
 }
+
+void trc_amb_append_file(TrcAmb *a, int on) { a->append = on; }
 
 int trc_amb_close(TrcAmb *a, RcErr *err)
 {
     if (a && a->oom)
         return rc_fail(err, "", 0, "out of memory in the ambient cache");
+    if (a && a->append && a->af[0])
+        return amb_file_append(a, a->af, err);
     return 0;
 }
 
@@ -87,7 +99,7 @@ void trc_amb_stats(const TrcAmb *a, TrcAmbStats *s) { *s = a->st; }
 
 /* No rays: -av, or with -aw N the log-average of -av (weight N) and
 ** the records' values, each taken as reflected once more at 0.5. */
-static void constant_value(const TrcAmb *a, const double coef[3], double acol[3])
+void trc_amb_constant(const TrcAmb *a, const double coef[3], double acol[3])
 {
     if (a->aw <= 0 || a->navsum == 0) {
         for (int k = 0; k < 3; k++)
@@ -151,10 +163,11 @@ static int new_record(TrcAmb *a, TrcRng *rng, const double p[3], const double n[
         memset(&r, 0, sizeof r);
         for (int k = 0; k < 3; k++) {
             r.pos[k] = (float)p[k];
-            r.ndir[k] = n[k];
-            r.udir[k] = sh.uv[0][k];
             r.val[k] = (float)val[k];
         }
+        /* directions as Radiance keeps them: 32-bit codes */
+        amb_dir_decode(r.ndir, amb_dir_encode(n));
+        amb_dir_decode(r.udir, amb_dir_encode(sh.uv[0]));
         r.lvl = al;
         r.weight = (float)w;
         r.rad[0] = (float)sh.ra[0];  r.rad[1] = (float)sh.ra[1];
@@ -163,6 +176,8 @@ static int new_record(TrcAmb *a, TrcRng *rng, const double p[3], const double n[
         r.corral = sh.corral;
         if (amb_cache_insert(a, &r) < 0)
             a->oom = 1;         /* the value still counts; no record */
+        else
+            a->st.records++;
     }
     amb_hemi_free(&h);
     return 1;
@@ -176,7 +191,7 @@ void trc_amb_multambient_side(TrcAmb *a, TrcRng *rng, const double coef[3],
     if (rweight > 1)
         rweight = 1;            /* rayorigin never gives more */
     if (!(rweight > 0) || a->ad <= 0 || a->depth >= a->ab || a->depth >= AMB_MAXDEPTH) {
-        constant_value(a, coef, acol);
+        trc_amb_constant(a, coef, acol);
         return;
     }
     if (!(a->aa > RC_FTINY)) {  /* uncached: a hemisphere every time */
@@ -186,7 +201,7 @@ void trc_amb_multambient_side(TrcAmb *a, TrcRng *rng, const double coef[3],
         int ok = amb_hemi_sample(&h, coef, rweight);
         a->depth--;
         if (!ok) {
-            constant_value(a, coef, acol);
+            trc_amb_constant(a, coef, acol);
             return;
         }
         for (int k = 0; k < 3; k++)
@@ -206,7 +221,7 @@ void trc_amb_multambient_side(TrcAmb *a, TrcRng *rng, const double coef[3],
     int ok = new_record(a, rng, p, n, back, rweight, a->depth - 1, fn, ctx, val);
     a->depth--;
     if (!ok) {
-        constant_value(a, coef, acol);
+        trc_amb_constant(a, coef, acol);
         return;
     }
     for (int k = 0; k < 3; k++)

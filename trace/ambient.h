@@ -23,6 +23,7 @@ typedef struct TrcAmbStats {
     int64_t samples;        /* ambient rays asked for (traced or refused) */
     int64_t supersamples;   /* of those, super-samples */
     int64_t leaktests;      /* leak-test rays */
+    int64_t loaded;         /* records read from the ambient file */
 } TrcAmbStats;
 
 /* Trace one ambient sample: a ray from org along unit dir, child of the
@@ -42,12 +43,19 @@ typedef int (*TrcAmbLeakFn)(void *ctx, const double org[3], const double dir[3],
                             double maxdist);
 
 /* The cache for a scene whose octree cube is (org, size), with the
-** options' -ab -aa -ar -ad -as -av -aw -lw -lr.  With o->af set, records
-** are read from and appended to that file in Radiance's ambient file
-** format, or the call fails with a message saying why not. */
+** options' -ab -aa -ar -ad -as -av -aw -lw.  With o->af set (and -aa >
+** 0), the records of that file, in Radiance's ambient file format, are
+** loaded first (a missing file counts as empty); a bad file fails the
+** call with a message saying why.  New records stay in memory unless
+** trc_amb_append_file() asks for them to be written. */
 TrcAmb *trc_amb_new(const TrcROpts *o, const double cube_org[3], double cube_size,
                     RcErr *err);
-/* Flushes new records to the ambient file, if any; 0 or -1 with err. */
+/* on != 0: trc_amb_close appends the new records to the -af file.  Off
+** by default, since the values are only as good as the caller's shading
+** and a Radiance render reusing the file would show them. */
+void    trc_amb_append_file(TrcAmb *a, int on);
+/* Reports running out of memory during the render (records then went
+** unstored) and appends to the ambient file if asked; 0 or -1 with err. */
 int     trc_amb_close(TrcAmb *a, RcErr *err);
 void    trc_amb_free(TrcAmb *a);
 
@@ -70,6 +78,11 @@ void trc_amb_multambient_side(TrcAmb *a, TrcRng *rng, const double coef[3],
                               const double p[3], const double n[3], int back,
                               double rweight, TrcAmbRayFn fn, TrcAmbLeakFn leak,
                               void *ctx, double acol[3]);
+
+/* The value multambient gives when it traces nothing: coef times -av,
+** or with -aw the log-average with the records' values.  For callers
+** that exclude a modifier (-ai/-ae lists, spec §5.1 rule 1). */
+void trc_amb_constant(const TrcAmb *a, const double coef[3], double acol[3]);
 
 /* The hemisphere calculation in progress, if any: 0 at the top level;
 ** the ray policy uses it to tell ambient descendants (not needed for

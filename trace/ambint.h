@@ -53,6 +53,10 @@ struct TrcAmb {
     double  avsum;              /* sum of log(lum(val)) for -aw */
     long    navsum;
     int     oom;                /* memory ran out once: sticky */
+    int     ar;                 /* -ar, for an ambient file's header */
+    char    af[1024];           /* -af, "" = none */
+    int     append;             /* write new records to af at close */
+    size_t  nloaded;            /* rec[0..nloaded-1] came from af */
     TrcAmbStats st;
 };
 
@@ -109,6 +113,14 @@ double amb_cache_lookup(TrcAmb *a, const double p[3], const double n[3],
 int  amb_cache_insert(TrcAmb *a, const AmbRec *rec);
 /* Grow the node pool by 8 children for node ni.  0 or -1. */
 int  amb_cache_init(TrcAmb *a);
+
+/* ambfile.c: Radiance's direction codes; load the records of an
+** ambient file (a missing file is empty); append the records made since
+** to it.  0, or -1 with err. */
+int32_t amb_dir_encode(const double v[3]);
+void    amb_dir_decode(double v[3], int32_t code);
+int     amb_file_load(TrcAmb *a, const char *path, RcErr *err);
+int     amb_file_append(const TrcAmb *a, const char *path, RcErr *err);
 
 /* Radiance's lum (pbright) and smax (sintens). */
 static inline double amb_lum(const double c[3])

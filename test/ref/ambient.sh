@@ -21,6 +21,9 @@ set -e
 : "${RADCBIN:?set RADCBIN to the counting build's bin folder}"
 : "${RADLIB:?set RADLIB to Radiance's lib folder}"
 RUNS=${RUNS:-4}
+# AMBOUT: where to put the ambient file of the -af experiment (the table
+# gives its counts either way); test/ref/ambient.amb is the one committed.
+case ${AMBOUT:-} in ""|/*) ;; *) AMBOUT=$(pwd)/$AMBOUT ;; esac
 RAYPATH=.:$RADLIB
 export RAYPATH
 dir=$(mktemp -d)
@@ -74,3 +77,16 @@ for set in grid near; do
         echo "$set $1 $2 $3 $4 |$amb |$shd"
     done
 done
+
+# -af: the first 30 near points twice with one ambient file (-u-, so
+# the file is reproducible); the second run should reuse every record.
+head -30 near.txt > near30.txt
+af() {
+    "$RADCBIN/rtrace" -u- -h -ov -ab 1 -aa .2 -ar 16 -ad 256 -as 0 -af near30.amb room.oct \
+        < near30.txt 2>&1 >/dev/null | grep RCOUNT_KIND | sed 's/.*ambient= \([0-9]*\).*/\1/'
+}
+first=$(af); second=$(af)
+size=$(wc -c < near30.amb)
+echo "# ambfile: first 30 near points, -u- -aa .2 -ar 16 -ad 256 -as 0 -af near30.amb"
+echo "ambfile | $first | $second | $size"
+[ -z "${AMBOUT:-}" ] || cp near30.amb "$AMBOUT"
