@@ -683,7 +683,9 @@ TEST(ambient_file_from_radiance)
         if (!strncmp(l, "ambfile |", 9))
             sscanf(l + 9, "%ld | %ld | %ld", &first, &second, &size);
     free(txt);
-    if (first < 0 || !tst_slurp("test/ref/ambient.amb", &len)) {
+    char *amb = tst_slurp("test/ref/ambient.amb", &len);
+    free(amb);
+    if (first < 0 || !amb) {
         tst_skip(t, "test/ref/ambient.txt or ambient.amb not present");
         return;
     }

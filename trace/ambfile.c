@@ -169,8 +169,8 @@ static int read_record(Reader *r, AmbRec *rec)
         return 0;
     if (!(w > 0 && w <= 1))
         return 0;
-    if (!(ra[0] > 0 && ra[0] < RC_FHUGE) || !(ra[1] > 0 && ra[1] < RC_FHUGE) ||
-        rec->rad[0] > rec->rad[1] + RC_FTINY)
+    if (!(rec->rad[0] > 0 && ra[0] < RC_FHUGE) || !(rec->rad[1] > 0 && ra[1] < RC_FHUGE) ||
+        rec->rad[0] > rec->rad[1] + RC_FTINY)   /* float radii: no underflow to 0 */
         return 0;
     if (bad_flt(gp[0]) || bad_flt(gp[1]) || bad_flt(gd[0]) || bad_flt(gd[1]))
         return 0;
