@@ -408,43 +408,85 @@ static double box_hit(const double o[3], const double d[3], const double lo[3],
     return t0 > 1e-9 ? t0 : RC_FHUGE;
 }
 
-static double block_room_dist(const double o[3], const double d[3], int *face)
+/* Distance to the first surface; its outward-from-the-surface normal
+** facing the ray; 1 if it is the glowing ceiling. */
+static double block_room_dist(const double o[3], const double d[3], double n[3], int *glow)
 {
-    int fb = -1;
-    double t = box_hit(o, d, room_lo, room_hi, 1, face);
+    int f = -1, fb = -1;
+    double t = box_hit(o, d, room_lo, room_hi, 1, &f);
     double tb = box_hit(o, d, block_lo, block_hi, 0, &fb);
-    if (tb < t) {
+    int block = tb < t;
+    if (block) {
         t = tb;
-        *face = -1;
+        f = fb;
     }
+    n[0] = n[1] = n[2] = 0;
+    if (f >= 0)     /* room walls face in, the block's faces out */
+        n[f/2] = (block ? 1 : -1) * ((f & 1) ? 1 : -1);
+    *glow = !block && f == 5;
     return t;
 }
 
-static int block_room_fn(void *ctx, const double org[3], const double dir[3],
-                         const double coef[3], int back, double col[3], double *dist)
-{
-    long *traced = ctx;
-    int face = -1;
-    (void)coef; (void)back;
-    *dist = block_room_dist(org, dir, &face);
-    col[0] = col[1] = col[2] = face == 5 ? 1 : 0;
-    ++*traced;
-    return 1;
-}
+typedef struct RoomCtx {
+    TrcAmb *amb;
+    TrcRng *rng;
+    double  rweight;        /* of the ray whose hit is being shaded */
+    long    traced;
+} RoomCtx;
 
 static int block_room_leak(void *ctx, const double org[3], const double dir[3],
                            double maxdist)
 {
-    int face;
+    double n[3];
+    int glow;
     (void)ctx;
-    return block_room_dist(org, dir, &face) < maxdist;
+    return block_room_dist(org, dir, n, &glow) < maxdist;
+}
+
+/* One ambient ray: the ceiling gives 1; any other surface is grey
+** plastic (.5) with no light source, so its radiance is .5 times its own
+** ambient value (the next bounce, or 0 past -ab). */
+static int block_room_fn(void *ctx, const double org[3], const double dir[3],
+                         const double coef[3], int back, double col[3], double *dist)
+{
+    RoomCtx *c = ctx;
+    double n[3];
+    int glow;
+    (void)back;
+    *dist = block_room_dist(org, dir, n, &glow);
+    c->traced++;
+    col[0] = col[1] = col[2] = glow ? 1 : 0;
+    if (glow || *dist >= RC_FHUGE)
+        return 1;
+    double w = c->rweight * (coef[0] < 1 ? coef[0] : 1), save = c->rweight;
+    double p[3] = { org[0] + dir[0]**dist, org[1] + dir[1]**dist, org[2] + dir[2]**dist };
+    double grey[3] = { .5, .5, .5 };
+    c->rweight = w;
+    trc_amb_multambient(c->amb, c->rng, grey, p, n, w, block_room_fn, block_room_leak, c, col);
+    c->rweight = save;
+    return 1;
+}
+
+/* All the points of a set through cache a: rays traced. */
+static long room_run(TrcAmb *a, uint64_t seed, const double (*pts)[3], int np)
+{
+    TrcRng rng;
+    trc_rng_seed(&rng, seed, 2);
+    RoomCtx c = { a, &rng, 1, 0 };
+    for (int i = 0; i < np; i++) {
+        double n[3] = { 0, 0, 1 }, grey[3] = { .5, .5, .5 }, acol[3] = { 0 };
+        c.rweight = 1;
+        trc_amb_multambient(a, &rng, grey, pts[i], n, 1, block_room_fn, block_room_leak,
+                            &c, acol);
+    }
+    return c.traced;
 }
 
 /* The points of one set, in rtrace's input order; the block's top for
 ** those above it. */
 static int ref_points(const char *set, double pts[][3], int max)
 {
-    int n = 0, nx = 30, ny = !strcmp(set, "grid") ? 25 : 12;
+    int n = 0, nx = 30, ny = !strcmp(set, "grid") ? 25 : !strcmp(set, "near30") ? 1 : 12;
     double x0 = !strcmp(set, "grid") ? 0.1 : 1.05, step = !strcmp(set, "grid") ? 0.2 : 0.1;
     for (int j = 0; j < ny; j++)
         for (int i = 0; i < nx && n < max; i++, n++) {
@@ -500,15 +542,16 @@ TEST(ambient_room_reference)
         }
         char set[16];
         double aa;
-        int ar, ad, as;
-        if (line[0] == '#' || sscanf(line, "%15s %lf %d %d %d", set, &aa, &ar, &ad, &as) != 5)
+        int ab, ar, ad, as;
+        if (line[0] == '#' || sscanf(line, "%15s %d %lf %d %d %d", set, &ab, &aa, &ar,
+                                     &ad, &as) != 6)
             continue;
         double amb_lo, amb_hi, leak_lo, leak_hi;
         double amb = field_mean(line, 1, &amb_lo, &amb_hi);
         double leaks = field_mean(line, 2, &leak_lo, &leak_hi);
         int np = ref_points(set, pts, 1000);
         TrcROpts o;
-        opts(&o, 1, aa, ar, ad, as, 1e-4);
+        opts(&o, ab, aa, ar, ad, as, 1e-4);
         double ours = 0, our_leaks = 0;
         const int nseed = 2;
         for (int seed = 1; seed <= nseed; seed++) {
@@ -518,31 +561,26 @@ TEST(ambient_room_reference)
                 FAILF("trc_amb_new: %s", err.msg);
                 break;
             }
-            TrcRng rng;
-            trc_rng_seed(&rng, seed, 2);
-            long traced = 0;
-            for (int i = 0; i < np; i++) {
-                double n[3] = { 0, 0, 1 }, c[3] = { .5, .5, .5 }, acol[3] = { 0 };
-                trc_amb_multambient(a, &rng, c, pts[i], n, 1, block_room_fn,
-                                    block_room_leak, &traced, acol);
-            }
+            ours += (double)room_run(a, seed, (const double (*)[3])pts, np) / nseed;
             TrcAmbStats st;
             trc_amb_stats(a, &st);
-            ours += (double)traced / nseed;
             our_leaks += (double)st.leaktests / nseed;
             trc_amb_free(a);
         }
         rows++;
-        if (fabs(ours - amb) > 0.05*amb)
-            FAILF("%s -aa %g -ar %d -ad %d -as %d: %.0f ambient rays, rtrace %.0f (%.0f..%.0f)",
-                  set, aa, ar, ad, as, ours, amb, amb_lo, amb_hi);
+        /* a few records more or less is chance: allow Radiance's own
+        ** spread between runs twice over, plus 3 % */
+        double tol = 0.03*amb + 1.5*(amb_hi - amb_lo);
+        if (fabs(ours - amb) > tol)
+            FAILF("%s -ab %d -aa %g -ar %d -ad %d -as %d: %.0f ambient rays, rtrace %.0f (%.0f..%.0f)",
+                  set, ab, aa, ar, ad, as, ours, amb, amb_lo, amb_hi);
         if (our_leaks > 3*leak_hi + 5 || our_leaks < leak_lo/3 - 5)
-            FAILF("%s -aa %g -ar %d: %.1f leak tests, rtrace %.1f (%.0f..%.0f)",
-                  set, aa, ar, our_leaks, leaks, leak_lo, leak_hi);
-        tst_note(t, "%s -aa %g -ar %d -ad %d -as %d: ambient %+.1f %%, leak tests %.1f vs %.1f",
-                 set, aa, ar, ad, as, 100*(ours - amb)/amb, our_leaks, leaks);
+            FAILF("%s -ab %d -aa %g -ar %d: %.1f leak tests, rtrace %.1f (%.0f..%.0f)",
+                  set, ab, aa, ar, our_leaks, leaks, leak_lo, leak_hi);
+        tst_note(t, "%s -ab %d -aa %g -ar %d -ad %d -as %d: ambient %+.1f %%, leak tests %.1f vs %.1f",
+                 set, ab, aa, ar, ad, as, 100*(ours - amb)/amb, our_leaks, leaks);
     }
-    CHECK(rows >= 10);
+    CHECK(rows >= 13);
     free(txt);
 }
 
@@ -658,17 +696,9 @@ TEST(ambient_deterministic_and_af)
 /* Runs the first 30 "near" points of the room through cache a: rays traced. */
 static long near30(TrcAmb *a, uint64_t seed)
 {
-    static double pts[1000][3];
-    ref_points("near", pts, 1000);
-    TrcRng rng;
-    trc_rng_seed(&rng, seed, 3);
-    long traced = 0;
-    for (int i = 0; i < 30; i++) {
-        double n[3] = { 0, 0, 1 }, c[3] = { .5, .5, .5 }, acol[3] = { 0 };
-        trc_amb_multambient(a, &rng, c, pts[i], n, 1, block_room_fn, block_room_leak,
-                            &traced, acol);
-    }
-    return traced;
+    static double pts[30][3];
+    int np = ref_points("near30", pts, 30);
+    return room_run(a, seed, (const double (*)[3])pts, np);
 }
 
 /* The -af experiment of test/ref/ambient.sh: a file Radiance wrote loads

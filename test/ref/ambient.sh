@@ -60,27 +60,33 @@ awk 'BEGIN { for (j = 0; j < 12; j++) for (i = 0; i < 30; i++)
 echo "# ambient rays and leak tests of a counting rtrace, made by test/ref/ambient.sh"
 echo "# Radiance: $("$RADCBIN/rtrace" -version 2>&1 | head -1), commit ${RADCOMMIT:-unknown}"
 echo "# cube: $("$RADBIN/getinfo" -d room.oct | cut -d: -f2)"
-echo "# command: rtrace -h -ov -ab 1 -aa A -ar R -ad D -as S [-u-] room.oct < SET.txt"
-echo "# set aa ar ad as | ambient rays of $RUNS -u+ runs, then -u- | leak tests (shadow rays), same runs"
+echo "# command: rtrace -h -ov -ab B -aa A -ar R -ad D -as S [-u-] room.oct < SET.txt"
+echo "# set ab aa ar ad as | ambient rays of $RUNS -u+ runs, then -u- | leak tests (shadow rays), same runs"
+head -30 near.txt > near30.txt
+run() {         # set ab aa ar ad as
+    amb=""; shd=""
+    for k in $(seq 1 $RUNS) u; do
+        u=""; [ "$k" = u ] && u="-u-"
+        out=$("$RADCBIN/rtrace" $u -h -ov -ab $2 -aa $3 -ar $4 -ad $5 -as $6 room.oct \
+              < $1.txt 2>&1 >/dev/null | grep RCOUNT_KIND)
+        amb="$amb $(echo "$out" | sed 's/.*ambient= \([0-9]*\).*/\1/')"
+        shd="$shd $(echo "$out" | sed 's/.*shadow= \([0-9]*\).*/\1/')"
+        [ "$k" = u ] || sleep 1
+    done
+    echo "$* |$amb |$shd"
+}
 for set in grid near; do
     for s in ".1 256 1024 512" ".2 64 512 128" ".2 16 256 0" ".1 64 128 0" ".3 128 256 64"; do
-        set -- $s
-        amb=""; shd=""
-        for k in $(seq 1 $RUNS) u; do
-            u=""; [ "$k" = u ] && u="-u-"
-            out=$("$RADCBIN/rtrace" $u -h -ov -ab 1 -aa $1 -ar $2 -ad $3 -as $4 room.oct \
-                  < $set.txt 2>&1 >/dev/null | grep RCOUNT_KIND)
-            amb="$amb $(echo "$out" | sed 's/.*ambient= \([0-9]*\).*/\1/')"
-            shd="$shd $(echo "$out" | sed 's/.*shadow= \([0-9]*\).*/\1/')"
-            [ "$k" = u ] || sleep 1
-        done
-        echo "$set $1 $2 $3 $4 |$amb |$shd"
+        run $set 1 $s
     done
+done
+# two bounces: the walls' own records at level 1 (weight .5)
+for s in ".2 16 256 0" ".2 64 512 128" ".1 64 128 0"; do
+    run near30 2 $s
 done
 
 # -af: the first 30 near points twice with one ambient file (-u-, so
 # the file is reproducible); the second run should reuse every record.
-head -30 near.txt > near30.txt
 af() {
     "$RADCBIN/rtrace" -u- -h -ov -ab 1 -aa .2 -ar 16 -ad 256 -as 0 -af near30.amb room.oct \
         < near30.txt 2>&1 >/dev/null | grep RCOUNT_KIND | sed 's/.*ambient= \([0-9]*\).*/\1/'
