@@ -55,11 +55,11 @@ static int leak_ray(void *ctx, const double org[3], const double dir[3], double 
     return 0;
 }
 
-void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3])
+void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3], int back)
 {
     AmbCtx a = { rp, r };
     if (!rp->amb)
         return;
-    trc_amb_multambient(rp->amb, &rp->rng, coef, r->w.rop, n, r->rweight,
-                        ambient_ray, leak_ray, &a, r->col);
+    trc_amb_multambient_side(rp->amb, &rp->rng, coef, r->w.rop, n, back, r->rweight,
+                             ambient_ray, leak_ray, &a, r->col);
 }

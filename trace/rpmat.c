@@ -257,13 +257,13 @@ static void m_normal(TrcRP *rp, RpRay *r, const RadObj *m)
     if (nd.rdiff > RC_FTINY) {
         for (int i = 0; i < 3; i++)
             c[i] = nd.mcolor[i] * nd.rdiff + ((nd.specfl & SP_RBLT) ? nd.scolor[i] : 0);
-        rp_ambient(rp, r, c, nd.pnorm);
+        rp_ambient(rp, r, c, nd.pnorm, 0);
     }
     if (nd.tdiff > RC_FTINY) {
         double bn[3] = { -nd.pnorm[0], -nd.pnorm[1], -nd.pnorm[2] };
         for (int i = 0; i < 3; i++)
             c[i] = nd.mcolor[i] * ((nd.specfl & SP_TBLT) ? nd.trans : nd.tdiff);
-        rp_ambient(rp, r, c, bn);
+        rp_ambient(rp, r, c, bn, 1);
     }
     rp_direct(rp, r, norm_coef, &nd);
 }

@@ -93,8 +93,9 @@ void rp_direct(TrcRP *rp, RpRay *r, RpCoefFn coef, void *ctx);
 int  rp_direct_init(TrcRP *rp);     /* after rp->src is made; -1 out of memory */
 void rp_direct_free(TrcRP *rp);
 
-/* rpmat.c: ambient from one side of r's hit (Radiance's multambient). */
-void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3]);
+/* rpamb.c: ambient from one side of r's hit (Radiance's multambient);
+** back != 0 for the far side (diffuse transmission), n then pointing there. */
+void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3], int back);
 
 static inline double rp_smax(const double c[3])
 { return c[0] > c[1] ? (c[0] > c[2] ? c[0] : c[2]) : (c[1] > c[2] ? c[1] : c[2]); }
