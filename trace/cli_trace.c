@@ -14,7 +14,7 @@
 static const char usage_text[] =
 "usage: raycost trace [view options] [-x X -y Y] [-ab N] [-ad N] [-lr N] [-lw W]\n"
 "                     [-s seed] [-t threads] [-q] [-w] [--json] scene.oct|scene.rad\n"
-"                     [-o out.hdr|out.ppm|out.png]\n"
+"                     [-o out.hdr|out.ppm|out.png] [--cost-image cost.png|cost.hdr]\n"
 "\n"
 "Renders one ray per pixel (pixel centres) with a small ray tracer whose every\n"
 "ray -- primary, shadow, diffuse, specular, transmitted -- goes through the\n"
@@ -38,6 +38,8 @@ static const char usage_text[] =
 "--no-predict  skip the prediction (rays, seconds) printed beside the measured\n"
 "-o F   write the image: .hdr/.pic (Radiance RGBE, run-length), .unf (flat\n"
 "       RGBE), .ppm (tone-mapped P6), .png (tone-mapped)\n"
+"--cost-image F  write what each pixel's rays cost the walk (cells + tests, all\n"
+"       kinds), false-coloured on a log scale with a legend: .png or .hdr\n"
 "A .rad input is built in memory as oconv would (default -n 6 -r 16384).\n"
 "Patterns and textures are ignored; see docs/trace.md for what is shaded how.\n";
 
@@ -49,6 +51,8 @@ typedef struct Opts {
     const char *scene, *out;
     int    no_predict;              /* --no-predict */
     const struct CalTracePrediction *predicted;    /* made before rendering */
+    const char *cost_image;         /* --cost-image FILE */
+    const TrcCostScale *cost_scale; /* its scale, once written */
 } Opts;
 
 /* argv[i]'s integer value, from argv[i + 1]. */
@@ -129,6 +133,12 @@ static int parse(Opts *o, int argc, char **argv, RcErr *err)
             if (i + 1 >= argc)
                 return rc_fail(err, NULL, 0, "trace: -o needs a file name");
             o->out = argv[++i];
+        } else if (!strcmp(a, "--cost-image")) {
+            if (i + 1 >= argc || !trc_cost_image_type_known(argv[i + 1]))
+                return rc_fail(err, NULL, 0, "trace: --cost-image needs a .png or .hdr file");
+            if (trc_mpi_render)     /* rows travel without their costs */
+                return rc_fail(err, NULL, 0, "trace: --cost-image: not in the MPI build");
+            o->cost_image = argv[++i];
         } else if (!strcmp(a, "--no-predict")) {
             o->no_predict = 1;
         } else if (!strcmp(a, "-q")) {
@@ -247,6 +257,12 @@ static void report_json(FILE *fp, const Opts *o, const TrcRenderParams *rp,
         fprintf(fp, ",\n \"predicted\": {\"rays\": %.0f, \"calibrated\": %s, \"cpu_seconds\": %.6g}",
                 o->predicted->pred.rays.total, o->predicted->calibrated ? "true" : "false",
                 o->predicted->calibrated ? o->predicted->cpu_seconds : 0.0);
+    if (o->cost_scale) {
+        RcBuf b = { 0 };
+        trc_cost_scale_json(&b, o->cost_scale);
+        fprintf(fp, ",\n \"cost_image\": %s", b.s ? b.s : "null");
+        rc_buf_free(&b);
+    }
     fprintf(fp, "}\n");
 }
 
@@ -274,6 +290,9 @@ static void report_text(FILE *fp, const Opts *o, const TrcRenderParams *rp,
             res->wall > 0 ? all.rays / res->wall : 0.0);
     if (o->predicted)
         predicted_text(fp, o->predicted, res, &all);
+    if (o->cost_scale)
+        fprintf(fp, "  cost image: %s, cells + tests per pixel, log scale %g..%g, sum %.0f\n",
+                o->cost_image, o->cost_scale->lo, o->cost_scale->hi, o->cost_scale->sum);
 }
 
 static void command_line(RcBuf *b, int argc, char **argv)
@@ -291,6 +310,7 @@ static int run(const Opts *o, int argc, char **argv, RcErr *err)
     TrcRenderParams rp;
     TrcRenderResult res;
     TrcImage img = { 0, 0, NULL };
+    static TrcCostScale cost_scale;
     TrcScene *ts = NULL;
     TrcStage *st = NULL;
     OctTree *t;
@@ -325,8 +345,15 @@ static int run(const Opts *o, int argc, char **argv, RcErr *err)
             rc = 0;
             goto done;
         }
-    } else if (trc_render(st, &rp, &img, &res, err) < 0)
-        goto done;
+    } else {
+        if (o->cost_image
+            && !(rp.cost = rc_calloc((size_t)rp.xres * rp.yres, sizeof *rp.cost))) {
+            rc_fail(err, NULL, 0, "memory limit reached (cost image)");
+            goto done;
+        }
+        if (trc_render(st, &rp, &img, &res, err) < 0)
+            goto done;
+    }
     if (o->out) {
         RcBuf cmd = { 0 };
         command_line(&cmd, argc, argv);
@@ -335,12 +362,19 @@ static int run(const Opts *o, int argc, char **argv, RcErr *err)
         if (rc < 0)
             goto done;
     }
+    if (o->cost_image) {
+        if (trc_cost_image_write(rp.cost, rp.xres, rp.yres, o->cost_image, NULL,
+                                 &cost_scale, err) < 0)
+            goto done;
+        ((Opts *)o)->cost_scale = &cost_scale;
+    }
     if (o->json)
         report_json(stdout, o, &rp, &res, trc_stage_nsources(st));
     else
         report_text(stdout, o, &rp, &res, trc_stage_nsources(st));
     rc = 0;
 done:
+    rc_free(rp.cost);
     trc_image_free(&img);
     trc_stage_free(st);
     trc_scene_free(ts);

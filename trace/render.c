@@ -88,17 +88,35 @@ static int64_t total_rays(const TrcCounts *c)
     return n;
 }
 
-void trc_render_row(TrcShader *sh, const TrcRenderParams *p, int y, float *pix)
+/* What the walk has done for this shader so far: the cost image's unit. */
+static int64_t walk_work(const TrcCounts *c)
+{
+    int64_t n = 0;
+    for (int k = 0; k < TRC_NKINDS; k++)
+        n += c->k[k].cells + c->k[k].tests;
+    return n;
+}
+
+void trc_render_row_cost(TrcShader *sh, const TrcRenderParams *p, int y, float *pix,
+                         float *cost)
 {
     for (int x = 0; x < p->xres; x++) {
         double org[3], dir[3], col[3] = { 0, 0, 0 };
+        int64_t before = cost ? walk_work(&sh->cnt) : 0;
         trc_rng_seed(&sh->rng, p->seed, (uint64_t)y * p->xres + x + 1);
         if (trc_view_pixel_ray(&p->view, p->xres, p->yres, x, y, org, dir))
             trc_shade_primary(sh, org, dir, col);
         pix[3 * x] = (float)col[0];
         pix[3 * x + 1] = (float)col[1];
         pix[3 * x + 2] = (float)col[2];
+        if (cost)
+            cost[x] = (float)(walk_work(&sh->cnt) - before);
     }
+}
+
+void trc_render_row(TrcShader *sh, const TrcRenderParams *p, int y, float *pix)
+{
+    trc_render_row_cost(sh, p, y, pix, NULL);
 }
 
 static void *work(void *arg)
@@ -108,7 +126,9 @@ static void *work(void *arg)
     int y;
     int64_t before = 0;
     while ((y = atomic_fetch_add(&job->next_row, 1)) < job->img->yres) {
-        trc_render_row(&w->sh, job->p, y, job->img->pix + 3 * (size_t)y * job->img->xres);
+        float *cost = job->p->cost ? job->p->cost + (size_t)y * job->img->xres : NULL;
+        trc_render_row_cost(&w->sh, job->p, y, job->img->pix + 3 * (size_t)y * job->img->xres,
+                            cost);
         int64_t now = total_rays(&w->sh.cnt);
         atomic_fetch_add(&job->rays_done, (long long)(now - before));
         before = now;

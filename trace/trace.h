@@ -246,6 +246,9 @@ typedef struct TrcRenderParams {
     uint64_t seed;
     int     nthreads;               /* 0 = all cores */
     int     quiet;                  /* no progress line */
+    float  *cost;                   /* NULL, or xres*yres floats (row 0 = top)
+                                    ** the caller owns: trc_render puts each
+                                    ** pixel's cells + tests, all its rays, there */
 } TrcRenderParams;
 
 typedef struct TrcImage {
@@ -263,6 +266,9 @@ typedef struct TrcRenderResult {
 ** stream seeded from its position, so rows may be shaded anywhere (threads,
 ** MPI ranks) and the image stays the same. */
 void trc_render_row(TrcShader *sh, const TrcRenderParams *p, int y, float *pix);
+/* The same, and (cost not NULL) each pixel's cells + tests into cost[x]. */
+void trc_render_row_cost(TrcShader *sh, const TrcRenderParams *p, int y, float *pix,
+                         float *cost);
 int  trc_render(const TrcStage *st, const TrcRenderParams *p, TrcImage *img,
                 TrcRenderResult *res, RcErr *err);
 void trc_image_free(TrcImage *img);
@@ -324,5 +330,40 @@ void trc_ropts_default(TrcROpts *o, int renderer);
 int  trc_ropts_option(TrcROpts *o, int argc, char **argv, RcErr *err);
 /* After parsing: view set up, resolution adjusted (-pa), limits checked. */
 int  trc_ropts_finish(TrcROpts *o, RcErr *err);
+
+/* ==== the cost image (costimg.c) ======================================== */
+
+/* What each pixel's rays cost the walk -- cells entered plus objects
+** tested, all ray kinds, a float per pixel, row 0 = top (TrcRenderParams.cost)
+** -- false-coloured on a log scale with a legend at the left, like
+** Radiance's falsecolor.  The scale, found by trc_cost_scale(): */
+typedef struct TrcCostScale {
+    double lo, hi;                  /* legend ends, whole decades of cost per
+                                    ** pixel; cheaper pixels get lo's colour */
+    double sum, max;                /* over all pixels (sum: the image's total) */
+    long   zero;                    /* pixels that cost nothing: black */
+    int    magnify;                 /* each pixel drawn magnify x magnify */
+    int    legend;                  /* legend strip width (output pixels, left) */
+    int    width, height;           /* the picture written */
+} TrcCostScale;
+
+void trc_cost_scale(const float *cost, int xres, int yres, TrcCostScale *s);
+/* Palette position t in [0, 1] (lo .. hi, log) to a colour. */
+void trc_cost_palette(double t, unsigned char rgb[3]);
+/* The false-colour picture with its legend, s->width x s->height RGB
+** bytes, row 0 = top (rc_alloc'ed into *out). */
+int  trc_cost_picture(const float *cost, int xres, int yres, const TrcCostScale *s,
+                      unsigned char **out, RcErr *err);
+/* Find the scale (into *s) and write the picture: .png (8-bit RGB) or
+** .hdr/.pic (a Radiance picture of the same colours). */
+int  trc_cost_image_write(const float *cost, int xres, int yres, const char *path,
+                          const char *cmdline, TrcCostScale *s, RcErr *err);
+int  trc_cost_image_fwrite(const float *cost, int xres, int yres, FILE *fp, int hdr,
+                           const char *cmdline, TrcCostScale *s, RcErr *err);
+int  trc_cost_image_type_known(const char *path);
+/* The scale as one JSON object (no newline). */
+void trc_cost_scale_json(RcBuf *b, const TrcCostScale *s);
+/* An uncompressed PNG of w x h RGB bytes. */
+int  trc_png_write_rgb8(const unsigned char *rgb, int w, int h, FILE *fp);
 
 #endif
