@@ -22,7 +22,7 @@ typedef int (*CmdFn)(int argc, char **argv);
 #define CMD(name) extern int name##_main(int, char **) __attribute__((weak));
 CMD(cmd_check) CMD(cmd_xform) CMD(cmd_genbox) CMD(cmd_oconv) CMD(cmd_getinfo)
 CMD(cmd_estimate) CMD(cmd_rays) CMD(cmd_trace) CMD(cmd_calibrate)
-CMD(cmd_model) CMD(cmd_obj2mesh) CMD(cmd_study)
+CMD(cmd_model) CMD(cmd_obj2mesh) CMD(cmd_study) CMD(cmd_report)
 #undef CMD
 
 /* The one table: name, entry (NULL while its module is not linked in),
@@ -44,6 +44,7 @@ static const struct Cmd {
     { "model", cmd_model_main, "write one of the built-in test models (office, crate, ...)" },
     { "calibrate", cmd_calibrate_main, "fit the machine constants alpha and beta" },
     { "study", cmd_study_main, "reproduce the paper's validation figures" },
+    { "report", cmd_report_main, "the quote: one HTML page (and --json) of what a render costs" },
 };
 #define NCMDS (sizeof cmds / sizeof cmds[0])
 

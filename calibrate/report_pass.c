@@ -1,0 +1,153 @@
+/*
+** report_pass.c — what the quote measures rather than predicts: a
+** low-resolution pass of the quoted render (same view, same -ab -ad -lr
+** -lw, one ray per pixel as raycost trace renders) with each pixel's cost,
+** and the costliest regions of the octree from the cost map.
+*/
+#include <stdlib.h>
+#include <string.h>
+
+#include "calibrate/report.h"
+
+#define PASS_MIN_SIDE   8
+#define COST_MAP_RAYS   4096    /* raycost estimate --cost-map's default */
+
+/* The pass's size: the quoted view's aspect, at most pass_max on a side,
+** smaller while the predicted rays per pixel would take it past the
+** budget (an -ab 2 render costs thousands of rays a pixel). */
+static void pass_size(Report *r)
+{
+    const EstRenderOpts *o = &r->render;
+    double npix = (double)o->p.xres * o->p.yres;
+    double rpp = npix > 0 && o->pred.rays.total > 0 ? o->pred.rays.total / npix : 1;
+    int side = r->pass_max;
+    for (;;) {
+        r->pass_x = r->pass_y = side;
+        trc_view_resolution(&o->view, &r->pass_x, &r->pass_y);
+        if ((double)r->pass_x * r->pass_y * rpp <= r->pass_budget || side <= PASS_MIN_SIDE)
+            break;
+        side = side * 3 / 4 > PASS_MIN_SIDE ? side * 3 / 4 : PASS_MIN_SIDE;
+    }
+}
+
+/* Run write(fp) into a scratch file and append the bytes to b in base64. */
+static int to_base64(RcBuf *b, int (*write)(void *ctx, FILE *fp), void *ctx, RcErr *err)
+{
+    FILE *fp = tmpfile();
+    unsigned char *d;
+    long n;
+    if (!fp)
+        return rc_fail(err, NULL, 0, "cannot make a scratch file for the pictures");
+    if (write(ctx, fp) < 0 || fflush(fp) != 0 || (n = ftell(fp)) < 0) {
+        fclose(fp);
+        return rc_fail(err, NULL, 0, "cannot write the pictures");
+    }
+    rewind(fp);
+    if (!(d = rc_alloc((size_t)n + 1))) {
+        fclose(fp);
+        return rc_fail(err, NULL, 0, "memory limit reached (pictures)");
+    }
+    if (fread(d, 1, (size_t)n, fp) != (size_t)n) {
+        rc_free(d);
+        fclose(fp);
+        return rc_fail(err, NULL, 0, "cannot read the pictures back");
+    }
+    fclose(fp);
+    rpt_base64(b, d, (size_t)n);
+    rc_free(d);
+    return 0;
+}
+
+typedef struct PassOut {
+    const TrcImage *img;
+    const float    *cost;
+    TrcCostScale   *scale;
+    RcErr          *err;
+} PassOut;
+
+static int write_picture(void *ctx, FILE *fp)
+{
+    return trc_png_write(((PassOut *)ctx)->img, fp);
+}
+
+static int write_cost(void *ctx, FILE *fp)
+{
+    PassOut *p = ctx;
+    return trc_cost_image_fwrite(p->cost, p->img->xres, p->img->yres, fp, 0, NULL, p->scale,
+                                 p->err);
+}
+
+int rpt_pass(Report *r, RcErr *err)
+{
+    const EstRender *q = &r->render.p;
+    TrcShadeParams sp = { q->ab, q->ad, q->lr, q->lw };
+    TrcRenderParams rp;
+    TrcImage img = { 0, 0, NULL };
+    TrcScene *ts = NULL;
+    TrcStage *st = NULL;
+    int rc = -1;
+    pass_size(r);
+    memset(&rp, 0, sizeof rp);
+    rp.view = r->render.view;
+    rp.xres = r->pass_x;
+    rp.yres = r->pass_y;
+    rp.seed = 1;                /* raycost trace's default */
+    rp.quiet = 1;
+    if (!(rp.cost = rc_calloc((size_t)rp.xres * rp.yres, sizeof *rp.cost))) {
+        rc_fail(err, NULL, 0, "memory limit reached (pass)");
+        goto done;
+    }
+    if (!(ts = trc_scene_new(r->tree, err)) || !(st = trc_stage_new(ts, &sp, err)))
+        goto done;
+    if (trc_render(st, &rp, &img, &r->pass, err) < 0)
+        goto done;
+    {
+        PassOut po = { &img, rp.cost, &r->cost_scale, err };
+        if (to_base64(&r->png_picture, write_picture, &po, err) < 0
+            || to_base64(&r->png_cost, write_cost, &po, err) < 0)
+            goto done;
+    }
+    rc = 0;
+done:
+    trc_image_free(&img);
+    rc_free(rp.cost);
+    trc_stage_free(st);
+    trc_scene_free(ts);
+    return rc;
+}
+
+/* ---- the costliest regions ------------------------------------------------ */
+
+static int by_load(const void *a, const void *b)
+{
+    double x = ((const EstCell *)a)->load, y = ((const EstCell *)b)->load;
+    return x < y ? 1 : x > y ? -1 : 0;
+}
+
+int rpt_regions(Report *r, RcErr *err)
+{
+    EstCostMap m;
+    memset(&m, 0, sizeof m);
+    if (est_costmap_build(r->tree, r->region_depth, &m, err) < 0
+        || est_costmap_blocked(r->tree, &m, COST_MAP_RAYS, err) < 0) {
+        est_costmap_free(&m);
+        return -1;
+    }
+    r->nrows = m.ncell;
+    qsort(m.cell, (size_t)m.ncell, sizeof *m.cell, by_load);
+    for (long i = 0; i < m.ncell && r->nregion < RPT_MAXREGIONS; i++) {
+        RptRegion *g = &r->region[r->nregion];
+        double c[3];
+        if (!(m.cell[i].load > 0))
+            break;
+        g->cell = m.cell[i];
+        g->share = m.load > 0 ? m.cell[i].load / m.load : 0;
+        for (int k = 0; k < 3; k++)
+            c[k] = g->cell.org[k] + 0.5 * g->cell.size;
+        g->seen = trc_view_locate(&r->render.view, c, &g->x, &g->y)
+                  && g->x >= 0 && g->x <= 1 && g->y >= 0 && g->y <= 1;
+        r->nregion++;
+    }
+    est_costmap_free(&m);
+    return 0;
+}
