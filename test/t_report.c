@@ -1,0 +1,431 @@
+/*
+** t_report.c — the cost image and the quote (`raycost report`).
+**
+** The cost image must agree with the counts: its pixels sum to the cells
+** and tests the trace counted, and its colours read back (through the
+** palette) to about that sum.  The quote is opened in a real headless
+** browser (Debian's chromium; skipped by name when it is absent): no
+** console message at all (the page's content security policy makes any
+** request for something from elsewhere one), every number in the
+** rendered DOM equal to its JSON twin and its text a rounding of it, and a
+** screenshot that is not one colour.  The commands the quote lists give
+** its numbers again.
+*/
+#include "test/tst.h"
+#include "test/t_report_png.h"
+#include "calibrate/calibrate.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* A room (genbox, inward), a ball, a lamp, a mirror, a glass pane, and a
+** degenerate polygon the check warns about. */
+static const char room_rad[] =
+    "void light lamp 0 0 3 60 60 60\n"
+    "lamp sphere bulb 0 0 4 1.5 1.5 1.8 0.1\n"
+    "void plastic grey 0 0 5 .6 .6 .6 0 0\n"
+    "void plastic red 0 0 5 .7 .1 .1 0 0\n"
+    "void mirror glossy 0 0 3 .8 .8 .8\n"
+    "void glass pane 0 0 3 .9 .9 .9\n"
+    "!genbox grey room 3 3 2 -i\n"
+    "red sphere ball 0 0 4 1.2 1.6 0.4 0.4\n"
+    "red sphere ball2 0 0 4 2.2 2.0 0.3 0.3\n"
+    "glossy polygon wallmirror 0 0 12 0.01 0.5 0.3 0.01 2.5 0.3 0.01 2.5 1.5 0.01 0.5 1.5\n"
+    "pane polygon window 0 0 12 1 0.6 0.2 2 0.6 0.2 2 0.6 1.0 1 0.6 1.0\n"
+    "grey polygon flat 0 0 9 0 0 0 1 1 1 2 2 2\n";
+
+static const char room_view[] = "-vp 2.8 0.2 1.2 -vd -1 1 -0.25 -vu 0 0 1 -vh 60 -vv 45";
+
+/* A calibration file of made-up constants (the page shows them as given). */
+static const char calib_json[] =
+    "{\n  \"machine\": \"test-box\",\n  \"created\": 0,\n  \"alpha\": 2e-07,\n"
+    "  \"beta\": 3e-07,\n  \"r2\": 0.95,\n  \"loo_mape\": 12.5,\n  \"a_cells\": 1e-07,\n"
+    "  \"b_tests\": 2e-07,\n  \"c_ray\": 1e-06,\n  \"loo_mape_counts\": 8.25,\n"
+    "  \"r2_counts\": 0.97,\n  \"runs\": 10\n}\n";
+
+static const char *tmp_file(const char *name, const char *text)
+{
+    static char path[8][600];
+    static int k;
+    char *p = path[k++ % 8];
+    snprintf(p, 600, "%s/%s", tst_tmpdir(), name);
+    if (text) {
+        FILE *fp = fopen(p, "w");
+        if (fp) {
+            fputs(text, fp);
+            fclose(fp);
+        }
+    }
+    return p;
+}
+
+static double json_num(const char *json, const char *key)
+{
+    double v = NAN;
+    if (!json || !rc_json_number(json, key, &v))
+        return NAN;
+    return v;
+}
+
+/* ---- the per-pixel cost of the render loop ------------------------------- */
+
+static int render_room_quietly(int nthreads, float *cost, TrcRenderResult *res, RcErr *err)
+{
+    RadScene *sc = rad_scene_new(NULL);
+    OctTree *t = NULL;
+    OctParams op;
+    TrcScene *ts = NULL;
+    TrcStage *st = NULL;
+    TrcShadeParams sp = { 1, 16, 7, 2e-3 };
+    TrcRenderParams rp;
+    TrcImage img = { 0, 0, NULL };
+    int rc = -1;
+    oct_params_default(&op);
+    if (!sc || rad_read_text(sc, "room.rad", ".", room_rad, sizeof room_rad - 1, err) < 0) {
+        rad_scene_free(sc);
+        return -1;
+    }
+    if (oct_build(&t, sc, &op, err) < 0)
+        return -1;
+    memset(&rp, 0, sizeof rp);
+    if (cal_view_parse(&rp.view, room_view, err) < 0)
+        goto done;
+    rp.xres = 40;
+    rp.yres = 30;
+    rp.seed = 7;
+    rp.nthreads = nthreads;
+    rp.quiet = 1;
+    rp.cost = cost;
+    if ((ts = trc_scene_new(t, err)) && (st = trc_stage_new(ts, &sp, err)))
+        rc = trc_render(st, &rp, &img, res, err);
+done:
+    trc_image_free(&img);
+    trc_stage_free(st);
+    trc_scene_free(ts);
+    oct_free(t);
+    return rc;
+}
+
+/* The degenerate polygon's warning is meant. */
+static int render_room(int nthreads, float *cost, TrcRenderResult *res, RcErr *err)
+{
+    int rc;
+    rc_set_warnings(0);
+    rc = render_room_quietly(nthreads, cost, res, err);
+    rc_set_warnings(1);
+    return rc;
+}
+
+/* Each pixel's cost is the cells + tests of its rays: the image sums to
+** the counters' totals, whatever the thread count, pixel for pixel. */
+TEST(report_cost_pixels_sum_to_counts)
+{
+    enum { N = 40 * 30 };
+    static float c1[N], c2[N];
+    TrcRenderResult r1, r2;
+    RcErr err = { 0 };
+    double s1 = 0, total = 0;
+    long diffuse = 0, same = 0;
+    if (render_room(1, c1, &r1, &err) < 0 || render_room(2, c2, &r2, &err) < 0) {
+        FAILF("render: %s", err.msg);
+        return;
+    }
+    for (int k = 0; k < TRC_NKINDS; k++)
+        total += (double)(r1.cnt.k[k].cells + r1.cnt.k[k].tests);
+    diffuse = (long)r1.cnt.k[TRC_K_DIFFUSE].rays;
+    for (int i = 0; i < N; i++) {
+        s1 += c1[i];
+        same += c1[i] == c2[i];
+    }
+    CHECK(diffuse > 0);                 /* all kinds are in: -ab 1 */
+    CHECK(r1.cnt.k[TRC_K_SHADOW].rays > 0 && r1.cnt.k[TRC_K_SPECULAR].rays > 0);
+    CHECK_EQ_INT((long long)s1, (long long)total);
+    CHECK_EQ_INT(same, N);
+    tst_note(t, "%.0f cells + tests over %d pixels", total, N);
+}
+
+/* ---- raycost trace --cost-image ------------------------------------------ */
+
+static int palette_index(const unsigned char *c, const unsigned char pal[][3], int n)
+{
+    int best = -1;
+    long bestd = 1L << 30;
+    for (int i = 0; i < n; i++) {
+        long d = 0;
+        for (int k = 0; k < 3; k++)
+            d += (long)(c[k] - pal[i][k]) * (c[k] - pal[i][k]);
+        if (d < bestd) {
+            bestd = d;
+            best = i;
+        }
+    }
+    return bestd <= 12 ? best : -1;
+}
+
+/* The PNG read back through the palette: each image pixel's cost to
+** within the palette's steps, so the colours sum to the counts (3 %). */
+static void check_cost_png(Tst *t, const char *png, const char *json)
+{
+    enum { NPAL = 2048 };
+    static unsigned char pal[NPAL][3];
+    double lo = json_num(json, "lo"), hi = json_num(json, "hi"), sum = 0;
+    double cells = json_num(json, "cells"), tests = json_num(json, "tests");
+    int m = (int)json_num(json, "magnify"), leg = (int)json_num(json, "legend_width");
+    int xres = (int)json_num(json, "xres"), yres = (int)json_num(json, "yres");
+    int w, h, unread = 0;
+    size_t n;
+    unsigned char *bytes = (unsigned char *)tst_slurp(png, &n), *rgb = NULL;
+    CHECK_EQ_INT((long long)json_num(json, "sum"), (long long)(cells + tests));
+    if (!bytes || tp_png_read(bytes, n, &rgb, &w, &h) < 0) {
+        FAILF("%s: not a PNG we can read", png);
+        free(bytes);
+        return;
+    }
+    CHECK_EQ_INT(w, (int)json_num(json, "width"));
+    CHECK_EQ_INT(h, (int)json_num(json, "height"));
+    CHECK_EQ_INT(w, leg + xres * m);
+    for (int i = 0; i < NPAL; i++)
+        trc_cost_palette((double)i / (NPAL - 1), pal[i]);
+    for (int y = 0; y < yres; y++)
+        for (int x = 0; x < xres; x++) {
+            const unsigned char *c = rgb + 3 * ((size_t)(y * m) * w + leg + x * m);
+            int i;
+            if (!c[0] && !c[1] && !c[2])
+                continue;               /* black: cost 0 */
+            if ((i = palette_index(c, pal, NPAL)) < 0) {
+                unread++;
+                continue;
+            }
+            sum += lo * pow(hi / lo, (double)i / (NPAL - 1));
+        }
+    CHECK_EQ_INT(unread, 0);
+    if (!(fabs(sum - (cells + tests)) <= 0.03 * (cells + tests)))
+        FAILF("colours sum to %.0f, the trace counted %.0f cells + tests", sum, cells + tests);
+    /* the legend: its bar runs from the top colour down to the bottom one */
+    {
+        int bx = 8;
+        const unsigned char *top = rgb + 3 * ((size_t)25 * w + bx);
+        const unsigned char *bot = rgb + 3 * ((size_t)(h - 10) * w + bx);
+        CHECK(palette_index(top, pal, NPAL) > NPAL * 9 / 10);
+        CHECK(palette_index(bot, pal, NPAL) >= 0 && palette_index(bot, pal, NPAL) < NPAL / 10);
+    }
+    tst_note(t, "colours sum to %.0f, counts %.0f", sum, cells + tests);
+    free(rgb);
+    free(bytes);
+}
+
+TEST(report_trace_cost_image)
+{
+    const char *scene = tmp_file("room.rad", room_rad), *png = tmp_file("cost.png", NULL);
+    const char *hdr = tmp_file("cost.hdr", NULL);
+    char cmd[4096], *out = NULL, *err = NULL, *txt;
+    size_t n;
+    snprintf(cmd, sizeof cmd, "%s trace %s -x 48 -y 36 -ab 1 -ad 8 -q --no-predict "
+             "--cost-image '%s' --json '%s'", tst_raycost(), room_view, png, scene);
+    if (tst_run(cmd, &out, NULL, &err) != 0) {
+        FAILF("%s: %s", cmd, err ? err : "");
+    } else {
+        CHECK(strstr(out, "\"cost_image\": {") != NULL);
+        check_cost_png(t, png, out);
+    }
+    free(out);
+    free(err);
+    snprintf(cmd, sizeof cmd, "%s trace %s -x 48 -y 36 -q --no-predict --cost-image '%s' "
+             "--json '%s'", tst_raycost(), room_view, hdr, scene);
+    if (tst_run(cmd, &out, NULL, NULL) == 0) {
+        char res[64];
+        snprintf(res, sizeof res, "\n-Y %d +X %d\n", (int)json_num(out, "height"),
+                 (int)json_num(out, "width"));
+        txt = tst_slurp(hdr, &n);
+        CHECK(txt && n > 10 && !memcmp(txt, "#?RADIANCE", 10) && strstr(txt, res));
+        free(txt);
+    } else
+        FAILF("%s failed", cmd);
+    free(out);
+    snprintf(cmd, sizeof cmd, "%s trace %s -q --cost-image x.jpg '%s'", tst_raycost(), room_view,
+             scene);
+    CHECK(tst_run(cmd, NULL, NULL, &err) == 1 && err && strstr(err, "--cost-image"));
+    free(err);
+}
+
+/* ---- the quote -------------------------------------------------------------- */
+
+/* Run raycost report on the room: page and twin.  Returns the JSON or NULL. */
+static char *make_quote(Tst *t, const char *input, const char *html, const char *extra)
+{
+    const char *calib = tmp_file("quote-calib.json", calib_json);
+    char cmd[4096], *out = NULL, *err = NULL;
+    snprintf(cmd, sizeof cmd, "cd '%s' && %s report -c '%s' %s -x 320 -y 240 -ab 1 -ad 16 "
+             "--pass-x 48 %s '%s' -o '%s' --json", tst_tmpdir(), tst_raycost(), calib,
+             room_view, extra, input, html);
+    if (tst_run(cmd, &out, NULL, &err) != 0) {
+        FAILF("%s: %s", cmd, err ? err : "");
+        free(out);
+        out = NULL;
+    }
+    free(err);
+    return out;
+}
+
+/* The number a text like "14 M", "2.3 h", "0.42", "8.3 %" stands for, and
+** half a step of its last digit (what rounding may have taken off). */
+static int read_human(const char *s, double *v, double *half)
+{
+    static const struct { const char *u; double f; } units[] = {
+        { " k", 1e3 }, { " M", 1e6 }, { " G", 1e9 }, { " T", 1e12 }, { " s", 1 },
+        { " min", 60 }, { " h", 3600 }, { " d", 86400 }, { " %", 1 }, { "", 1 }
+    };
+    char *end;
+    const char *dot;
+    int dec = 0;
+    *v = strtod(s, &end);
+    if (end == s)
+        return 0;
+    if ((dot = memchr(s, '.', (size_t)(end - s))))
+        dec = (int)(end - dot - 1);
+    for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
+        if (!strcmp(end, units[i].u)) {
+            *v *= units[i].f;
+            *half = 0.5 * pow(10, -dec) * units[i].f;
+            return 1;
+        }
+    return 0;
+}
+
+/* Every <span ... data-key="K" data-value="V">TEXT</span> of the DOM:
+** V equals the twin's figures.K, TEXT reads as V rounded.  Returns how
+** many there were; keys seen go into seen (comma separated). */
+static int check_dom_numbers(Tst *t, const char *dom, const char *json, char *seen, size_t nseen)
+{
+    const char *p = dom, *fig = json ? strstr(json, "\"figures\"") : NULL;
+    int n = 0;
+    snprintf(seen, nseen, ",");
+    while ((p = strstr(p, "data-key=\""))) {
+        char key[64], text[64];
+        double v, jv, hv, half;
+        const char *q = p + 10, *e = strchr(q, '"'), *dv, *gt, *lt;
+        p = q;
+        if (!e || (size_t)(e - q) >= sizeof key)
+            break;
+        snprintf(key, sizeof key, "%.*s", (int)(e - q), q);
+        if (!(dv = strstr(e, "data-value=\"")) || !(gt = strchr(e, '>')) || dv > gt
+            || !(lt = strchr(gt, '<'))) {
+            FAILF("%s: no data-value or text", key);
+            continue;
+        }
+        v = strtod(dv + 12, NULL);
+        snprintf(text, sizeof text, "%.*s", (int)(lt - gt - 1), gt + 1);
+        jv = fig ? json_num(fig, key) : NAN;
+        if (!(v == jv || fabs(v - jv) <= 1e-12 * fabs(jv)))
+            FAILF("%s: page %.17g, JSON %.17g", key, v, jv);
+        if (!read_human(text, &hv, &half))
+            FAILF("%s: text '%s' is not a number with a unit", key, text);
+        else if (!(fabs(hv - v) <= half * (1 + 1e-9) + 1e-12 * fabs(v)))
+            FAILF("%s: text '%s' is not %.17g rounded", key, text, v);
+        if (strlen(seen) + strlen(key) + 2 < nseen) {
+            strcat(seen, key);
+            strcat(seen, ",");
+        }
+        n++;
+    }
+    return n;
+}
+
+/* chromium, if installed: the path, else NULL. */
+static const char *chromium(void)
+{
+    static const char *const names[] = { "/usr/bin/chromium", "/usr/bin/chromium-browser" };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (access(names[i], X_OK) == 0)
+            return names[i];
+    return NULL;
+}
+
+static const char browser_flags[] = "--headless --no-sandbox --disable-gpu --hide-scrollbars "
+    "--no-first-run --disable-extensions --user-data-dir=";
+
+/* Distinct colours of a PNG (counted up to `cap`); -1 if unreadable. */
+static int png_colours(const char *path, int cap, int *w, int *h)
+{
+    size_t n;
+    unsigned char *d = (unsigned char *)tst_slurp(path, &n), *rgb = NULL;
+    int found = 0;
+    static unsigned seen[4096];
+    if (!d || tp_png_read(d, n, &rgb, w, h) < 0) {
+        free(d);
+        return -1;
+    }
+    for (size_t i = 0; i < (size_t)*w * *h && found < cap && found < 4096; i++) {
+        unsigned c = (unsigned)rgb[3 * i] << 16 | (unsigned)rgb[3 * i + 1] << 8 | rgb[3 * i + 2];
+        int k;
+        for (k = 0; k < found && seen[k] != c; k++)
+            ;
+        if (k == found)
+            seen[found++] = c;
+    }
+    free(rgb);
+    free(d);
+    return found;
+}
+
+TEST(report_page_in_browser)
+{
+    const char *br = chromium(), *scene = tmp_file("room.rad", room_rad);
+    const char *html = tmp_file("quote.html", NULL), *shot = tmp_file("quote-shot.png", NULL);
+    char cmd[4096], seen[2048], *json, *dom = NULL, *log = NULL;
+    static const char *const keys[] = {
+        "cpu_seconds", "core_hours", "cpu_seconds_low", "cpu_seconds_high", "loo_error_percent",
+        "rays", "rays_shadow", "rays_diffuse", "Ct", "tests_per_ray", "depth_avg", "pass_rays",
+        "cost_image_sum", "pass_cost", "region_1_share", "check_warnings"
+    };
+    int n, w, h, colours;
+    if (!br) {
+        tst_skip(t, "chromium not installed (apt-get install chromium)");
+        return;
+    }
+    if (!(json = make_quote(t, scene, html, "")))
+        return;
+    snprintf(cmd, sizeof cmd, "%s %s'%s/chr' --enable-logging=stderr --v=0 --dump-dom 'file://%s'",
+             br, browser_flags, tst_tmpdir(), html);
+    if (tst_run(cmd, &dom, NULL, &log) != 0 || !dom || !strstr(dom, "</html>")) {
+        FAILF("%s: no DOM", cmd);
+        goto done;
+    }
+    /* a console line would be a script error or a blocked request */
+    if (log && strstr(log, ":CONSOLE"))
+        FAILF("console messages: %s", strstr(log, ":CONSOLE"));
+    n = check_dom_numbers(t, dom, json, seen, sizeof seen);
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+        char k[80];
+        snprintf(k, sizeof k, ",%s,", keys[i]);
+        if (!strstr(seen, k))
+            FAILF("no %s in the page", keys[i]);
+    }
+    /* the cost image agrees with the counts, and the warning is listed */
+    CHECK(json_num(json, "cost_image_sum") == json_num(json, "pass_cost"));
+    CHECK(json_num(json, "check_warnings") >= 1);
+    CHECK(strstr(dom, "flat") != NULL);
+    CHECK(strstr(dom, "test-box") != NULL);
+    CHECK(strstr(dom, "data:image/png;base64,") != NULL);
+    free(log);
+    log = NULL;
+    snprintf(cmd, sizeof cmd, "%s %s'%s/chr' --window-size=1000,1600 --screenshot='%s' "
+             "'file://%s'", br, browser_flags, tst_tmpdir(), shot, html);
+    if (tst_run(cmd, NULL, NULL, &log) != 0) {
+        FAILF("%s failed", cmd);
+        goto done;
+    }
+    colours = png_colours(shot, 200, &w, &h);
+    CHECK_EQ_INT(w, 1000);
+    CHECK(colours >= 200);              /* text, charts, the two pictures */
+    tst_note(t, "%d numbers checked in the DOM; screenshot %d x %d, %s%d colours", n, w, h,
+             colours >= 200 ? ">= " : "", colours);
+done:
+    free(json);
+    free(dom);
+    free(log);
+}
