@@ -336,3 +336,10 @@ void trc_cost_scale_json(RcBuf *b, const TrcCostScale *s)
                   "\"width\": %d, \"height\": %d}", s->lo, s->hi, s->sum, s->max, s->zero,
                   s->magnify, s->legend, s->width, s->height);
 }
+
+int trc_cost_image_write_file(const float *cost, int xres, int yres, const char *path,
+                              RcErr *err)
+{
+    TrcCostScale s;
+    return trc_cost_image_write(cost, xres, yres, path, NULL, &s, err);
+}
