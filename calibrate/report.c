@@ -25,8 +25,9 @@ static const char usage_text[] =
 "  -n N -r N -b x y z s -f   oconv's options, for scene files\n"
 "  --blocking=box|area|paper  as raycost estimate\n"
 "  -c FILE          calibration file (default: calibrate's)\n"
-"  -x X -y Y -ab N -ad N -lr N -lw W -t N   the render quoted (raycost trace's\n"
-"                   options and defaults)\n"
+"  rpict's options  the render quoted (-x -y -ab -aa -ad -ps -dt ..., rpict's\n"
+"                   defaults), as raycost estimate and raycost trace read them\n"
+"  --mini           quote raycost trace --mini instead (-x -y -ab -ad -lr -lw -t)\n"
 "  -vp -vd -vu -vh -vv -vt -vf ...  its view; none: Radiance rad's default\n"
 "                   view X of the octree cube\n"
 "  --pass-x N       largest side of the low-resolution pass (default 64)\n"
@@ -78,6 +79,23 @@ static int count_option(const char *s, const char *v, int lo, int *out, RcErr *e
     return rc_int_option(s, v, lo, 1 << 30, out, err);
 }
 
+/* A render option (raycost estimate's reading of it), kept as given for
+** the commands.  Words consumed, 0 if not one, -1 if bad. */
+static int render_option(Report *r, int argc, char **argv, int i)
+{
+    int k = est_render_parse(&r->render, argc, argv, i);
+    size_t n = strlen(r->render_args);
+    if (k <= 0 || !strcmp(argv[i], "--mini"))
+        return k;
+    for (int j = 0; j < k && n < sizeof r->render_args - 1; j++) {
+        RcBuf w = { 0 };
+        rad_quote_word(&w, argv[i + j]);
+        n += snprintf(r->render_args + n, sizeof r->render_args - n, " %s", w.s ? w.s : "");
+        rc_buf_free(&w);
+    }
+    return k;
+}
+
 static int parse(Report *r, int argc, char **argv, RcErr *err)
 {
     int i, k, v;
@@ -122,15 +140,9 @@ static int parse(Report *r, int argc, char **argv, RcErr *err)
             if (k < 0)
                 return -1;
             i += k - 1;
-        } else if ((k = est_render_parse(&r->render, argc, argv, i)) != 0) {
+        } else if ((k = render_option(r, argc, argv, i)) != 0) {
             if (k < 0)
                 return rc_fail(err, NULL, 0, "bad %s", s);
-            if (s[1] == 'v') {          /* kept as given, for the commands */
-                size_t n = strlen(r->view_args);
-                for (int j = 0; j < k && n < sizeof r->view_args - 1; j++)
-                    n += snprintf(r->view_args + n, sizeof r->view_args - n, " %s",
-                                  argv[i + j]);
-            }
             i += k - 1;
         } else {
             return rc_fail(err, NULL, 0, "unknown option %s (try -h)", s);
@@ -184,32 +196,88 @@ static int default_view(Report *r, RcErr *err)
 {
     const OctTree *t = r->tree;
     double c[3], s = t->size;
+    char text[256], *word[24], *save = NULL;
+    int n = 0;
     for (int k = 0; k < 3; k++)
         c[k] = t->org[k] + 0.5 * s;
-    snprintf(r->view_args, sizeof r->view_args,
-             " -vtv -vp %.3g %.3g %.3g -vd %.3g 0 0 -vu 0 0 1 -vh 45 -vv 45",
+    snprintf(text, sizeof text, "-vtv -vp %.3g %.3g %.3g -vd %.3g 0 0 -vu 0 0 1 -vh 45 -vv 45",
              c[0] + 2 * s, c[1], c[2], -s);
+    for (char *w = strtok_r(text, " ", &save); w && n < 24; w = strtok_r(NULL, " ", &save))
+        word[n++] = w;
+    for (int i = 0, k; i < n; i += k)
+        if ((k = render_option(r, n, word, i)) <= 0)
+            return rc_fail(err, NULL, 0, "the default view: bad %s", word[i]);
     r->default_view = 1;
-    r->render.have_view = r->render.on = 1;
-    return cal_view_parse(&r->render.view, r->view_args, err);
+    return 0;
 }
 
-/* The machine's name, as the calibration file records it. */
-static void machine_name(Report *r)
+/* The machine's name, as the mini tracer's calibration file records it. */
+static void machine_name(const char *path, char *buf, size_t n)
 {
     RcBuf b = { 0 };
     RcErr e;
     const char *p;
-    snprintf(r->machine, sizeof r->machine, "unknown");
-    if (!r->render.have_fit || rc_buf_read_file(&b, r->render.fitpath, &e) < 0 || !b.s) {
+    snprintf(buf, n, "unknown");
+    if (rc_buf_read_file(&b, path, &e) < 0 || !b.s) {
         rc_buf_free(&b);
         return;
     }
-    if ((p = strstr(b.s, "\"machine\"")) && (p = strchr(p + 9, '"'))) {
-        size_t n = strcspn(p + 1, "\"\n");
-        snprintf(r->machine, sizeof r->machine, "%.*s", (int)n, p + 1);
-    }
+    if ((p = strstr(b.s, "\"machine\"")) && (p = strchr(p + 9, '"')))
+        snprintf(buf, n, "%.*s", (int)strcspn(p + 1, "\"\n"), p + 1);
     rc_buf_free(&b);
+}
+
+static void quote_mini(Report *r)
+{
+    const EstRenderOpts *o = &r->render;
+    RptQuote *q = &r->q;
+    q->xres = o->p.xres;
+    q->yres = o->p.yres;
+    for (int k = 0; k < TRC_NKINDS; k++)
+        q->rays[k] = o->pred.rays.rays[k];
+    q->total = o->pred.rays.total;
+    q->nsources = o->pred.rays.nsources;
+    q->timed = o->have_fit;
+    q->cpu = o->cpu_seconds;
+    q->lo = q->cpu * (1 - o->pred.rel_err);
+    q->hi = q->cpu * (1 + o->pred.rel_err);
+    q->range_percent = 100 * o->pred.rel_err;
+    q->loo_percent = o->pred.cpu_seconds_counts > 0 ? o->fit.loo_mape_counts : o->fit.loo_mape;
+    q->threads = o->nthreads;
+    q->wall = o->wall_seconds;
+    q->runs = o->fit.nruns;
+    snprintf(q->renderer, sizeof q->renderer, "raycost trace --mini (mini ray tracer, "
+             "Radiance-exact octree walk)");
+    if (q->timed)
+        machine_name(o->fitpath, q->machine, sizeof q->machine);
+    snprintf(q->form, sizeof q->form, "%s", o->form ? o->form : "");
+}
+
+static void quote_rpict(Report *r)
+{
+    const EstRenderOpts *o = &r->render;
+    RptQuote *q = &r->q;
+    q->xres = o->ro.xres;
+    q->yres = o->ro.yres;
+    for (int k = 0; k < TRC_NKINDS; k++)
+        q->rays[k] = o->rpred.rays[k];
+    q->total = o->rpred.total;
+    q->nsources = o->rpred.nsources;
+    q->timed = o->rfit.ok;
+    q->cpu = o->cpu_seconds;
+    q->lo = o->cpu_range[0];
+    q->hi = o->cpu_range[1];
+    q->range_percent = q->cpu > 0 ? 100 * (q->hi - q->cpu) / q->cpu : 0;
+    q->loo_percent = 100 * o->rfit.loo_mape;
+    q->threads = 1;                 /* rpict is one process */
+    q->wall = q->cpu;
+    q->runs = o->rfit.nruns;
+    snprintf(q->renderer, sizeof q->renderer, "%s", o->rfit.renderer[0] ? o->rfit.renderer
+                                                                         : "rpict");
+    snprintf(q->machine, sizeof q->machine, "%s", o->rfit.machine[0] ? o->rfit.machine
+                                                                     : "unknown");
+    snprintf(q->form, sizeof q->form, "c0 + c_ray rays + c_cell cells + c_test tests + "
+             "c_record records, fitted on this machine's rpict");
 }
 
 static int gather(Report *r, RcErr *err)
@@ -231,8 +299,10 @@ static int gather(Report *r, RcErr *err)
     r->render.on = 1;
     if (est_render_predict(&r->render, r->tree, &r->est, NULL, r->calib, err) < 0)
         return -1;
-    r->fit = r->render.fit;
-    machine_name(r);
+    if (r->mini)
+        quote_mini(r);
+    else
+        quote_rpict(r);
     if (rpt_pass(r, err) < 0 || rpt_regions(r, err) < 0)
         return -1;
     rpt_collect(r);
@@ -298,6 +368,9 @@ int cmd_report_main(int argc, char **argv)
     r.pass_max = 64;
     r.pass_budget = 2e6;
     r.region_depth = 3;
+    for (int i = 1; i < argc; i++)     /* before parsing: it changes the options */
+        if (!strcmp(argv[i], "--mini"))
+            r.mini = r.render.mini = 1;
     if (!(r.inputs = rc_alloc((size_t)argc * sizeof *r.inputs))) {
         fprintf(stderr, "raycost report: memory limit reached\n");
         return 1;

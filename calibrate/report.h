@@ -49,6 +49,21 @@ typedef struct RptCmd {
     char        line[2048];
 } RptCmd;
 
+/* The prediction, whichever renderer it is for: rpict (the default) or
+** raycost trace --mini. */
+typedef struct RptQuote {
+    int    xres, yres;
+    double rays[TRC_NKINDS], total;
+    int    nsources;
+    int    timed;                   /* the machine has a calibration for it */
+    double cpu, lo, hi;             /* CPU seconds and their range */
+    double range_percent, loo_percent;
+    int    threads;                 /* of the render (rpict: 1) */
+    double wall;
+    int    runs;                    /* calibration runs fitted */
+    char   renderer[256], machine[256], form[256];
+} RptQuote;
+
 typedef struct Report {
     /* options */
     char      **inputs;
@@ -59,12 +74,13 @@ typedef struct Report {
     OctParams   op;
     RadOptions  ro;
     EstOptions  eo;
-    EstRenderOpts render;       /* -x -y -ab -ad -lr -lw -t and the view */
+    int         mini;           /* --mini: quote raycost trace --mini, not rpict */
+    EstRenderOpts render;       /* the render's options (rpict's, or -x -y -ab ...) */
+    char        render_args[1024];  /* those options as given, for the commands */
     int         pass_max;       /* --pass-x: the pass's largest side */
     double      pass_budget;    /* --pass-rays: predicted rays it may take */
     int         region_depth;   /* --region-depth */
     char        oconv_args[256];/* -n -r -b -f as given, for the commands */
-    char        view_args[512]; /* the view, as options */
     int         default_view;   /* no view given: rad's X view of the cube */
     /* what was found */
     OctTree    *tree;
@@ -72,11 +88,13 @@ typedef struct Report {
     RadCheck    check;
     int         checked;
     EstResult   est;
-    CalFit      fit;            /* = render.fit */
-    char        machine[256];   /* from the calibration file */
+    RptQuote    q;
     /* the pass */
-    int         pass_x, pass_y;
-    TrcRenderResult pass;
+    int         pass_side;      /* the -x and -y asked of the pass */
+    int         pass_x, pass_y; /* what it got (the view's aspect) */
+    TrcCounts   pass_cnt;       /* every walk of the pass */
+    TrcCounts   pass_startup;   /* of those, rpict's start-up (in no pixel) */
+    double      pass_cpu;
     TrcCostScale cost_scale;
     RcBuf       png_cost, png_picture;  /* base64 */
     /* the regions */

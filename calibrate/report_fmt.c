@@ -116,39 +116,39 @@ static void octree_figures(Report *r)
 
 static void prediction_figures(Report *r)
 {
-    const EstRenderOpts *o = &r->render;
-    rpt_fig(r, "rays", o->pred.rays.total, RPT_COUNT);
+    const RptQuote *q = &r->q;
+    rpt_fig(r, "rays", q->total, RPT_COUNT);
     for (int k = 0; k < EST_NKINDS; k++)
-        rpt_fig(r, kind_key[k], o->pred.rays.rays[k], RPT_COUNT);
-    if (!o->have_fit)
+        rpt_fig(r, kind_key[k], q->rays[k], RPT_COUNT);
+    if (!q->timed)
         return;
-    rpt_fig(r, "cpu_seconds", o->cpu_seconds, RPT_SECONDS);
-    rpt_fig(r, "core_hours", o->cpu_seconds / 3600, RPT_HOURS);
-    rpt_fig(r, "wall_seconds", o->wall_seconds, RPT_SECONDS);
-    rpt_fig(r, "cpu_seconds_low", o->cpu_seconds * (1 - o->pred.rel_err), RPT_SECONDS);
-    rpt_fig(r, "cpu_seconds_high", o->cpu_seconds * (1 + o->pred.rel_err), RPT_SECONDS);
-    rpt_fig(r, "range_percent", 100 * o->pred.rel_err, RPT_PERCENT);
-    rpt_fig(r, "loo_error_percent",
-            o->pred.cpu_seconds_counts > 0 ? r->fit.loo_mape_counts : r->fit.loo_mape,
-            RPT_PERCENT);
+    rpt_fig(r, "cpu_seconds", q->cpu, RPT_SECONDS);
+    rpt_fig(r, "core_hours", q->cpu / 3600, RPT_HOURS);
+    rpt_fig(r, "wall_seconds", q->wall, RPT_SECONDS);
+    rpt_fig(r, "cpu_seconds_low", q->lo, RPT_SECONDS);
+    rpt_fig(r, "cpu_seconds_high", q->hi, RPT_SECONDS);
+    rpt_fig(r, "range_percent", q->range_percent, RPT_PERCENT);
+    rpt_fig(r, "loo_error_percent", q->loo_percent, RPT_PERCENT);
 }
 
 static void pass_figures(Report *r)
 {
-    int64_t rays = 0, cells = 0, tests = 0;
+    int64_t rays = 0, cells = 0, tests = 0, startup = 0;
     for (int k = 0; k < TRC_NKINDS; k++) {
-        rays += r->pass.cnt.k[k].rays;
-        cells += r->pass.cnt.k[k].cells;
-        tests += r->pass.cnt.k[k].tests;
+        rays += r->pass_cnt.k[k].rays;
+        cells += r->pass_cnt.k[k].cells;
+        tests += r->pass_cnt.k[k].tests;
+        startup += r->pass_startup.k[k].cells + r->pass_startup.k[k].tests;
     }
     rpt_fig(r, "pass_rays", (double)rays, RPT_COUNT);
     rpt_fig(r, "pass_cells_per_ray", rays ? (double)cells / rays : 0, RPT_RATIO);
     rpt_fig(r, "pass_tests_per_ray", rays ? (double)tests / rays : 0, RPT_RATIO);
     rpt_fig(r, "pass_cost", (double)(cells + tests), RPT_COUNT);
+    rpt_fig(r, "pass_startup_cost", (double)startup, RPT_COUNT);
     rpt_fig(r, "cost_image_sum", r->cost_scale.sum, RPT_COUNT);
     rpt_fig(r, "cost_lo", r->cost_scale.lo, RPT_COUNT);
     rpt_fig(r, "cost_hi", r->cost_scale.hi, RPT_COUNT);
-    rpt_fig(r, "pass_cpu_seconds", r->pass.cpu, RPT_SECONDS);
+    rpt_fig(r, "pass_cpu_seconds", r->pass_cpu, RPT_SECONDS);
 }
 
 /* ---- the commands --------------------------------------------------------- */
@@ -169,7 +169,7 @@ static void cmd_add(Report *r, const char *what, const char *fmt, ...)
     va_end(ap);
 }
 
-/* The scene as the later commands name it, quoted for the shell. */
+/* The scene as the commands name it, quoted for the shell. */
 static void scene_words(const Report *r, RcBuf *b)
 {
     for (int i = 0; i < r->ninputs; i++) {
@@ -180,37 +180,33 @@ static void scene_words(const Report *r, RcBuf *b)
 
 static void commands(Report *r)
 {
-    const EstRender *q = &r->render.p;
-    RcBuf sc = { 0 }, est = { 0 };
-    const char *scene;
-    int rad = !r->from_oct;
+    RcBuf sc = { 0 }, calib = { 0 };
+    const char *scene, *oconv = r->from_oct ? "" : r->oconv_args, *mini = r->mini ? " --mini" : "";
+    int own_oct = !r->from_oct && r->oconv_args[0];   /* trace builds with oconv's defaults */
     scene_words(r, &sc);
     scene = sc.s ? sc.s : "";
-    if (rad)
+    if (!r->from_oct)
         cmd_add(r, "the scene summary and warnings", "raycost check%s", scene);
     if (r->calib) {
-        rc_buf_puts(&est, " -c ");
-        rad_quote_word(&est, r->calib);
+        rc_buf_puts(&calib, " -c ");
+        rad_quote_word(&calib, r->calib);
     }
-    cmd_add(r, "the octree figures (eqs 4-8)", "raycost estimate%s%s --json%s",
-            rad ? r->oconv_args : "", est.s ? est.s : "", scene);
-    cmd_add(r, "rays by kind and the predicted time",
-            "raycost estimate%s%s -x %d -y %d -ab %d -ad %d -lr %d -lw %g -t %d%s --json%s",
-            rad ? r->oconv_args : "", est.s ? est.s : "", q->xres, q->yres, q->ab, q->ad,
-            q->lr, q->lw, r->render.nthreads, r->view_args, scene);
-    if (rad && r->oconv_args[0])
-        cmd_add(r, "the octree the pass renders (raycost trace builds with oconv's defaults)",
-                "raycost oconv%s%s > scene.oct", r->oconv_args, scene);
+    cmd_add(r, "the octree figures (eqs 4-8)", "raycost estimate%s%s --json%s", oconv,
+            calib.s ? calib.s : "", scene);
+    cmd_add(r, "rays by kind and the predicted time", "raycost estimate%s%s%s%s --json%s",
+            oconv, calib.s ? calib.s : "", mini, r->render_args, scene);
+    if (own_oct)
+        cmd_add(r, "the octree the pass renders", "raycost oconv%s%s > scene.oct",
+                r->oconv_args, scene);
     cmd_add(r, "the low-resolution pass, its picture and cost image",
-            "raycost trace%s -x %d -y %d -ab %d -ad %d -lr %d -lw %g -s 1 -q --no-predict "
-            "-o picture.png --cost-image cost.png --json%s", r->view_args, r->pass_x,
-            r->pass_y, q->ab, q->ad, q->lr, q->lw,
-            rad && r->oconv_args[0] ? " scene.oct" : scene);
+            "raycost trace%s%s -x %d -y %d%s -o picture.png --cost-image cost.png --json%s",
+            mini, r->render_args, r->pass_side, r->pass_side,
+            r->mini ? " -s 1 -q --no-predict" : "", own_oct ? " scene.oct" : scene);
     cmd_add(r, "the costliest regions (sort by load)",
-            "raycost estimate%s --cost-map regions.csv --cost-depth %d%s",
-            rad ? r->oconv_args : "", r->region_depth, scene);
+            "raycost estimate%s --cost-map regions.csv --cost-depth %d%s", oconv,
+            r->region_depth, scene);
     rc_buf_free(&sc);
-    rc_buf_free(&est);
+    rc_buf_free(&calib);
 }
 
 void rpt_collect(Report *r)

@@ -58,7 +58,7 @@ static const char css[] =
 ".pics figure{margin:0;flex:1 1 0;min-width:0}"
 ".pics img{width:100%;height:auto;image-rendering:pixelated;display:block;background:#000}"
 ".over{position:relative}.over svg{position:absolute;left:0;top:0;width:100%;height:100%}"
-"svg text{font:14px system-ui,sans-serif}"
+"svg text{font:14px system-ui,sans-serif}svg.chart{max-width:640px;display:block}"
 "pre{background:var(--card);padding:10px;border-radius:6px;white-space:pre-wrap;"
 "word-break:break-all;font-size:.85em}"
 "ul.msgs{padding-left:1.2em;font-size:.9em}.err{color:#b00020}"
@@ -89,15 +89,14 @@ static void card(RcBuf *b, const Report *r, const char *key, const char *label)
 
 static void headline(RcBuf *b, const Report *r)
 {
-    const EstRender *q = &r->render.p;
     rc_buf_puts(b, "<header><h1>Render quote</h1><p class=\"sub\">");
     for (int i = 0; i < r->ninputs; i++) {
         esc(b, r->inputs[i]);
         rc_buf_putc(b, ' ');
     }
-    rc_buf_printf(b, "&middot; %d &times; %d pixels, -ab %d -ad %d -lr %d -lw %g &middot; view:",
-                  q->xres, q->yres, q->ab, q->ad, q->lr, q->lw);
-    esc(b, r->view_args);
+    rc_buf_printf(b, "&middot; %s at %d &times; %d pixels &middot; options:",
+                  r->mini ? "raycost trace --mini" : "rpict", r->q.xres, r->q.yres);
+    esc(b, r->render_args);
     if (r->default_view)
         rc_buf_puts(b, " (none given: Radiance rad's default view X of the octree cube)");
     rc_buf_puts(b, "</p></header>\n<section class=\"cards\">\n");
@@ -111,10 +110,13 @@ static void headline(RcBuf *b, const Report *r)
 static void time_section(RcBuf *b, const Report *r)
 {
     const EstRenderOpts *o = &r->render;
+    const RptQuote *q = &r->q;
     rc_buf_puts(b, "<section id=\"time\"><h2>Predicted time</h2>\n");
-    if (!o->have_fit) {
-        rc_buf_puts(b, "<p>This machine has no calibration, so only rays and cells are "
-                    "predicted, not seconds. Run <code>raycost calibrate</code> (looked for: ");
+    if (!q->timed) {
+        rc_buf_printf(b, "<p>This machine has no calibration for %s, so only rays and cells "
+                      "are predicted, not seconds. Run <code>raycost calibrate%s</code> (looked "
+                      "for: ", r->mini ? "the mini tracer" : "rpict",
+                      r->mini ? "" : " --rpict rpict");
         esc(b, o->fitpath);
         rc_buf_puts(b, ").</p></section>\n");
         return;
@@ -125,21 +127,22 @@ static void time_section(RcBuf *b, const Report *r)
     num(b, r, "core_hours");
     rc_buf_printf(b, " core-hours), ");
     num(b, r, "wall_seconds");
-    rc_buf_printf(b, " on %d thread%s. Range ", o->nthreads, o->nthreads == 1 ? "" : "s");
+    rc_buf_printf(b, " on %d thread%s. Range ", q->threads, q->threads == 1 ? "" : "s");
     num(b, r, "cpu_seconds_low");
     rc_buf_puts(b, " to ");
     num(b, r, "cpu_seconds_high");
     rc_buf_puts(b, " CPU (&plusmn;");
     num(b, r, "range_percent");
-    rc_buf_puts(b, ", from the calibration's leave-one-model-out error, at least 10 %).</p>\n"
+    rc_buf_puts(b, ", from the calibration's leave-one-model-out error).</p>\n"
                 "<div class=\"wrap\"><table><tr><th>calibration</th><td>");
     esc(b, o->fitpath);
     rc_buf_puts(b, "</td></tr><tr><th>machine</th><td>");
-    esc(b, r->machine);
-    rc_buf_printf(b, "</td></tr><tr><th>renderer</th><td>raycost trace (mini ray tracer, "
-                  "Radiance-exact octree walk)</td></tr><tr><th>runs fitted</th><td>%d</td></tr>"
-                  "<tr><th>form</th><td>", r->fit.nruns);
-    esc(b, o->form);
+    esc(b, q->machine);
+    rc_buf_puts(b, "</td></tr><tr><th>renderer and version</th><td>");
+    esc(b, q->renderer);
+    rc_buf_printf(b, "</td></tr><tr><th>runs fitted</th><td>%d</td></tr><tr><th>form</th><td>",
+                  q->runs);
+    esc(b, q->form);
     rc_buf_puts(b, "</td></tr><tr><th>leave-one-model-out error</th><td>");
     num(b, r, "loo_error_percent");
     rc_buf_puts(b, "</td></tr></table></div></section>\n");
@@ -158,13 +161,13 @@ static const char *const kind_colour[EST_NKINDS] = {
 /* Horizontal bars, linear, each labelled with its count. */
 static void rays_chart(RcBuf *b, const Report *r)
 {
-    const EstRayPred *q = &r->render.pred.rays;
+    const RptQuote *q = &r->q;
     double max = 0;
     char t[64];
     for (int k = 0; k < EST_NKINDS; k++)
         if (q->rays[k] > max)
             max = q->rays[k];
-    rc_buf_printf(b, "<svg viewBox=\"0 0 440 %d\" width=\"100%%\" role=\"img\" "
+    rc_buf_printf(b, "<svg class=\"chart\" viewBox=\"0 0 440 %d\" width=\"100%%\" role=\"img\" "
                   "aria-label=\"rays by kind\" xmlns=\"http://www.w3.org/2000/svg\">\n",
                   EST_NKINDS * 28 + 8);
     for (int k = 0; k < EST_NKINDS; k++) {
@@ -180,7 +183,8 @@ static void rays_chart(RcBuf *b, const Report *r)
 
 static void rays_section(RcBuf *b, const Report *r)
 {
-    const EstRayPred *q = &r->render.pred.rays;
+    const RptQuote *q = &r->q;
+    const EstRayPred *mq = &r->render.pred.rays;
     rc_buf_puts(b, "<section id=\"rays\"><h2>Rays by kind</h2>\n");
     rays_chart(b, r);
     rc_buf_puts(b, "<div class=\"wrap\"><table><tr><th>kind</th><th class=\"r\">rays, predicted"
@@ -192,10 +196,17 @@ static void rays_section(RcBuf *b, const Report *r)
     }
     rc_buf_puts(b, "<tr><th>all</th><th class=\"r\">");
     num(b, r, "rays");
-    rc_buf_printf(b, "</th></tr></table></div><p class=\"mut\">%d light source%s; hit "
-                  "probability %.2f (primary), %.2f (secondary), %s.</p></section>\n",
-                  q->nsources, q->nsources == 1 ? "" : "s", q->phit_primary, q->phit,
-                  q->probed ? "measured by a probe of the view" : "the paper's miss term");
+    rc_buf_printf(b, "</th></tr></table></div><p class=\"mut\">%d light source%s",
+                  q->nsources, q->nsources == 1 ? "" : "s");
+    if (r->mini)
+        rc_buf_printf(b, "; hit probability %.2f (primary), %.2f (secondary), %s", mq->phit_primary,
+                      mq->phit, mq->probed ? "measured by a probe of the view"
+                                           : "the paper's miss term");
+    else
+        rc_buf_printf(b, "; %.0f start-up rays, %.0f pixel samples, %.0f ambient records "
+                      "(rpict's ray policy on two small passes, scaled to the full size)",
+                      r->render.rpred.startup, r->render.rpred.samples, r->render.rpred.records);
+    rc_buf_puts(b, ".</p></section>\n");
 }
 
 /* Numbered rings over the cost image where the costliest regions'
@@ -221,8 +232,9 @@ static void region_marks(RcBuf *b, const Report *r)
 static void pass_section(RcBuf *b, const Report *r)
 {
     rc_buf_printf(b, "<section id=\"pass\"><h2>Where the time goes</h2>\n<p>A low-resolution "
-                  "pass of the same view (%d &times; %d pixels, one ray a pixel as raycost "
-                  "trace renders, the quoted -ab -ad -lr -lw): ", r->pass_x, r->pass_y);
+                  "pass of the same render (%d &times; %d pixels, %s): ", r->pass_x, r->pass_y,
+                  r->mini ? "one ray a pixel as raycost trace --mini renders"
+                          : "rpict's ray policy, the quoted options but the size");
     num(b, r, "pass_rays");
     rc_buf_puts(b, " rays, ");
     num(b, r, "pass_cells_per_ray");
@@ -250,8 +262,10 @@ static void pass_section(RcBuf *b, const Report *r)
     num(b, r, "cost_image_sum");
     rc_buf_puts(b, " (the pass's cells + tests: ");
     num(b, r, "pass_cost");
-    rc_buf_puts(b, "). Rings: the costliest regions below.</figcaption></figure></div>"
-                "</section>\n");
+    rc_buf_puts(b, ", of which ");
+    num(b, r, "pass_startup_cost");
+    rc_buf_puts(b, " before the first pixel, in none). Rings: the costliest regions below."
+                "</figcaption></figure></div></section>\n");
 }
 
 static void regions_section(RcBuf *b, const Report *r)

@@ -28,24 +28,22 @@ static void figures(RcBuf *b, const Report *r)
 
 static void render(RcBuf *b, const Report *r)
 {
-    const EstRenderOpts *o = &r->render;
-    const EstRender *q = &o->p;
-    rc_buf_printf(b, ",\n  \"render\": {\"xres\": %d, \"yres\": %d, \"ab\": %d, \"ad\": %d, "
-                  "\"lr\": %d, \"lw\": %g, \"threads\": %d, \"view\": ", q->xres, q->yres, q->ab,
-                  q->ad, q->lr, q->lw, o->nthreads);
-    rc_json_quote(b, r->view_args);
+    const RptQuote *q = &r->q;
+    rc_buf_printf(b, ",\n  \"render\": {\"renderer\": \"%s\", \"xres\": %d, \"yres\": %d, "
+                  "\"threads\": %d, \"sources\": %d, \"options\": ",
+                  r->mini ? "raycost trace --mini" : "rpict", q->xres, q->yres, q->threads,
+                  q->nsources);
+    rc_json_quote(b, r->render_args);
     rc_buf_printf(b, ", \"default_view\": %s}", r->default_view ? "true" : "false");
     rc_buf_printf(b, ",\n  \"calibration\": {\"calibrated\": %s, \"file\": ",
-                  o->have_fit ? "true" : "false");
-    rc_json_quote(b, o->fitpath);
+                  q->timed ? "true" : "false");
+    rc_json_quote(b, r->render.fitpath);
     rc_buf_puts(b, ", \"machine\": ");
-    rc_json_quote(b, r->machine);
-    rc_buf_printf(b, ", \"renderer\": \"raycost trace\", \"runs\": %d, \"form\": ", r->fit.nruns);
-    rc_json_quote(b, o->have_fit ? o->form : "");
-    rc_buf_puts(b, ", \"loo_mape\": ");
-    jnum(b, r->fit.loo_mape);
-    rc_buf_puts(b, ", \"loo_mape_counts\": ");
-    jnum(b, r->fit.loo_mape_counts);
+    rc_json_quote(b, q->timed ? q->machine : "");
+    rc_buf_puts(b, ", \"renderer\": ");
+    rc_json_quote(b, q->timed ? q->renderer : "");
+    rc_buf_printf(b, ", \"runs\": %d, \"form\": ", q->timed ? q->runs : 0);
+    rc_json_quote(b, q->timed ? q->form : "");
     rc_buf_puts(b, "}");
 }
 
@@ -78,7 +76,7 @@ static void pass(RcBuf *b, const Report *r)
     rc_buf_printf(b, ",\n  \"pass\": {\"xres\": %d, \"yres\": %d, \"seed\": 1, \"by_kind\": {",
                   r->pass_x, r->pass_y);
     for (int k = 0; k < TRC_NKINDS; k++) {
-        const TrcKindCount *c = &r->pass.cnt.k[k];
+        const TrcKindCount *c = &r->pass_cnt.k[k];
         rc_buf_printf(b, "%s\"%s\": {\"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, "
                       "\"tests\": %lld}", k ? ", " : "", trc_kind_name[k], (long long)c->rays,
                       (long long)c->cells, (long long)c->fullcells, (long long)c->tests);

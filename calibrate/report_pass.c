@@ -1,8 +1,9 @@
 /*
 ** report_pass.c — what the quote measures rather than predicts: a
-** low-resolution pass of the quoted render (same view, same -ab -ad -lr
-** -lw, one ray per pixel as raycost trace renders) with each pixel's cost,
-** and the costliest regions of the octree from the cost map.
+** low-resolution pass of the quoted render (the same options but the
+** resolution, rendered by rpict's ray policy or by the mini tracer) with
+** each pixel's cost, and the costliest regions of the octree from the
+** cost map.
 */
 #include <stdlib.h>
 #include <string.h>
@@ -15,17 +16,26 @@
 /* The pass's size: the quoted view's aspect, at most pass_max on a side,
 ** smaller while the predicted rays per pixel would take it past the
 ** budget (an -ab 2 render costs thousands of rays a pixel). */
-static void pass_size(Report *r)
+static int pass_size(Report *r, TrcROpts *po, RcErr *err)
 {
     const EstRenderOpts *o = &r->render;
-    double npix = (double)o->p.xres * o->p.yres;
-    double rpp = npix > 0 && o->pred.rays.total > 0 ? o->pred.rays.total / npix : 1;
+    double npix = (double)r->q.xres * r->q.yres;
+    double rpp = npix > 0 && r->q.total > 0 ? r->q.total / npix : 1;
     int side = r->pass_max;
     for (;;) {
-        r->pass_x = r->pass_y = side;
-        trc_view_resolution(&o->view, &r->pass_x, &r->pass_y);
+        r->pass_side = r->pass_x = r->pass_y = side;
+        if (r->mini)
+            trc_view_resolution(&o->view, &r->pass_x, &r->pass_y);
+        else {
+            *po = o->ro;
+            po->xres = po->yres = side;
+            if (trc_ropts_finish(po, err) < 0)
+                return -1;
+            r->pass_x = po->xres;
+            r->pass_y = po->yres;
+        }
         if ((double)r->pass_x * r->pass_y * rpp <= r->pass_budget || side <= PASS_MIN_SIDE)
-            break;
+            return 0;
         side = side * 3 / 4 > PASS_MIN_SIDE ? side * 3 / 4 : PASS_MIN_SIDE;
     }
 }
@@ -77,41 +87,74 @@ static int write_cost(void *ctx, FILE *fp)
                                  p->err);
 }
 
-int rpt_pass(Report *r, RcErr *err)
+/* The pass by the mini tracer (raycost trace --mini's defaults but the size). */
+static int pass_mini(Report *r, TrcScene *ts, TrcImage *img, float *cost, RcErr *err)
 {
     const EstRender *q = &r->render.p;
     TrcShadeParams sp = { q->ab, q->ad, q->lr, q->lw };
     TrcRenderParams rp;
-    TrcImage img = { 0, 0, NULL };
-    TrcScene *ts = NULL;
-    TrcStage *st = NULL;
-    int rc = -1;
-    pass_size(r);
+    TrcRenderResult res;
+    TrcStage *st;
+    int rc;
     memset(&rp, 0, sizeof rp);
     rp.view = r->render.view;
     rp.xres = r->pass_x;
     rp.yres = r->pass_y;
     rp.seed = 1;                /* raycost trace's default */
     rp.quiet = 1;
-    if (!(rp.cost = rc_calloc((size_t)rp.xres * rp.yres, sizeof *rp.cost))) {
+    rp.cost = cost;
+    if (!(st = trc_stage_new(ts, &sp, err)))
+        return -1;
+    rc = trc_render(st, &rp, img, &res, err);
+    trc_stage_free(st);
+    r->pass_cnt = res.cnt;
+    r->pass_cpu = res.cpu;
+    return rc;
+}
+
+/* The pass by rpict's ray policy: its options but the size, and no
+** ambient file (the pass must not write, nor read, the render's). */
+static int pass_rpict(Report *r, TrcScene *ts, TrcROpts *po, TrcImage *img, float *cost,
+                      RcErr *err)
+{
+    TrcRPResult res;
+    po->af[0] = '\0';
+    if (trc_rpict_render(ts, po, img, cost, &res, err) < 0)
+        return -1;
+    r->pass_cnt = res.cnt;
+    r->pass_startup = res.startup;
+    r->pass_cpu = res.cpu;
+    return 0;
+}
+
+int rpt_pass(Report *r, RcErr *err)
+{
+    TrcImage img = { 0, 0, NULL };
+    TrcROpts po;
+    TrcScene *ts = NULL;
+    float *cost = NULL;
+    int rc = -1;
+    if (pass_size(r, &po, err) < 0)
+        return -1;
+    if (!(cost = rc_calloc((size_t)r->pass_x * r->pass_y, sizeof *cost))) {
         rc_fail(err, NULL, 0, "memory limit reached (pass)");
         goto done;
     }
-    if (!(ts = trc_scene_new(r->tree, err)) || !(st = trc_stage_new(ts, &sp, err)))
+    if (!(ts = trc_scene_new(r->tree, err)))
         goto done;
-    if (trc_render(st, &rp, &img, &r->pass, err) < 0)
+    if ((r->mini ? pass_mini(r, ts, &img, cost, err) : pass_rpict(r, ts, &po, &img, cost, err))
+        < 0)
         goto done;
     {
-        PassOut po = { &img, rp.cost, &r->cost_scale, err };
-        if (to_base64(&r->png_picture, write_picture, &po, err) < 0
-            || to_base64(&r->png_cost, write_cost, &po, err) < 0)
+        PassOut out = { &img, cost, &r->cost_scale, err };
+        if (to_base64(&r->png_picture, write_picture, &out, err) < 0
+            || to_base64(&r->png_cost, write_cost, &out, err) < 0)
             goto done;
     }
     rc = 0;
 done:
     trc_image_free(&img);
-    rc_free(rp.cost);
-    trc_stage_free(st);
+    rc_free(cost);
     trc_scene_free(ts);
     return rc;
 }
@@ -144,7 +187,7 @@ int rpt_regions(Report *r, RcErr *err)
         g->share = m.load > 0 ? m.cell[i].load / m.load : 0;
         for (int k = 0; k < 3; k++)
             c[k] = g->cell.org[k] + 0.5 * g->cell.size;
-        g->seen = trc_view_locate(&r->render.view, c, &g->x, &g->y)
+        g->seen = trc_view_locate(r->mini ? &r->render.view : &r->render.ro.view, c, &g->x, &g->y)
                   && g->x >= 0 && g->x <= 1 && g->y >= 0 && g->y <= 1;
         r->nregion++;
     }

@@ -45,7 +45,11 @@ static const char calib_json[] =
     "{\n  \"machine\": \"test-box\",\n  \"created\": 0,\n  \"alpha\": 2e-07,\n"
     "  \"beta\": 3e-07,\n  \"r2\": 0.95,\n  \"loo_mape\": 12.5,\n  \"a_cells\": 1e-07,\n"
     "  \"b_tests\": 2e-07,\n  \"c_ray\": 1e-06,\n  \"loo_mape_counts\": 8.25,\n"
-    "  \"r2_counts\": 0.97,\n  \"runs\": 10\n}\n";
+    "  \"r2_counts\": 0.97,\n  \"runs\": 10,\n"
+    "  \"rpict_renderer\": \"RADIANCE 5.4a (test)\",\n  \"rpict_machine\": \"test-box\",\n"
+    "  \"rpict_c0\": 0.01,\n  \"rpict_c_ray\": 1e-06,\n  \"rpict_c_cell\": 1e-07,\n"
+    "  \"rpict_c_test\": 2e-07,\n  \"rpict_c_record\": 1e-05,\n  \"rpict_loo_mape\": 0.07,\n"
+    "  \"rpict_runs\": 9\n}\n";
 
 static const char *tmp_file(const char *name, const char *text)
 {
@@ -148,6 +152,52 @@ TEST(report_cost_pixels_sum_to_counts)
     tst_note(t, "%.0f cells + tests over %d pixels", total, N);
 }
 
+/* The same for raycost trace's rpict policy: each traced pixel gets the
+** walks it started; the start-up's walks are in no pixel. */
+TEST(report_cost_pixels_rpict)
+{
+    static const char *const view[] = { "-vp", "2.8", "0.2", "1.2", "-vd", "-1", "1", "-0.25",
+                                        "-vh", "60", "-vv", "45", "-ab", "1", "-ad", "16" };
+    RadScene *sc = rad_scene_new(NULL);
+    OctTree *tree = NULL;
+    OctParams op;
+    TrcScene *ts = NULL;
+    TrcROpts o;
+    TrcImage img = { 0, 0, NULL };
+    TrcRPResult res;
+    RcErr err = { 0 };
+    float *cost = NULL;
+    double sum = 0, total = 0;
+    oct_params_default(&op);
+    trc_ropts_default(&o, TRC_RPICT);
+    for (int i = 0, n = (int)(sizeof view / sizeof view[0]), k; i < n; i += k > 0 ? k : 1)
+        CHECK((k = trc_ropts_option(&o, n - i, (char **)view + i, &err)) > 0);
+    o.xres = 40;
+    o.yres = 30;
+    rc_set_warnings(0);
+    if (!sc || rad_read_text(sc, "room.rad", ".", room_rad, sizeof room_rad - 1, &err) < 0
+        || oct_build(&tree, sc, &op, &err) < 0 || trc_ropts_finish(&o, &err) < 0
+        || !(ts = trc_scene_new(tree, &err))
+        || !(cost = calloc((size_t)o.xres * o.yres, sizeof *cost))
+        || trc_rpict_render(ts, &o, &img, cost, &res, &err) < 0) {
+        FAILF("rpict pass: %s", err.msg);
+    } else {
+        for (int k = 0; k < TRC_NKINDS; k++)
+            total += (double)(res.cnt.k[k].cells + res.cnt.k[k].tests
+                              - res.startup.k[k].cells - res.startup.k[k].tests);
+        for (int i = 0; i < o.xres * o.yres; i++)
+            sum += cost[i];
+        CHECK(total > 0);
+        CHECK_EQ_INT((long long)sum, (long long)total);
+        tst_note(t, "%.0f cells + tests in the pixels of %d x %d", sum, o.xres, o.yres);
+    }
+    rc_set_warnings(1);
+    free(cost);
+    trc_image_free(&img);
+    trc_scene_free(ts);
+    oct_free(tree);
+}
+
 /* ---- raycost trace --cost-image ------------------------------------------ */
 
 static int palette_index(const unsigned char *c, const unsigned char pal[][3], int n)
@@ -224,7 +274,7 @@ TEST(report_trace_cost_image)
     const char *hdr = tmp_file("cost.hdr", NULL);
     char cmd[4096], *out = NULL, *err = NULL, *txt;
     size_t n;
-    snprintf(cmd, sizeof cmd, "%s trace %s -x 48 -y 36 -ab 1 -ad 8 -q --no-predict "
+    snprintf(cmd, sizeof cmd, "%s trace --mini %s -x 48 -y 36 -ab 1 -ad 8 -q --no-predict "
              "--cost-image '%s' --json '%s'", tst_raycost(), room_view, png, scene);
     if (tst_run(cmd, &out, NULL, &err) != 0) {
         FAILF("%s: %s", cmd, err ? err : "");
@@ -234,7 +284,7 @@ TEST(report_trace_cost_image)
     }
     free(out);
     free(err);
-    snprintf(cmd, sizeof cmd, "%s trace %s -x 48 -y 36 -q --no-predict --cost-image '%s' "
+    snprintf(cmd, sizeof cmd, "%s trace --mini %s -x 48 -y 36 -q --no-predict --cost-image '%s' "
              "--json '%s'", tst_raycost(), room_view, hdr, scene);
     if (tst_run(cmd, &out, NULL, NULL) == 0) {
         char res[64];
@@ -246,7 +296,7 @@ TEST(report_trace_cost_image)
     } else
         FAILF("%s failed", cmd);
     free(out);
-    snprintf(cmd, sizeof cmd, "%s trace %s -q --cost-image x.jpg '%s'", tst_raycost(), room_view,
+    snprintf(cmd, sizeof cmd, "%s trace --mini %s -q --cost-image x.jpg '%s'", tst_raycost(), room_view,
              scene);
     CHECK(tst_run(cmd, NULL, NULL, &err) == 1 && err && strstr(err, "--cost-image"));
     free(err);
@@ -259,9 +309,9 @@ static char *make_quote(Tst *t, const char *input, const char *html, const char 
 {
     const char *calib = tmp_file("quote-calib.json", calib_json);
     char cmd[4096], *out = NULL, *err = NULL;
-    snprintf(cmd, sizeof cmd, "cd '%s' && %s report -c '%s' %s -x 320 -y 240 -ab 1 -ad 16 "
-             "--pass-x 48 %s '%s' -o '%s' --json", tst_tmpdir(), tst_raycost(), calib,
-             room_view, extra, input, html);
+    snprintf(cmd, sizeof cmd, "cd '%s' && %s report -c '%s' %s %s -x 320 -y 240 -ab 1 -ad 16 "
+             "--pass-x 48 '%s' -o '%s' --json", tst_tmpdir(), tst_raycost(), calib, extra,
+             room_view, input, html);
     if (tst_run(cmd, &out, NULL, &err) != 0) {
         FAILF("%s: %s", cmd, err ? err : "");
         free(out);
@@ -372,23 +422,19 @@ static int png_colours(const char *path, int cap, int *w, int *h)
     return found;
 }
 
-TEST(report_page_in_browser)
+/* The page of one quote in chromium: no console message, the numbers of
+** the DOM those of the twin, the keys expected there; with a screenshot
+** (shot not NULL) that has many colours. */
+static void check_in_browser(Tst *t, const char *br, const char *html, const char *json,
+                             const char *shot)
 {
-    const char *br = chromium(), *scene = tmp_file("room.rad", room_rad);
-    const char *html = tmp_file("quote.html", NULL), *shot = tmp_file("quote-shot.png", NULL);
-    char cmd[4096], seen[2048], *json, *dom = NULL, *log = NULL;
     static const char *const keys[] = {
         "cpu_seconds", "core_hours", "cpu_seconds_low", "cpu_seconds_high", "loo_error_percent",
         "rays", "rays_shadow", "rays_diffuse", "Ct", "tests_per_ray", "depth_avg", "pass_rays",
         "cost_image_sum", "pass_cost", "region_1_share", "check_warnings"
     };
-    int n, w, h, colours;
-    if (!br) {
-        tst_skip(t, "chromium not installed (apt-get install chromium)");
-        return;
-    }
-    if (!(json = make_quote(t, scene, html, "")))
-        return;
+    char cmd[4096], seen[2048], *dom = NULL, *log = NULL;
+    int n, w = 0, h = 0, colours;
     snprintf(cmd, sizeof cmd, "%s %s'%s/chr' --enable-logging=stderr --v=0 --dump-dom 'file://%s'",
              br, browser_flags, tst_tmpdir(), html);
     if (tst_run(cmd, &dom, NULL, &log) != 0 || !dom || !strstr(dom, "</html>")) {
@@ -405,12 +451,12 @@ TEST(report_page_in_browser)
         if (!strstr(seen, k))
             FAILF("no %s in the page", keys[i]);
     }
-    /* the cost image agrees with the counts, and the warning is listed */
-    CHECK(json_num(json, "cost_image_sum") == json_num(json, "pass_cost"));
-    CHECK(json_num(json, "check_warnings") >= 1);
-    CHECK(strstr(dom, "flat") != NULL);
-    CHECK(strstr(dom, "test-box") != NULL);
+    CHECK(strstr(dom, "flat") != NULL);         /* the check's warning is listed */
+    CHECK(strstr(dom, "test-box") != NULL);     /* the calibration's machine */
     CHECK(strstr(dom, "data:image/png;base64,") != NULL);
+    tst_note(t, "%d numbers checked in the DOM", n);
+    if (!shot)
+        goto done;
     free(log);
     log = NULL;
     snprintf(cmd, sizeof cmd, "%s %s'%s/chr' --window-size=1000,1600 --screenshot='%s' "
@@ -422,10 +468,175 @@ TEST(report_page_in_browser)
     colours = png_colours(shot, 200, &w, &h);
     CHECK_EQ_INT(w, 1000);
     CHECK(colours >= 200);              /* text, charts, the two pictures */
-    tst_note(t, "%d numbers checked in the DOM; screenshot %d x %d, %s%d colours", n, w, h,
-             colours >= 200 ? ">= " : "", colours);
+    tst_note(t, "screenshot %d x %d, %s%d colours", w, h, colours >= 200 ? ">= " : "", colours);
 done:
-    free(json);
     free(dom);
     free(log);
+}
+
+/* The cost image agrees with the counts: it sums to the pass's cells and
+** tests but those of rpict's start-up, which belong to no pixel. */
+static void check_cost_sums(Tst *t, const char *json)
+{
+    double sum = json_num(json, "cost_image_sum"), cost = json_num(json, "pass_cost");
+    double startup = json_num(json, "pass_startup_cost");
+    CHECK(sum > 0);
+    if (!(sum == cost - startup))
+        FAILF("cost image sums to %.17g, the pass counted %.17g - %.17g", sum, cost, startup);
+    CHECK(json_num(json, "check_warnings") >= 1);
+}
+
+/* The default quote: an rpict render. */
+TEST(report_page_in_browser)
+{
+    const char *br = chromium(), *scene = tmp_file("room.rad", room_rad);
+    const char *html = tmp_file("quote.html", NULL), *shot = tmp_file("quote-shot.png", NULL);
+    char *json;
+    if (!br) {
+        tst_skip(t, "chromium not installed (apt-get install chromium)");
+        return;
+    }
+    if (!(json = make_quote(t, scene, html, "")))
+        return;
+    CHECK(strstr(json, "\"renderer\": \"rpict\"") != NULL);
+    check_cost_sums(t, json);
+    check_in_browser(t, br, html, json, shot);
+    free(json);
+}
+
+/* The quote of a raycost trace --mini render. */
+TEST(report_page_in_browser_mini)
+{
+    const char *br = chromium(), *scene = tmp_file("room.rad", room_rad);
+    const char *html = tmp_file("quote-mini.html", NULL);
+    char *json;
+    if (!br) {
+        tst_skip(t, "chromium not installed (apt-get install chromium)");
+        return;
+    }
+    if (!(json = make_quote(t, scene, html, "--mini")))
+        return;
+    CHECK(strstr(json, "\"renderer\": \"raycost trace --mini\"") != NULL);
+    check_cost_sums(t, json);
+    CHECK(json_num(json, "pass_startup_cost") == 0);
+    check_in_browser(t, br, html, json, NULL);
+    free(json);
+}
+
+/* ---- the commands the quote lists give its numbers again ------------------- */
+
+/* The command of the twin's list whose "what" starts with `what`, with
+** the program's path for "raycost"; NULL if none. */
+static char *listed_command(const char *json, const char *what, char *buf, size_t n)
+{
+    char pat[128];
+    const char *p, *q, *e;
+    snprintf(pat, sizeof pat, "{\"what\": \"%s", what);
+    if (!(p = strstr(json, pat)) || !(q = strstr(p, "\"command\": \"raycost ")))
+        return NULL;
+    q += strlen("\"command\": \"raycost");
+    if (!(e = strstr(q, "\"}")))
+        return NULL;
+    snprintf(buf, n, "cd '%s' && %s%.*s", tst_tmpdir(), tst_raycost(), (int)(e - q), q);
+    return buf;
+}
+
+static void check_reproduced(Tst *t, const char *json)
+{
+    char cmd[4096], *out = NULL;
+    /* the octree figures */
+    if (!listed_command(json, "the octree figures", cmd, sizeof cmd)
+        || tst_run(cmd, &out, NULL, NULL) != 0) {
+        FAILF("octree figures: no command, or it failed");
+    } else {
+        CHECK_EQ_INT((long long)json_num(out, "leaves"), (long long)json_num(json, "leaves"));
+        /* raycost estimate prints twelve significant digits */
+        CHECK_NEAR(json_num(out, "Ct"), json_num(json, "Ct"), 1e-9 * json_num(json, "Ct"));
+        CHECK_NEAR(json_num(out, "tests_per_ray"), json_num(json, "tests_per_ray"),
+                   1e-9 * json_num(json, "tests_per_ray"));
+    }
+    free(out);
+    out = NULL;
+    /* rays by kind and the time: raycost estimate's "render" (six digits) */
+    if (!listed_command(json, "rays by kind", cmd, sizeof cmd)
+        || tst_run(cmd, &out, NULL, NULL) != 0 || !strstr(out, "\"render\": {")) {
+        FAILF("rays by kind: no command, or it failed");
+    } else {
+        const char *rd = strstr(out, "\"render\": {");
+        CHECK_NEAR(json_num(rd, "rays"), json_num(json, "rays"), 1e-5 * json_num(json, "rays"));
+        CHECK_NEAR(json_num(rd, "cpu_seconds"), json_num(json, "cpu_seconds"),
+                   1e-5 * json_num(json, "cpu_seconds"));
+    }
+    free(out);
+    out = NULL;
+    /* the pass: the same counts */
+    if (!listed_command(json, "the low-resolution pass", cmd, sizeof cmd)
+        || tst_run(cmd, &out, NULL, NULL) != 0) {
+        FAILF("pass: no command, or it failed");
+    } else {
+        double cells = json_num(out, "cells"), tests = json_num(out, "tests");
+        CHECK(cells + tests == json_num(json, "pass_cost"));
+        CHECK(json_num(out, "rays") == json_num(json, "pass_rays"));
+    }
+    free(out);
+}
+
+TEST(report_commands_reproduce)
+{
+    const char *scene = tmp_file("room.rad", room_rad);
+    char *json;
+    if ((json = make_quote(t, scene, tmp_file("quote-r.html", NULL), "")))
+        check_reproduced(t, json);
+    free(json);
+    if ((json = make_quote(t, scene, tmp_file("quote-rm.html", NULL), "--mini")))
+        check_reproduced(t, json);
+    free(json);
+}
+
+/* An octree gives the quote of the scene it was built from. */
+TEST(report_octree_input)
+{
+    const char *scene = tmp_file("room.rad", room_rad), *oct = tmp_file("room.oct", NULL);
+    char cmd[2048], *a, *b;
+    snprintf(cmd, sizeof cmd, "%s oconv -w '%s' > '%s'", tst_raycost(), scene, oct);
+    if (tst_run(cmd, NULL, NULL, NULL) != 0) {
+        FAILF("%s failed", cmd);
+        return;
+    }
+    a = make_quote(t, scene, tmp_file("quote-a.html", NULL), "--mini");
+    b = make_quote(t, oct, tmp_file("quote-b.html", NULL), "--mini");
+    if (a && b) {
+        static const char *const same[] = { "objects", "leaves", "Ct", "tests_per_ray", "rays",
+                                            "pass_cost", "cost_image_sum", "region_1_share" };
+        for (size_t i = 0; i < sizeof same / sizeof same[0]; i++)
+            if (json_num(a, same[i]) != json_num(b, same[i]))
+                FAILF("%s: %.17g from the scene, %.17g from its octree", same[i],
+                      json_num(a, same[i]), json_num(b, same[i]));
+        CHECK(strstr(b, "raycost check") == NULL);   /* no scene files to check */
+    }
+    free(a);
+    free(b);
+}
+
+TEST(report_usage_and_errors)
+{
+    char cmd[2048], *out = NULL, *err = NULL;
+    snprintf(cmd, sizeof cmd, "%s report -h", tst_raycost());
+    CHECK(tst_run(cmd, &out, NULL, NULL) == 0 && out && strstr(out, "usage: raycost report"));
+    free(out);
+    snprintf(cmd, sizeof cmd, "%s report -o x.html", tst_raycost());
+    CHECK(tst_run(cmd, NULL, NULL, &err) == 2 && err && strstr(err, "no scene"));
+    free(err);
+    snprintf(cmd, sizeof cmd, "%s report '%s'", tst_raycost(), tmp_file("room.rad", room_rad));
+    CHECK(tst_run(cmd, NULL, NULL, &err) == 2 && err && strstr(err, "-o"));
+    free(err);
+    snprintf(cmd, sizeof cmd, "%s report /nonexistent/scene.rad -o '%s'", tst_raycost(),
+             tmp_file("never.html", NULL));
+    CHECK(tst_run(cmd, NULL, NULL, &err) == 1 && err && strstr(err, "/nonexistent/scene.rad"));
+    CHECK(access(tmp_file("never.html", NULL), F_OK) != 0);
+    free(err);
+    snprintf(cmd, sizeof cmd, "%s report --pass-x 2 -o x.html '%s'", tst_raycost(),
+             tmp_file("room.rad", room_rad));
+    CHECK(tst_run(cmd, NULL, NULL, &err) == 2 && err && strstr(err, "--pass-x"));
+    free(err);
 }
