@@ -423,8 +423,8 @@ static int png_colours(const char *path, int cap, int *w, int *h)
 }
 
 /* The page of one quote in chromium: no console message, the numbers of
-** the DOM those of the twin, the keys expected there; with a screenshot
-** (shot not NULL) that has many colours. */
+** the DOM those of the twin, the keys expected there, and a screenshot
+** (into shot) of many colours. */
 static void check_in_browser(Tst *t, const char *br, const char *html, const char *json,
                              const char *shot)
 {
@@ -435,8 +435,10 @@ static void check_in_browser(Tst *t, const char *br, const char *html, const cha
     };
     char cmd[4096], seen[2048], *dom = NULL, *log = NULL;
     int n, w = 0, h = 0, colours;
-    snprintf(cmd, sizeof cmd, "%s %s'%s/chr' --enable-logging=stderr --v=0 --dump-dom 'file://%s'",
-             br, browser_flags, tst_tmpdir(), html);
+    /* one run of the browser: the DOM it built, and a screenshot */
+    snprintf(cmd, sizeof cmd, "%s %s'%s/chr' --enable-logging=stderr --v=0 "
+             "--window-size=1000,1600 --screenshot='%s' --dump-dom 'file://%s'",
+             br, browser_flags, tst_tmpdir(), shot, html);
     if (tst_run(cmd, &dom, NULL, &log) != 0 || !dom || !strstr(dom, "</html>")) {
         FAILF("%s: no DOM", cmd);
         goto done;
@@ -454,21 +456,11 @@ static void check_in_browser(Tst *t, const char *br, const char *html, const cha
     CHECK(strstr(dom, "flat") != NULL);         /* the check's warning is listed */
     CHECK(strstr(dom, "test-box") != NULL);     /* the calibration's machine */
     CHECK(strstr(dom, "data:image/png;base64,") != NULL);
-    tst_note(t, "%d numbers checked in the DOM", n);
-    if (!shot)
-        goto done;
-    free(log);
-    log = NULL;
-    snprintf(cmd, sizeof cmd, "%s %s'%s/chr' --window-size=1000,1600 --screenshot='%s' "
-             "'file://%s'", br, browser_flags, tst_tmpdir(), shot, html);
-    if (tst_run(cmd, NULL, NULL, &log) != 0) {
-        FAILF("%s failed", cmd);
-        goto done;
-    }
     colours = png_colours(shot, 200, &w, &h);
     CHECK_EQ_INT(w, 1000);
     CHECK(colours >= 200);              /* text, charts, the two pictures */
-    tst_note(t, "screenshot %d x %d, %s%d colours", w, h, colours >= 200 ? ">= " : "", colours);
+    tst_note(t, "%d numbers checked in the DOM; screenshot %d x %d, %s%d colours", n, w, h,
+             colours >= 200 ? ">= " : "", colours);
 done:
     free(dom);
     free(log);
@@ -509,6 +501,7 @@ TEST(report_page_in_browser_mini)
 {
     const char *br = chromium(), *scene = tmp_file("room.rad", room_rad);
     const char *html = tmp_file("quote-mini.html", NULL);
+    const char *shot = tmp_file("quote-mini.png", NULL);
     char *json;
     if (!br) {
         tst_skip(t, "chromium not installed (apt-get install chromium)");
@@ -519,7 +512,7 @@ TEST(report_page_in_browser_mini)
     CHECK(strstr(json, "\"renderer\": \"raycost trace --mini\"") != NULL);
     check_cost_sums(t, json);
     CHECK(json_num(json, "pass_startup_cost") == 0);
-    check_in_browser(t, br, html, json, NULL);
+    check_in_browser(t, br, html, json, shot);
     free(json);
 }
 
