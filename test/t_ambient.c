@@ -825,3 +825,53 @@ TEST(ambient_file_roundtrip_and_errors)
     trc_amb_free(a);
     free(bytes);
 }
+
+/* Damaged copies of a Radiance ambient file (bytes changed, cut short)
+** load or fail cleanly: never a crash, never a record that breaks the
+** cache (the points are looked up afterwards). */
+TEST(ambient_file_damaged)
+{
+    size_t len;
+    unsigned char *orig = (unsigned char *)tst_slurp("test/ref/ambient.amb", &len);
+    if (!orig) {
+        tst_skip(t, "test/ref/ambient.amb not present");
+        return;
+    }
+    char path[1024];
+    snprintf(path, sizeof path, "%s/damaged.amb", tst_tmpdir());
+    uint64_t x = 88172645463325252ull;
+    TrcROpts o;
+    opts(&o, 1, .2, 16, 256, 0, 1e-4);
+    snprintf(o.af, sizeof o.af, "%s", path);
+    double cube_org[3] = { -9.99999999962e-06, -0.50001, -1.50001 };
+    int loaded = 0, refused = 0;
+    rc_set_warnings(0);
+    for (int k = 0; k < 300; k++) {
+        unsigned char *b = malloc(len);
+        memcpy(b, orig, len);
+        size_t n = len;
+        int nflip = 1 + (int)(rc_rand_uniform(&x) * 4);
+        for (int f = 0; f < nflip; f++)
+            b[(size_t)(rc_rand_uniform(&x) * len)] = (unsigned char)(rc_rand_uniform(&x) * 256);
+        if (k % 5 == 4)
+            n = (size_t)(rc_rand_uniform(&x) * len);
+        FILE *fp = fopen(path, "wb");
+        fwrite(b, 1, n, fp);
+        fclose(fp);
+        free(b);
+        RcErr err = { 0 };
+        TrcAmb *a = trc_amb_new(&o, cube_org, 6.00002, &err);
+        if (!a) {
+            refused++;
+            CHECK(err.msg[0] != 0);
+            continue;
+        }
+        loaded++;
+        near30(a, (uint64_t)k);
+        trc_amb_free(a);
+    }
+    rc_set_warnings(1);
+    free(orig);
+    CHECK(loaded > 0);
+    tst_note(t, "%d damaged files loaded, %d refused", loaded, refused);
+}
