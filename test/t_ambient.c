@@ -34,6 +34,8 @@ typedef struct Scene {
     double  nestcoef;
     int     blockleaks;     /* WALL: the leak callback sees the wall */
     int     refuse_east;    /* refuse every ray going +x (a -lr stand-in) */
+    long    nback;          /* rays asked for as back-side (TAMBIENT) */
+    long    ndown;          /* rays asked for going down (-z) */
 } Scene;
 
 /* Distance to the inside of the room [0,6]x[0,5]x[0,3] from org along dir. */
@@ -57,7 +59,8 @@ static int ray_fn(void *ctx, const double org[3], const double dir[3],
                   const double coef[3], int back, double col[3], double *dist)
 {
     Scene *s = ctx;
-    (void)back;
+    s->nback += back != 0;
+    s->ndown += dir[2] < 0;
     double w = coef[0] > coef[1] ? coef[0] : coef[1];
     w = w > coef[2] ? w : coef[2];
     w = s->rweight * (w < 1 ? w : 1);
@@ -241,6 +244,21 @@ TEST(ambient_bounce_counter)
     ** int(sqrt(16 * .03125) + .5) = 1 division: 16 more, then -av */
     CHECK_EQ_INT(s2.traced, 32);
     CHECK_EQ_INT(trc_amb_depth(a), 0);
+    CHECK_EQ_INT(s2.nback, 0);
+    trc_amb_free(a);
+
+    /* the back side of a translucent floor: its rays say so, and go
+    ** into the hemisphere below */
+    opts(&o, 1, 0, 64, 16, 0, 1e-4);
+    a = new_amb(t, &o, 20);
+    if (!a)
+        return;
+    Scene s3 = { .kind = SKY, .rweight = 1, .lw = 1e-4 };
+    double down[3] = { 0, 0, -1 }, a3[3] = { 0 };
+    trc_amb_multambient_side(a, &rng, c2, p, down, 1, 1, ray_fn, leak_fn, &s3, a3);
+    CHECK_EQ_INT(s3.traced, 16);
+    CHECK_EQ_INT(s3.nback, 16);
+    CHECK_EQ_INT(s3.ndown, 16);
     trc_amb_free(a);
 }
 
