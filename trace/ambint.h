@@ -111,7 +111,7 @@ double amb_cache_lookup(TrcAmb *a, const double p[3], const double n[3],
                         void *ctx, double acol[3]);
 /* Store rec (copied) in the octree.  0, or -1 when out of memory. */
 int  amb_cache_insert(TrcAmb *a, const AmbRec *rec);
-/* Grow the node pool by 8 children for node ni.  0 or -1. */
+/* The node pool with the empty trunk.  0, or -1 when out of memory. */
 int  amb_cache_init(TrcAmb *a);
 
 /* ambfile.c: Radiance's direction codes; load the records of an
