@@ -34,6 +34,8 @@ typedef struct Scene {
     double  nestcoef;
     int     blockleaks;     /* WALL: the leak callback sees the wall */
     int     refuse_east;    /* refuse every ray going +x (a -lr stand-in) */
+    long    nback;          /* rays asked for as back-side (TAMBIENT) */
+    long    ndown;          /* rays asked for going down (-z) */
 } Scene;
 
 /* Distance to the inside of the room [0,6]x[0,5]x[0,3] from org along dir. */
@@ -57,7 +59,8 @@ static int ray_fn(void *ctx, const double org[3], const double dir[3],
                   const double coef[3], int back, double col[3], double *dist)
 {
     Scene *s = ctx;
-    (void)back;
+    s->nback += back != 0;
+    s->ndown += dir[2] < 0;
     double w = coef[0] > coef[1] ? coef[0] : coef[1];
     w = w > coef[2] ? w : coef[2];
     w = s->rweight * (w < 1 ? w : 1);
@@ -241,6 +244,21 @@ TEST(ambient_bounce_counter)
     ** int(sqrt(16 * .03125) + .5) = 1 division: 16 more, then -av */
     CHECK_EQ_INT(s2.traced, 32);
     CHECK_EQ_INT(trc_amb_depth(a), 0);
+    CHECK_EQ_INT(s2.nback, 0);
+    trc_amb_free(a);
+
+    /* the back side of a translucent floor: its rays say so, and go
+    ** into the hemisphere below */
+    opts(&o, 1, 0, 64, 16, 0, 1e-4);
+    a = new_amb(t, &o, 20);
+    if (!a)
+        return;
+    Scene s3 = { .kind = SKY, .rweight = 1, .lw = 1e-4 };
+    double down[3] = { 0, 0, -1 }, a3[3] = { 0 };
+    trc_amb_multambient_side(a, &rng, c2, p, down, 1, 1, ray_fn, leak_fn, &s3, a3);
+    CHECK_EQ_INT(s3.traced, 16);
+    CHECK_EQ_INT(s3.nback, 16);
+    CHECK_EQ_INT(s3.ndown, 16);
     trc_amb_free(a);
 }
 
@@ -824,4 +842,54 @@ TEST(ambient_file_roundtrip_and_errors)
     CHECK(a != NULL);
     trc_amb_free(a);
     free(bytes);
+}
+
+/* Damaged copies of a Radiance ambient file (bytes changed, cut short)
+** load or fail cleanly: never a crash, never a record that breaks the
+** cache (the points are looked up afterwards). */
+TEST(ambient_file_damaged)
+{
+    size_t len;
+    unsigned char *orig = (unsigned char *)tst_slurp("test/ref/ambient.amb", &len);
+    if (!orig) {
+        tst_skip(t, "test/ref/ambient.amb not present");
+        return;
+    }
+    char path[1024];
+    snprintf(path, sizeof path, "%s/damaged.amb", tst_tmpdir());
+    uint64_t x = 88172645463325252ull;
+    TrcROpts o;
+    opts(&o, 1, .2, 16, 256, 0, 1e-4);
+    snprintf(o.af, sizeof o.af, "%s", path);
+    double cube_org[3] = { -9.99999999962e-06, -0.50001, -1.50001 };
+    int loaded = 0, refused = 0;
+    rc_set_warnings(0);
+    for (int k = 0; k < 300; k++) {
+        unsigned char *b = malloc(len);
+        memcpy(b, orig, len);
+        size_t n = len;
+        int nflip = 1 + (int)(rc_rand_uniform(&x) * 4);
+        for (int f = 0; f < nflip; f++)
+            b[(size_t)(rc_rand_uniform(&x) * len)] = (unsigned char)(rc_rand_uniform(&x) * 256);
+        if (k % 5 == 4)
+            n = (size_t)(rc_rand_uniform(&x) * len);
+        FILE *fp = fopen(path, "wb");
+        fwrite(b, 1, n, fp);
+        fclose(fp);
+        free(b);
+        RcErr err = { 0 };
+        TrcAmb *a = trc_amb_new(&o, cube_org, 6.00002, &err);
+        if (!a) {
+            refused++;
+            CHECK(err.msg[0] != 0);
+            continue;
+        }
+        loaded++;
+        near30(a, (uint64_t)k);
+        trc_amb_free(a);
+    }
+    rc_set_warnings(1);
+    free(orig);
+    CHECK(loaded > 0);
+    tst_note(t, "%d damaged files loaded, %d refused", loaded, refused);
 }
