@@ -113,7 +113,7 @@ static void json_kind(FILE *fp, const TrcKindCount *k)
             (long long)k->tests, per(k->cells, k->rays), per(k->tests, k->rays));
 }
 
-static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r)
+static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r, const TrcCostScale *cs)
 {
     TrcKindCount all, st;
     sum(&r->cnt, &all);
@@ -134,7 +134,14 @@ static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r)
         fprintf(fp, "%s\n  \"%s\": ", k ? "," : "", trc_kind_name[k]);
         json_kind(fp, &r->cnt.k[k]);
     }
-    fprintf(fp, "}}\n");
+    fprintf(fp, "}");
+    if (cs) {
+        RcBuf b = { 0 };
+        trc_cost_scale_json(&b, cs);
+        fprintf(fp, ",\n \"cost_image\": %s", b.s ? b.s : "null");
+        rc_buf_free(&b);
+    }
+    fprintf(fp, "}\n");
 }
 
 static void report_text(FILE *fp, const Cli *c, const TrcRPResult *r)
@@ -190,10 +197,18 @@ static int run(const Cli *c, int argc, char **argv, RcErr *err)
             goto done;
         rc = -1;
     }
-    if (c->costimg && trc_cost_image_write_file(cost, c->o.xres, c->o.yres, c->costimg, err) < 0)
-        goto done;
+    TrcCostScale scale;
+    if (c->costimg) {
+        RcBuf cmd = { 0 };
+        rc_buf_puts(&cmd, "raycost trace --cost-image");
+        rc = trc_cost_image_write(cost, c->o.xres, c->o.yres, c->costimg, cmd.s, &scale, err);
+        rc_buf_free(&cmd);
+        if (rc < 0)
+            goto done;
+        rc = -1;
+    }
     if (c->json)
-        report_json(stdout, c, &res);
+        report_json(stdout, c, &res, c->costimg ? &scale : NULL);
     else
         report_text(stdout, c, &res);
     rc = 0;
