@@ -6,6 +6,14 @@
 ** +-10 % as many rays, with cells and tests per ray within +-5 % (judged on
 ** the whole render's totals).  The cheap rows run here; `make rpict-table`
 ** runs every row and writes docs/rpict-table.md with the misses explained.
+**
+** Some rows hang on a few rare primary samples (chair: a rough-steel
+** reflection that slips into the open bottom of the post tube bounces
+** there up to -lr times, with an ambient hemisphere at each bounce), so
+** that rpict's own count moves by a factor of two when only its pixel
+** jitter changes.  For those, test/ref/rpict-jitter.tsv holds rpict's
+** counts at sixteen -pj values, and the means over the same -pj values
+** are compared instead of one render each.
 */
 #include "test/tst.h"
 #include "trace/trace.h"
@@ -17,6 +25,8 @@
 
 #define MAXROWS 128
 #define BUDGET  1200000         /* rows with more rpict rays run in make rpict-table */
+#define MAXPJ   32              /* -pj values of one row in rpict-jitter.tsv */
+#define JITTER  "test/ref/rpict-jitter.tsv"
 
 typedef struct Row {
     char   scene[32], set;
@@ -76,8 +86,34 @@ static int view_words(const char *scene, char *buf, size_t n, char **w, int maxw
     return nw;
 }
 
-/* Trace one row's render; 0 with *res filled. */
-static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
+/* rpict's counts for row r at other -pj values: their sums into sum
+** (calls, cells, tests) and the -pj values into pj; returns how many. */
+static int jitter_rows(const char *text, const Row *r, double pj[MAXPJ], double sum[3])
+{
+    char *copy = text ? strdup(text) : NULL, *save = NULL, *line;
+    int n = 0;
+    sum[0] = sum[1] = sum[2] = 0;
+    if (!copy)
+        return 0;
+    for (line = strtok_r(copy, "\n", &save); line && n < MAXPJ; line = strtok_r(NULL, "\n", &save)) {
+        char scene[32], set[8];
+        int res;
+        double v[5];
+        if (sscanf(line, "%31s %7s %d %lf %lf %lf %lf %lf", scene, set, &res, &v[0], &v[1], &v[2],
+                   &v[3], &v[4]) == 8 && !strcmp(scene, r->scene) && set[0] == r->set &&
+            !set[1] && res == r->res) {
+            pj[n++] = v[0];
+            sum[0] += v[1];
+            sum[1] += v[2];
+            sum[2] += v[4];
+        }
+    }
+    free(copy);
+    return n;
+}
+
+/* Trace one row's render (-pj pj when pj >= 0); 0 with *res filled. */
+static int trace_row(Tst *t, const Row *r, double pj, TrcRPResult *res)
 {
     char vbuf[512], obuf[256], oct[64], *w[96];
     int nw = view_words(r->scene, vbuf, sizeof vbuf, w, 60);
@@ -90,6 +126,8 @@ static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
     if (nw <= 0)
         return -1;
     snprintf(obuf, sizeof obuf, "%s -x %d -y %d", set_options[r->set - 'a'], r->res, r->res);
+    if (pj >= 0)
+        snprintf(obuf + strlen(obuf), sizeof obuf - strlen(obuf), " -pj %.2f", pj);
     for (char *s2 = NULL, *tk = strtok_r(obuf, " ", &s2); tk && nw < 96; tk = strtok_r(NULL, " ", &s2))
         w[nw++] = tk;
     trc_ropts_default(&o, TRC_RPICT);
@@ -140,17 +178,37 @@ static void totals(const TrcCounts *c, double *rays, double *cells, double *test
 /* Rows that miss today, with why (docs/rpict-table.md has the figures). */
 static const char *known_miss(const Row *r)
 {
-    if (!strcmp(r->scene, "chair") && (r->set == 'b' || r->set == 'c'))
-        return "cached ambient rays meeting the rough steel spawn about 6x rpict's "
-               "specular samples; under study)";
+    if (!strcmp(r->scene, "chair") && r->set == 'c')
+        return "over 16 -pj values our mean is ~15 % above rpict's, about 2.5 standard "
+               "errors: the -ab 2 records and hemispheres inside the steel tubes; "
+               "under study)";
     return NULL;
+}
+
+/* Our totals for row r: one render, or with jitter data (njit > 0) the
+** sum of the renders at those -pj values; 0 on success. */
+static int our_totals(Tst *t, const Row *r, const double *pj, int njit, double *rays,
+                      double *cells, double *tests)
+{
+    *rays = *cells = *tests = 0;
+    for (int i = 0; i < (njit > 0 ? njit : 1); i++) {
+        TrcRPResult res;
+        double a, b, c;
+        if (trace_row(t, r, njit > 0 ? pj[i] : -1, &res) < 0)
+            return -1;
+        totals(&res.cnt, &a, &b, &c);
+        *rays += a;
+        *cells += b;
+        *tests += c;
+    }
+    return 0;
 }
 
 TEST(rpict_fixture_counts)
 {
     static Row rows[MAXROWS];
     char path[1024];
-    int n, ran = 0, missed = 0;
+    int n, ran = 0;
     if (!tst_fixture("rpict-counts.tsv") || !tst_fixture("views.txt")) {
         tst_skip(t, "rpict-counts.tsv or views.txt not found");
         return;
@@ -158,31 +216,34 @@ TEST(rpict_fixture_counts)
     snprintf(path, sizeof path, "%s", tst_fixture("rpict-counts.tsv"));
     n = read_rows(path, rows, MAXROWS);
     CHECK(n >= 20);
+    char *jit = tst_slurp(JITTER, NULL);
     for (int i = 0; i < n; i++) {
-        const Row *r = &rows[i];
-        TrcRPResult res;
-        double rays, cells, tests;
-        if (r->calls > BUDGET)
-            continue;
-        if (trace_row(t, r, &res) < 0)
+        Row r = rows[i];
+        double rays, cells, tests, pj[MAXPJ], jsum[3];
+        int njit = jitter_rows(jit, &r, pj, jsum);
+        if (r.calls > BUDGET || known_miss(&r))
+            continue;                   /* both are in make rpict-table */
+        if (our_totals(t, &r, pj, njit, &rays, &cells, &tests) < 0)
             continue;
         ran++;
-        totals(&res.cnt, &rays, &cells, &tests);
-        double dr = rays / r->calls - 1, dc = (cells / rays) / (r->cells / r->calls) - 1;
-        double dt = (tests / rays) / (r->tests / r->calls) - 1;
+        if (njit > 0) {             /* compare means: same -pj values both sides */
+            r.calls = jsum[0];
+            r.cells = jsum[1];
+            r.tests = jsum[2];
+        }
+        double dr = rays / r.calls - 1, dc = (cells / rays) / (r.cells / r.calls) - 1;
+        double dt = (tests / rays) / (r.tests / r.calls) - 1;
         int ok = fabs(dr) <= 0.10 && fabs(dc) <= 0.05 && fabs(dt) <= 0.05;
-        const char *why = known_miss(r);
-        tst_note(t, "%-8s %c %4d: rays %+6.1f %%, cells/ray %+6.1f %%, tests/ray %+6.1f %%%s%s",
-                 r->scene, r->set, r->res, 100 * dr, 100 * dc, 100 * dt,
-                 ok ? "" : why ? " (known: " : " MISS", ok ? "" : why ? why : "");
-        if (!ok && !why) {
-            missed++;
+        tst_note(t, "%-8s %c %4d%s: rays %+6.1f %%, cells/ray %+6.1f %%, tests/ray %+6.1f %%%s",
+                 r.scene, r.set, r.res, njit > 0 ? " (-pj mean)" : "", 100 * dr, 100 * dc,
+                 100 * dt, ok ? "" : " MISS");
+        if (!ok) {
             FAILF("%s set %c at %d: rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
-                  r->scene, r->set, r->res, 100 * dr, 100 * dc, 100 * dt);
+                  r.scene, r.set, r.res, 100 * dr, 100 * dc, 100 * dt);
         }
     }
+    free(jit);
     CHECK(ran >= 10);
-    (void)missed;
 }
 
 /* The interface the checks rely on: JSON keys of raycost trace. */
