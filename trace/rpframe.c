@@ -1,8 +1,9 @@
 /*
 ** rpframe.c — one picture as rpict renders it: the start-up rays (shadow
 ** caches, virtual-source pretest), then rpict's adaptive pixel sampling
-** with one jittered primary ray per traced sample, all through the ray
-** policy; the counts, the ambient statistics and the time.
+** with one jittered primary ray per traced sample and the small-source
+** touch-up after each bar, all through the ray policy; the counts, the
+** ambient statistics and the time.
 **
 ** Single-threaded by design: rpict's pixel order decides what the
 ** ambient cache and the shadow caches hold when each ray is shaded, so
@@ -38,7 +39,15 @@ typedef struct Frame {
     TrcRP       *rp;
     int          xres, yres;
     float       *cost;
+    float       *img;
+    RpDraw      *draw;          /* the small-source touch-up, or NULL */
 } Frame;
+
+static void bar(void *ctx, int ylo, int yhi)
+{
+    Frame *f = ctx;
+    rp_draw_bar(f->draw, f->img, ylo, yhi);
+}
 
 /* One pixel sample of rpict: jittered position (-pj), the primary ray. */
 static void pixel(void *ctx, int x, int y, float col[3], float *z)
@@ -120,9 +129,10 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
     }
     if (cost)
         memset(cost, 0, sizeof(float) * (size_t)o->xres * (size_t)o->yres);
-    Frame f = { rp, o->xres, o->yres, cost };
+    Frame f = { rp, o->xres, o->yres, cost, img->pix, rp_draw_new(rp, o->xres, o->yres) };
     TrcPixParams pp = { o->xres, o->yres, o->ps, o->pt, o->zbuf };
-    long n = trc_pixsamp_frame(&pp, img->pix, pixel, NULL, &f);
+    long n = trc_pixsamp_frame(&pp, img->pix, pixel, f.draw ? bar : NULL, &f);
+    rp_draw_free(f.draw);
     if (n < 0) {
         rc_fail(err, NULL, 0, "out of memory");
         goto done;

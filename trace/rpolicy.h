@@ -97,6 +97,17 @@ void rp_direct_free(TrcRP *rp);
 ** back != 0 for the far side (diffuse transmission), n then pointing there. */
 void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3], int back);
 
+/* rpdraw.c: rpict's small-source touch-up (§3.7) for an xres x yres
+** picture.  rp_draw_new lists the sources narrower than -ps pixels (NULL
+** when there are none, -dv- or -pd: nothing to do, or out of memory,
+** which only loses the touch-up); rp_draw_bar traces its shadow rays for
+** the rows ylo..yhi (bottom-up numbering) of img (3 floats a pixel, row
+** 0 = top) and blends what they see into those pixels. */
+typedef struct RpDraw RpDraw;
+RpDraw *rp_draw_new(TrcRP *rp, int xres, int yres);
+void    rp_draw_bar(RpDraw *d, float *img, int ylo, int yhi);
+void    rp_draw_free(RpDraw *d);
+
 static inline double rp_smax(const double c[3])
 { return c[0] > c[1] ? (c[0] > c[2] ? c[0] : c[2]) : (c[1] > c[2] ? c[1] : c[2]); }
 static inline double rp_lum(const double c[3])
