@@ -64,6 +64,10 @@ bench: $(BUILD)/raycost
 study: raycost
 	./raycost study -o docs/study
 
+# every row of rpict's reference tables against ours: docs/rpict-table.md
+rpict-table: raycost
+	test/rpict_table.sh ./raycost > docs/rpict-table.md.tmp && mv -f docs/rpict-table.md.tmp docs/rpict-table.md
+
 install: raycost
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 raycost $(DESTDIR)$(PREFIX)/bin/raycost
@@ -71,7 +75,7 @@ install: raycost
 clean:
 	rm -rf build build-check build-fuzz raycost
 
-.PHONY: all test check bench study install clean
+.PHONY: all test check bench study rpict-table install clean
 
 # == fuzzing (clang's libFuzzer): make fuzz FUZZ_TIME=60 =====================
 FUZZ_TIME ?= 60

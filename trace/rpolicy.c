@@ -185,7 +185,9 @@ int rp_shadow(TrcRP *rp, const RpRay *parent, const double org[3], int type, int
     blocker->oct = NULL;
     if (!rp_walk(rp, &sr))
         return 2;
-    if (sr.w.ro.oct == rp->root && sr.w.ro.idx == s->obj && !(s->flags & TRC_RSF_FOLLOW))
+    /* the object that stands for the source: a virtual source's relay */
+    int32_t so = (s->flags & TRC_RSF_VIRTUAL) ? s->relay : s->obj;
+    if (sr.w.ro.oct == rp->root && sr.w.ro.idx == so && !(s->flags & TRC_RSF_FOLLOW))
         return 2;
     *blocker = sr.w.surf;
     const RadObj *m = rp_material(rp, &sr, &midx);
