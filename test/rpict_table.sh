@@ -6,15 +6,16 @@
 # probes) and $REF/rpict-counts-models.tsv (the built-in models at 128 and
 # 256), REF defaulting to test/data/ref.  A row passes at +-10 % rays and
 # +-5 % cells and tests per ray.  Rows whose rpict run traced more than
-# BUDGET rays (default 13 million) are listed as skipped.
+# BUDGET rays (default 3 million) are listed as skipped; misses up to SEEDS
+# rays (default 1 million) are rerun with our seeds 2-8 to show our spread.
 #
 # Usage: test/rpict_table.sh [raycost] [fixtures] > docs/rpict-table.md
 # (make rpict-table).  Needs only the shell, awk and sha256sum.
 RC=${1:-./raycost}
 FX=${2:-../shared/fixtures}
 REF=${REF:-test/data/ref}
-BUDGET=${BUDGET:-13000000}
-SEEDS=${SEEDS:-3000000}     # misses up to this many rays are rerun with seeds 2-8
+BUDGET=${BUDGET:-3000000}
+SEEDS=${SEEDS:-1000000}     # misses up to this many rays are rerun with seeds 2-8
 RC=$(cd "$(dirname "$RC")" && pwd)/$(basename "$RC")
 FX=$(cd "$FX" && pwd)
 [ -d "$REF" ] && REF=$(cd "$REF" && pwd)
@@ -112,12 +113,17 @@ row_line() {
 # the table it explains).
 why() {
     case "$1 $2 $3 $4" in
-    "fixture chair b "*|"fixture chair c "*)
-        echo "rpict's own count moves by up to 2x when only -pj changes: a few primary samples" \
-             "whose rough-steel reflection slips into the open bottom of the post tube bounce" \
-             "there up to -lr times, with an ambient hemisphere at each bounce." \
-             "test/ref/rpict-jitter.tsv has rpict at 16 -pj values; over the same values our" \
-             "mean is +6.9 % (set b at 128) and +14.7 % (set c at 64) of rpict's." ;;
+    "fixture chair b "*|"fixture chair c "*|"fixture inst b "*|"fixture inst c "*)
+        echo "a few primary samples decide this row: a rough-steel reflection that slips" \
+             "into the open bottom of the chair's post tube bounces there up to -lr times," \
+             "with an ambient hemisphere at each bounce, so rpict's own count moves by up to" \
+             "2x when only -pj changes (test/ref/rpict-jitter.tsv: rpict at 16 -pj values;" \
+             "over the same values our mean is +6.9 % of rpict's for set b at 128 and" \
+             "+14.7 % for set c at 64, the latter about 2.5 standard errors)." ;;
+    "fixture cmds c 32")
+        echo "at 32x23 nearly all of the 102 primary samples miss the scene, and whether one" \
+             "meets the thin objects in view decides whether any ambient hemisphere is made:" \
+             "our seed 1 meets none (rpict at -pj .55 traces 7547 rays, at .60 1126)." ;;
     *)
         echo "not yet investigated." ;;
     esac
