@@ -112,14 +112,20 @@ row_line() {
 # Why a row misses, from what was found out about it (kept here, beside
 # the table it explains).
 why() {
+    tubes="a few primary samples decide this row: a rough-steel reflection that slips \
+into the open bottom of the chair's post tube bounces there up to -lr times, with an \
+ambient hemisphere at each bounce, so rpict's own count moves by up to 2x when only -pj \
+changes (test/ref/rpict-jitter.tsv: rpict at 16 -pj values; over the same values our \
+mean is +6.9 % of rpict's for set b at 128 and +14.7 % for set c at 64, the latter \
+about 2.5 standard errors)."
     case "$1 $2 $3 $4" in
-    "fixture chair b "*|"fixture chair c "*|"fixture inst b "*|"fixture inst c "*)
-        echo "a few primary samples decide this row: a rough-steel reflection that slips" \
-             "into the open bottom of the chair's post tube bounces there up to -lr times," \
-             "with an ambient hemisphere at each bounce, so rpict's own count moves by up to" \
-             "2x when only -pj changes (test/ref/rpict-jitter.tsv: rpict at 16 -pj values;" \
-             "over the same values our mean is +6.9 % of rpict's for set b at 128 and" \
-             "+14.7 % for set c at 64, the latter about 2.5 standard errors)." ;;
+    "fixture chair c "*)
+        echo "$tubes Beyond the spread, at -ab 2 our ambient cache makes about 7 % more" \
+             "records at both bounces (chair at 32, mean of 7 -pj values: 6.0 against 5.6" \
+             "hemispheres of 1024 rays at primary hits, 69 against 65 of 529 rays one" \
+             "bounce on): the records' reuse (radii, error test) is the suspect." ;;
+    "fixture chair b "*|"fixture inst b "*|"fixture inst c "*)
+        echo "$tubes" ;;
     "fixture cmds c 32")
         echo "at 32x23 nearly all of the 102 primary samples miss the scene, and whether one" \
              "meets the thin objects in view decides whether any ambient hemisphere is made:" \

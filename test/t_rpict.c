@@ -4,7 +4,8 @@
 ** from views.txt) and option set, the walks rpict traced, their cells and
 ** tests, and the walks by ray type.  `raycost trace` must trace within
 ** +-10 % as many rays, with cells and tests per ray within +-5 % (judged on
-** the whole render's totals).  The cheap rows run here; `make rpict-table`
+** the whole render's totals), and every kind that holds 5 % of rpict's
+** walks within +-15 %.  The cheap rows run here; `make rpict-table`
 ** runs every row and writes docs/rpict-table.md with the misses explained.
 **
 ** Some rows hang on a few rare primary samples (chair: a rough-steel
@@ -188,20 +189,37 @@ static const char *known_miss(const Row *r)
 /* Our totals for row r: one render, or with jitter data (njit > 0) the
 ** sum of the renders at those -pj values; 0 on success. */
 static int our_totals(Tst *t, const Row *r, const double *pj, int njit, double *rays,
-                      double *cells, double *tests)
+                      double *cells, double *tests, double kind[TRC_NKINDS])
 {
     *rays = *cells = *tests = 0;
+    memset(kind, 0, sizeof(double) * TRC_NKINDS);
     for (int i = 0; i < (njit > 0 ? njit : 1); i++) {
         TrcRPResult res;
         double a, b, c;
         if (trace_row(t, r, njit > 0 ? pj[i] : -1, &res) < 0)
             return -1;
         totals(&res.cnt, &a, &b, &c);
+        for (int k = 0; k < TRC_NKINDS; k++)
+            kind[k] += (double)res.cnt.k[k].rays;
         *rays += a;
         *cells += b;
         *tests += c;
     }
     return 0;
+}
+
+/* Every ray kind that holds 5 % of rpict's walks within +-15 %: a total
+** that matches can hide one kind too many and another too few. */
+static void check_kinds(Tst *t, const Row *r, const double kind[TRC_NKINDS])
+{
+    static const char *const names[TRC_NKINDS] = { "primary", "shadow", "ambient",
+                                                   "specular", "trans" };
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        double want = r->kind[k], d = want > 0 ? kind[k] / want - 1 : 0;
+        if (want >= 0.05 * r->calls && fabs(d) > 0.15)
+            FAILF("%s set %c at %d: %s walks %+.1f %% (%.0f, rpict %.0f)", r->scene, r->set,
+                  r->res, names[k], 100 * d, kind[k], want);
+    }
 }
 
 TEST(rpict_fixture_counts)
@@ -219,11 +237,11 @@ TEST(rpict_fixture_counts)
     char *jit = tst_slurp(JITTER, NULL);
     for (int i = 0; i < n; i++) {
         Row r = rows[i];
-        double rays, cells, tests, pj[MAXPJ], jsum[3];
+        double rays, cells, tests, pj[MAXPJ], jsum[3], kind[TRC_NKINDS];
         int njit = jitter_rows(jit, &r, pj, jsum);
         if (r.calls > BUDGET || known_miss(&r))
             continue;                   /* both are in make rpict-table */
-        if (our_totals(t, &r, pj, njit, &rays, &cells, &tests) < 0)
+        if (our_totals(t, &r, pj, njit, &rays, &cells, &tests, kind) < 0)
             continue;
         ran++;
         if (njit > 0) {             /* compare means: same -pj values both sides */
@@ -241,6 +259,8 @@ TEST(rpict_fixture_counts)
             FAILF("%s set %c at %d: rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
                   r.scene, r.set, r.res, 100 * dr, 100 * dc, 100 * dt);
         }
+        if (njit == 0)
+            check_kinds(t, &r, kind);
     }
     free(jit);
     CHECK(ran >= 10);
