@@ -16,33 +16,12 @@
 **                 law R ~ pixels^b is fitted from the two passes.
 */
 #include "calibrate/calibrate.h"
-#include "trace/pixsamp.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define PASS_PIXELS 16384       /* the larger pass: about 128 x 128 */
-
-static void flat_pixel(void *ctx, int x, int y, float col[3], float *z)
-{
-    (void)ctx; (void)x; (void)y;
-    col[0] = col[1] = col[2] = 1.0f;
-    if (z)
-        *z = 1.0f;
-}
-
-/* Pixel samples rpict traces on a uniform image: the content-free part. */
-static double min_samples(int xres, int yres, int ps)
-{
-    TrcPixParams p = { xres, yres, ps, 0.05, 0 };
-    float *img = rc_alloc(sizeof(float) * 3 * (size_t)xres * (size_t)yres);
-    long n;
-    if (!img)
-        return (double)xres * yres;
-    n = trc_pixsamp_frame(&p, img, flat_pixel, NULL, NULL);
-    rc_free(img);
-    return n < 0 ? (double)xres * yres : (double)n;
-}
 
 /* A pass at a fraction of the resolution (same aspect, same options). */
 static int pass(const TrcScene *ts, const TrcROpts *full, double scale, TrcROpts *o,
@@ -70,20 +49,6 @@ static void sub(TrcCounts *a, const TrcCounts *b)
     }
 }
 
-/* Exponent of y ~ x^b through two points, clamped to [lo, hi]. */
-static double growth(double x1, double y1, double x2, double y2, double lo, double hi)
-{
-    double b = hi;
-    if (y1 > 0 && y2 > 0 && x2 > x1)
-        b = log(y2 / y1) / log(x2 / x1);
-    return b < lo ? lo : b > hi ? hi : b;
-}
-
-static double samples_at(const TrcROpts *o, int x, int y)
-{
-    return o->ps <= 1 ? (double)x * y + (double)(y / 2) : min_samples(x, y, o->ps);
-}
-
 /* The three parts of pass res (the per-sample part = all - start-up - cached). */
 static void split(const TrcRPResult *r, TrcCounts *persample)
 {
@@ -101,13 +66,28 @@ static void add_scaled(CalRpictPred *p, const TrcCounts *c, double f)
     }
 }
 
+/* A pricing pass at a fraction of o's resolution (1 = full). */
+static int price(const TrcScene *ts, const TrcROpts *full, double scale, const TrcAmb *model,
+                 TrcRPResult *res, RcErr *err)
+{
+    TrcROpts o = *full;
+    o.xres = (int)(full->xres * scale + 0.5);
+    o.yres = (int)(full->yres * scale + 0.5);
+    if (o.xres < 1) o.xres = 1;
+    if (o.yres < 1) o.yres = 1;
+    o.af[0] = '\0';
+    return trc_rpict_price(ts, &o, model, res, err);
+}
+
 int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err)
 {
     double t0 = rc_now(), pixels = (double)o->xres * o->yres;
-    double s2 = sqrt(PASS_PIXELS / pixels);
-    TrcROpts o1, o2;
-    TrcRPResult r1, r2;
-    TrcCounts ps1, ps2;
+    const char *env = getenv("RAYCOST_PASS_PIXELS");     /* for experiments */
+    double pp = env && atof(env) >= 64 ? atof(env) : PASS_PIXELS;
+    double s2 = sqrt(pp / pixels);
+    TrcROpts o2;
+    TrcRPResult r2, q2, qf;
+    TrcCounts ps2;
     memset(p, 0, sizeof *p);
     if (s2 >= 1.0) {                    /* small enough: render it */
         if (pass(ts, o, 1.0, &o2, &r2, err) < 0)
@@ -117,28 +97,37 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
         p->samples = (double)r2.samples;
         p->exact = 1;
     } else {
-        if (pass(ts, o, 0.5 * s2, &o1, &r1, err) < 0 || pass(ts, o, s2, &o2, &r2, err) < 0)
+        TrcAmb *model = NULL;
+        TrcImage img;
+        o2 = *o;
+        o2.xres = (int)(o->xres * s2 + 0.5);
+        o2.yres = (int)(o->yres * s2 + 0.5);
+        o2.af[0] = '\0';
+        if (trc_rpict_render_keep(ts, &o2, &img, &r2, &model, err) < 0)
             return -1;
-        split(&r1, &ps1);
+        trc_image_free(&img);
+        int rc = price(ts, o, s2, model, &q2, err);
+        if (rc == 0)
+            rc = price(ts, o, 1.0, model, &qf, err);
+        trc_rpict_cache_free(model);
+        if (rc < 0)
+            return -1;
         split(&r2, &ps2);
-        double px1 = (double)o1.xres * o1.yres, px2 = (double)o2.xres * o2.yres;
-        /* samples: the uniform minimum plus an edge term growing as measured */
-        double m1 = samples_at(o, o1.xres, o1.yres), m2 = samples_at(o, o2.xres, o2.yres);
-        double mf = samples_at(o, o->xres, o->yres);
-        double e1 = (double)r1.samples - m1, e2 = (double)r2.samples - m2;
-        double ce = growth(px1, e1, px2, e2, 0.5, 1.0);
-        double sf = mf + (e2 > 0 ? e2 * pow(pixels / px2, ce) : 0);
-        /* records: R ~ pixels^b, b between 0 (saturated) and 1 */
-        double b = growth(px1, (double)r1.amb_records, px2, (double)r2.amb_records, 0.0, 1.0);
-        double rf = (double)r2.amb_records * pow(pixels / px2, b);
+        /* what the pricing passes saw, corrected by how the real pass
+        ** differed from its own pricing at the same size */
+        double sf = q2.samples > 0 ? (double)qf.samples * r2.samples / q2.samples
+                                   : (double)r2.samples * pixels / ((double)o2.xres * o2.yres);
+        double rf = q2.amb_records > 0 ? (double)qf.amb_records * r2.amb_records / q2.amb_records
+                                       : (double)r2.amb_records;
         add_scaled(p, &r2.startup, 1.0);
         add_scaled(p, &ps2, r2.samples > 0 ? sf / (double)r2.samples : 0.0);
         add_scaled(p, &r2.cached, r2.amb_records > 0 ? rf / (double)r2.amb_records : 0.0);
         p->records = rf;
         p->samples = sf;
-        p->record_growth = b;
-        p->pass_pixels[0] = px1;
-        p->pass_pixels[1] = px2;
+        p->record_growth = r2.amb_records > 0 && rf > 0 ?
+            log(rf / r2.amb_records) / log(pixels / ((double)o2.xres * o2.yres)) : 0;
+        p->pass_pixels[0] = (double)o2.xres * o2.yres;
+        p->pass_pixels[1] = pixels;
     }
     for (int k = 0; k < TRC_NKINDS; k++)
         p->total += p->rays[k];

@@ -218,7 +218,8 @@ void trc_amb_multambient_side(TrcAmb *a, TrcRng *rng, const double coef[3],
         return;
     }
     a->depth++;
-    int ok = new_record(a, rng, p, n, back, rweight, a->depth - 1, fn, ctx, val);
+    int ok = a->model ? amb_price_record(a, p, n, a->depth - 1, rweight, val)
+                      : new_record(a, rng, p, n, back, rweight, a->depth - 1, fn, ctx, val);
     a->depth--;
     if (!ok) {
         trc_amb_constant(a, coef, acol);

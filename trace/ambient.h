@@ -84,6 +84,11 @@ void trc_amb_multambient_side(TrcAmb *a, TrcRng *rng, const double coef[3],
 ** that exclude a modifier (-ai/-ae lists, spec §5.1 rule 1). */
 void trc_amb_constant(const TrcAmb *a, const double coef[3], double acol[3]);
 
+/* Pricing (ambprice.c): from now on new records sample no hemisphere but
+** copy the shape and value of model's nearest record (model must outlive
+** a).  Lookups, their decisions and the record count stay as they are. */
+void trc_amb_price_from(TrcAmb *a, const TrcAmb *model);
+
 /* The hemisphere calculation in progress, if any: 0 at the top level;
 ** the ray policy uses it to tell ambient descendants (not needed for
 ** counting, kept for -i). */

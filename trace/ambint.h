@@ -57,6 +57,7 @@ struct TrcAmb {
     char    af[1024];           /* -af, "" = none */
     int     append;             /* write new records to af at close */
     size_t  nloaded;            /* rec[0..nloaded-1] came from af */
+    const TrcAmb *model;        /* pricing: new records copy this cache's */
     TrcAmbStats st;
 };
 
@@ -121,6 +122,11 @@ int32_t amb_dir_encode(const double v[3]);
 void    amb_dir_decode(double v[3], int32_t code);
 int     amb_file_load(TrcAmb *a, const char *path, RcErr *err);
 int     amb_file_append(const TrcAmb *a, const char *path, RcErr *err);
+
+/* ambprice.c: a new record at p shaped as the model's nearest one, no
+** rays; 1 with its value in val, 0 if it could not be stored. */
+int     amb_price_record(TrcAmb *a, const double p[3], const double n[3], int al,
+                         double rweight, double val[3]);
 
 /* Radiance's lum (pbright) and smax (sintens). */
 static inline double amb_lum(const double c[3])

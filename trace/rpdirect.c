@@ -131,6 +131,12 @@ void rp_direct(TrcRP *rp, RpRay *r, RpCoefFn coef, void *ctx)
     int n = gather(rp, ds, r, coef, ctx), sn, nhits = 0;
     if (n == 0)
         return;
+    if (rp->price) {            /* a pricing pass: unshadowed, no rays */
+        for (sn = 0; sn < n; sn++)
+            for (int i = 0; i < 3; i++)
+                r->col[i] += ds->cand[sn].val[i];
+        return;
+    }
     Cand *c = ds->cand;
     qsort(c, (size_t)n, sizeof *c, by_brightness);
     double *tail = rc_alloc(sizeof(double) * (size_t)n), hwt = 0;

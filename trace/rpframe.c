@@ -67,7 +67,8 @@ static void pixel(void *ctx, int x, int y, float col[3], float *z)
         f->cost[(size_t)(f->yres - 1 - y) * f->xres + x] += (float)rp->pixcost_acc;
 }
 
-static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
+static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
+                 RcErr *err)
 {
     const OctTree *t;
     memset(rp, 0, sizeof *rp);
@@ -79,14 +80,17 @@ static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
     memcpy(rp->cube_org, t->org, sizeof rp->cube_org);
     rp->cube_size = t->size;
     trc_rng_seed(&rp->rng, o->seed, 0);
+    rp->price = model != NULL;
     rp->src = trc_rsrc_make(ts, o, err);      /* the pretest's rays need the list */
-    if (!rp->src || trc_rsrc_start(rp->src, o, &rp->cnt, pretest_ray, rp, err) < 0)
+    if (!rp->src || (!rp->price && trc_rsrc_start(rp->src, o, &rp->cnt, pretest_ray, rp, err) < 0))
         return -1;
     if (rp_direct_init(rp) < 0)
         return rc_fail(err, NULL, 0, "out of memory");
     rp->amb = trc_amb_new(o, rp->cube_org, rp->cube_size, err);     /* -av even at -ab 0 */
     if (!rp->amb)
         return -1;
+    if (model)
+        trc_amb_price_from(rp->amb, model);
     return 0;
 }
 
@@ -97,8 +101,9 @@ static void teardown(TrcRP *rp)
     trc_rsrc_free(rp->src);
 }
 
-int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
-                     TrcRPResult *res, RcErr *err)
+/* One frame; model != NULL prices it; keep != NULL hands out the cache. */
+static int frame(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
+                 TrcRPResult *res, const TrcAmb *model, TrcAmb **keep, RcErr *err)
 {
     TrcRP *rp = rc_alloc(sizeof *rp);
     double w0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID);
@@ -107,7 +112,7 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
     memset(img, 0, sizeof *img);
     if (!rp)
         return rc_fail(err, NULL, 0, "out of memory");
-    if (setup(rp, ts, o, err) < 0)
+    if (setup(rp, ts, o, model, err) < 0)
         goto done;
     res->startup = rp->cnt;
     res->nsources = trc_rsrc_count(rp->src);
@@ -138,6 +143,10 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
     }
     res->cnt = rp->cnt;
     res->cached = rp->cnt_amb;
+    if (keep) {
+        *keep = rp->amb;
+        rp->amb = NULL;
+    }
     rc = 0;
 done:
     teardown(rp);
@@ -147,4 +156,31 @@ done:
     if (rc < 0)
         trc_image_free(img);
     return rc;
+}
+
+int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
+                     TrcRPResult *res, RcErr *err)
+{
+    return frame(ts, o, img, cost, res, NULL, NULL, err);
+}
+
+int trc_rpict_render_keep(const TrcScene *ts, const TrcROpts *o, TrcImage *img,
+                          TrcRPResult *res, TrcAmb **cache, RcErr *err)
+{
+    *cache = NULL;
+    return frame(ts, o, img, NULL, res, NULL, cache, err);
+}
+
+int trc_rpict_price(const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
+                    TrcRPResult *res, RcErr *err)
+{
+    TrcImage img;
+    int rc = frame(ts, o, &img, NULL, res, model, NULL, err);
+    trc_image_free(&img);
+    return rc;
+}
+
+void trc_rpict_cache_free(TrcAmb *cache)
+{
+    trc_amb_free(cache);
 }

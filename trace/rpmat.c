@@ -46,7 +46,7 @@ static int spawn(TrcRP *rp, RpRay *r, int type, const double coef[3], const doub
                  int rsrc)
 {
     RpRay c;
-    if (!rp_origin(rp, &c, type, r, coef))
+    if (rp->price || !rp_origin(rp, &c, type, r, coef))
         return 0;
     memcpy(c.w.dir, dir, sizeof c.w.dir);
     rc_normalize(c.w.dir);
@@ -126,7 +126,7 @@ static void rough_samples(TrcRP *rp, Norm *nd, int type, const double coef[3])
     RpRay probe;
     double u[3], v[3], c[3];
     int target = 1, taken = 0, tries;
-    if (!rp_origin(rp, &probe, type, r, coef))
+    if (rp->price || !rp_origin(rp, &probe, type, r, coef))
         return;
     memcpy(c, probe.coef, sizeof c);
     if (rp->o.ss > 1.5) {

@@ -55,6 +55,8 @@ typedef struct TrcRP {
     int64_t         ncall;      /* walks, for the --max-cpu check */
     struct RpDirState *dstate;  /* rpdirect.c's buffers and statistics */
     double          pixcost_acc;    /* cells + tests since the pixel began */
+    int             price;      /* pricing pass: primary rays and cache
+                                ** decisions only (trc_rpict_price) */
 } TrcRP;
 
 /* rpolicy.c */

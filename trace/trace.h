@@ -360,6 +360,19 @@ typedef struct TrcRPResult {
 int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
                      TrcRPResult *res, RcErr *err);
 
+/* The same, handing out the frame's ambient cache (free it with
+** trc_rpict_cache_free) as the model of a pricing pass. */
+typedef struct TrcAmb TrcAmb;
+int  trc_rpict_render_keep(const TrcScene *ts, const TrcROpts *o, TrcImage *img,
+                           TrcRPResult *res, TrcAmb **cache, RcErr *err);
+/* A pricing pass at o's resolution: primary rays and the ambient cache's
+** decisions only (no direct, specular or ambient rays, no start-up); new
+** records copy the shape of model's nearest one.  res counts the primary
+** walks, the pixel samples and the records such a render would make. */
+int  trc_rpict_price(const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
+                     TrcRPResult *res, RcErr *err);
+void trc_rpict_cache_free(TrcAmb *cache);
+
 /* ==== the cost image (costimg.c) ======================================== */
 
 /* What each pixel's rays cost the walk -- cells entered plus objects
