@@ -22,7 +22,7 @@ typedef int (*CmdFn)(int argc, char **argv);
 #define CMD(name) extern int name##_main(int, char **) __attribute__((weak));
 CMD(cmd_check) CMD(cmd_xform) CMD(cmd_genbox) CMD(cmd_oconv) CMD(cmd_getinfo)
 CMD(cmd_estimate) CMD(cmd_rays) CMD(cmd_trace) CMD(cmd_calibrate)
-CMD(cmd_model) CMD(cmd_obj2mesh) CMD(cmd_study)
+CMD(cmd_model) CMD(cmd_obj2mesh) CMD(cmd_study) CMD(cmd_rif)
 #undef CMD
 
 /* The one table: name, entry (NULL while its module is not linked in),
@@ -36,6 +36,7 @@ static const struct Cmd {
     { "trace", cmd_trace_main, "render at low resolution, counting cells and tests per ray" },
     { "rays", cmd_rays_main, "trace rays read from stdin, print dist cells fullcells tests" },
     { "oconv", cmd_oconv_main, "build an octree exactly as Radiance's oconv does" },
+    { "rif", cmd_rif_main, "the rpict runs rad would make of a control file, as rad -n prints them" },
     { "getinfo", cmd_getinfo_main, "print an octree's header (-d: its cube)" },
     { "check", cmd_check_main, "check a scene a customer sent: objects, materials, problems" },
     { "xform", cmd_xform_main, "Radiance's xform, built in (no shell)" },

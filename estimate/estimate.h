@@ -281,6 +281,64 @@ int est_light_points(const OctTree *t, EstLight **out, int *n, RcErr *err);
 int est_ray_model(OctTree *t, const EstResult *r, const EstRender *p, const EstProbe *probe,
                   EstRayPred *out, RcErr *err);
 
+/* ---- rad's control files (rif*.c, issue 17) -----------------------------
+** A .rif turned into the commands `rad -n` would run, in its order and
+** printed as it prints them: oconv (and mkillum) when the octree is out of
+** date, one rpict per view (an overture run first when it fills an
+** ambient file), pfilt, file removals.  Only the rpict runs are priced. */
+enum { EST_RIF_OCONV, EST_RIF_MKILLUM, EST_RIF_MKPMAP, EST_RIF_RPICT,
+       EST_RIF_PFILT, EST_RIF_FILE };           /* step kinds; FILE = rm, mv, touch */
+enum { EST_RIF_CUBE_NONE, EST_RIF_CUBE_OCTREE, EST_RIF_CUBE_SCENE };
+
+typedef struct EstRifRun {
+    char   name[64];        /* "overture", or the view's name */
+    char   view[64];        /* the view's name (rad's picture suffix) */
+    int    overture;        /* 1: the 64x64 -ps 1 pass that fills AMBFILE */
+    int    resume;          /* 1: rpict -ro, continuing an existing raw file */
+    int    argc;
+    char **argv;            /* rpict's arguments as rad passes them (shell
+                            ** words): -t/-e, view, -x -y [-pa], options,
+                            ** pixel options; no program, octree or redirection */
+} EstRifRun;
+
+typedef struct EstRifStep {
+    int   kind;             /* EST_RIF_* */
+    int   run;              /* index in runs for rpict steps, else -1 */
+    char *command;          /* as rad -n prints it, without its leading tab */
+} EstRifStep;
+
+typedef struct EstRif {
+    EstRifRun  *run;
+    int         nrun;
+    EstRifStep *step;       /* every command, runs included, in rad's order */
+    int         nstep;
+    int         nstep_early;    /* of which rad prints these before the variables */
+    char       *vars;       /* the variables as `rad -e` prints them */
+    char       *octree;     /* the octree rpict reads */
+    char       *rpict;      /* the renderer's name (rpict= may change it) */
+    int         cube_from;  /* EST_RIF_CUBE_*: where the octree cube came from */
+    double      cube_org[3], cube_size;
+    RcArena    *arena;      /* owns everything above */
+} EstRif;
+
+typedef struct EstRifOptions {
+    int          nset;      /* extra VAR=value assignments, after the file's, */
+    char *const *set;       /* as rad takes them on its command line */
+    RadOptions   ro;        /* for reading scene files when their box is needed */
+} EstRifOptions;
+
+/* Read the control file at `path` (NULL options: none) and plan rad's
+** run.  Relative names in it are taken from the current directory, as
+** rad takes them; file dates decide what is out of date, as in rad.
+** Nothing is written.  Returns 0, or -1 with err (file:line of the
+** assignment at fault); *out is then empty.  Free with est_rif_free. */
+int  est_rif_read(const char *path, const EstRifOptions *o, EstRif *out, RcErr *err);
+void est_rif_free(EstRif *r);
+/* What `rad -n [-e]` prints for it (vars: with the variables first). */
+void est_rif_print(const EstRif *r, int vars, RcBuf *b);
+
+int cmd_rif_main(int argc, char **argv);
+
 int cmd_estimate_main(int argc, char **argv);
 
 #endif
