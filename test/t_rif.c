@@ -1,0 +1,384 @@
+/*
+** t_rif.c — rad's control files: `raycost rif -e` must print what the
+** stock `rad -n -e` printed for every case of test/data/rif/CASES
+** (expect/NAME.out, made by test/ref/rif.sh), octree absent or built;
+** broken files fail with file:line; the run list matches the commands.
+*/
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "estimate/estimate.h"
+#include "test/tst.h"
+
+typedef struct RifCase {
+    char name[64], rif[64], oct[64];
+    const char *args;
+} RifCase;
+
+/* Next case from CASES (comments and blank lines skipped); the arguments
+** are the rest of the line, shell text. */
+static int next_case(char **p, RifCase *c)
+{
+    while (**p) {
+        char *line = *p, *nl = strchr(line, '\n'), *rest;
+        int used = 0;
+        if (nl) {
+            *nl = '\0';
+            *p = nl + 1;
+        } else {
+            *p = line + strlen(line);
+        }
+        if (line[0] == '#' || line[0] == '\0')
+            continue;
+        if (sscanf(line, "%63s %63s %63s %n", c->name, c->rif, c->oct, &used) < 3)
+            continue;
+        rest = line + used;
+        c->args = rest;
+        return 1;
+    }
+    return 0;
+}
+
+static int expected_status(const char *status, const char *name)
+{
+    size_t n = strlen(name);
+    for (const char *s = status; s && *s;) {
+        if (!strncmp(s, name, n) && s[n] == ' ')
+            return atoi(s + n + 1);
+        s = strchr(s, '\n');
+        s = s ? s + 1 : NULL;
+    }
+    return -1;
+}
+
+/* One copy of the data directory serves every case: raycost rif writes
+** nothing, and a case's octree is copied in (last, so it is newer than
+** the scene files) just before the run and removed after it. */
+static int copy_data(Tst *t, const char *data, char *dir, size_t n)
+{
+    char cmd[16384];
+    snprintf(dir, n, "%s/rif_cases", tst_tmpdir());
+    snprintf(cmd, sizeof cmd,
+             "mkdir -p '%s' && cd '%s' && tar cf - --exclude=./CASES --exclude=./expect"
+             " --exclude=./oct . | (cd '%s' && tar xf -)", dir, data, dir);
+    if (tst_run(cmd, NULL, NULL, NULL) != 0) {
+        FAILF("cannot copy %s", data);
+        return -1;
+    }
+    return 0;
+}
+
+/* The shell command of one case, run in dir. */
+static void case_command(char *cmd, size_t n, const char *data, const char *dir,
+                         const RifCase *c)
+{
+    char src[128];
+    if (strcmp(c->oct, "-") == 0) {
+        snprintf(cmd, n, "cd '%s' && '%s' rif -e %s %s", dir, tst_raycost(), c->rif, c->args);
+        return;
+    }
+    snprintf(src, sizeof src, "%s", c->oct);
+    for (char *s = src; *s; s++)
+        if (*s == '/')
+            *s = '_';
+    snprintf(cmd, n, "cd '%s' && cp '%s/oct/%s' '%s' || exit 99; '%s' rif -e %s %s; rc=$?;"
+             " rm -f '%s'; exit $rc", dir, data, src, c->oct, tst_raycost(), c->rif, c->args,
+             c->oct);
+}
+
+static void first_difference(Tst *t, const char *name, const char *want, const char *got)
+{
+    int line = 1;
+    const char *a = want, *b = got;
+    while (*a && *a == *b) {
+        line += *a == '\n';
+        a++, b++;
+    }
+    while (a > want && a[-1] != '\n')
+        a--, b--;
+    FAILF("%s: output differs from rad's at line %d:\n  rad:  %.160s\n  ours: %.160s", name,
+          line, a, b);
+}
+
+/* Every case: same exit status class, and for rad's successes the same
+** bytes on standard output. */
+TEST(rif_rad_cases)
+{
+    const char *cases_path = tst_fixture("rif/CASES");
+    char data[4096], dir[4096], status_path[4200], *text, *status, *p;
+    int ncase = 0, nsame = 0, nfail = 0;
+    RifCase c;
+    if (cases_path == NULL) {
+        tst_skip(t, "test/data/rif/CASES missing");
+        return;
+    }
+    snprintf(data, sizeof data, "%s", cases_path);
+    *strrchr(data, '/') = '\0';
+    snprintf(status_path, sizeof status_path, "%s/expect/STATUS", data);
+    if (copy_data(t, data, dir, sizeof dir) < 0)
+        return;
+    text = tst_slurp(cases_path, NULL);
+    status = tst_slurp(status_path, NULL);
+    if (text == NULL || status == NULL) {
+        FAILF("cannot read %s or %s", cases_path, status_path);
+        free(text);
+        free(status);
+        return;
+    }
+    for (p = text; next_case(&p, &c);) {
+        char cmd[16384], want_path[4300], *out = NULL, *err = NULL, *want;
+        int rc, erc = expected_status(status, c.name);
+        ncase++;
+        if (erc < 0) {
+            FAILF("%s: not in expect/STATUS (run test/ref/rif.sh)", c.name);
+            continue;
+        }
+        case_command(cmd, sizeof cmd, data, dir, &c);
+        rc = tst_run(cmd, &out, NULL, &err);
+        if (rc == 99) {
+            FAILF("%s: no octree for the case in oct/ (run test/ref/rif.sh)", c.name);
+            rc = -1;
+        }
+        snprintf(want_path, sizeof want_path, "%s/expect/%s.out", data, c.name);
+        want = tst_slurp(want_path, NULL);
+        if (erc != 0) {
+            nfail++;
+            if (rc == 0)
+                FAILF("%s: rad fails (status %d), raycost rif did not", c.name, erc);
+            else if (err == NULL || strncmp(err, "raycost rif: ", 13) != 0 || strchr(err, '\n') != err + strlen(err) - 1)
+                FAILF("%s: want one 'raycost rif: ...' line on stderr, got '%s'", c.name,
+                      err ? err : "");
+        } else if (rc != 0) {
+            FAILF("%s: exit status %d: %s", c.name, rc, err ? err : "");
+        } else if (want == NULL) {
+            FAILF("%s: cannot read %s", c.name, want_path);
+        } else if (strcmp(want, out ? out : "") != 0) {
+            first_difference(t, c.name, want, out ? out : "");
+        } else {
+            nsame++;
+        }
+        free(out);
+        free(err);
+        free(want);
+    }
+    tst_note(t, "%d cases: %d outputs identical to rad -n -e, %d failures as rad's", ncase, nsame,
+             nfail);
+    CHECK(ncase >= 90);
+    free(text);
+    free(status);
+}
+
+/* Broken files name the file and the line at fault (the lines are those
+** of the files in test/data/rif). */
+TEST(rif_errors_file_line)
+{
+    static const struct { const char *rif, *where, *what; } bad[] = {
+        { "bad_unknown.rif", "bad_unknown.rif:3:", "COLOUR" },
+        { "bad_missing.rif", "bad_missing.rif:2:", "nosuch.rad" },
+        { "bad_mat.rif", "bad_mat.rif:2:", "nosuch_mat.rad" },
+        { "bad_qual.rif", "bad_qual.rif:2:", "QUALITY" },
+        { "bad_bool.rif", "bad_bool.rif:2:", "PENUMBRAS" },
+        { "bad_int.rif", "bad_int.rif:2:", "INDIRECT" },
+        { "bad_flt.rif", "bad_flt.rif:2:", "EXPOSURE" },
+        { "bad_zone.rif", "bad_zone.rif:2:", "ZONE" },
+        { "bad_flat.rif", "bad_flat.rif:2:", "ZONE" },
+        { "bad_res.rif", "bad_res.rif:2:", "RESOLUTION" },
+        { "bad_up.rif", "bad_up.rif:2:", "UP" },
+        { "bad_report.rif", "bad_report.rif:2:", "REPORT" },
+        { "bad_octcmd.rif", "bad_octcmd.rif:2:", "OCTREE" },
+        { "bad_noscene.rif", "bad_noscene.rif: ", "scene" },
+    };
+    const char *cases_path = tst_fixture("rif/CASES");
+    char data[4096];
+    if (cases_path == NULL) {
+        tst_skip(t, "test/data/rif missing");
+        return;
+    }
+    snprintf(data, sizeof data, "%s", cases_path);
+    *strrchr(data, '/') = '\0';
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char cmd[16384], *err = NULL;
+        int rc;
+        snprintf(cmd, sizeof cmd, "cd '%s' && '%s' rif %s", data, tst_raycost(), bad[i].rif);
+        rc = tst_run(cmd, NULL, NULL, &err);
+        if (rc != 1)
+            FAILF("%s: exit status %d, want 1", bad[i].rif, rc);
+        if (err == NULL || strstr(err, bad[i].where) == NULL || strstr(err, bad[i].what) == NULL)
+            FAILF("%s: want '%s ... %s' on stderr, got '%s'", bad[i].rif, bad[i].where,
+                  bad[i].what, err ? err : "");
+        free(err);
+    }
+}
+
+static int write_file(const char *path, const char *text)
+{
+    FILE *fp = fopen(path, "w");
+    if (fp == NULL)
+        return -1;
+    fputs(text, fp);
+    return fclose(fp);
+}
+
+/* What rad would cut into two lines is refused, with its line number;
+** a backslash continuation counts the lines it spans. */
+TEST(rif_long_line_and_continuation)
+{
+    char dir[4096], path[4200], text[8192];
+    EstRif r;
+    RcErr err;
+    snprintf(dir, sizeof dir, "%s/rif_lines", tst_tmpdir());
+    snprintf(path, sizeof path, "mkdir -p '%s'", dir);
+    CHECK(tst_run(path, NULL, NULL, NULL) == 0);
+    snprintf(path, sizeof path, "%s/long.rif", dir);
+    memset(text, 0, sizeof text);
+    strcpy(text, "# a\nscene= \\\n x.rad\nrender= ");
+    memset(text + strlen(text), 'a', 600);
+    strcat(text, "\n");
+    CHECK(write_file(path, text) == 0);
+    if (est_rif_read(path, NULL, &r, &err) == 0) {
+        FAILF("a 600-character line was accepted");
+        est_rif_free(&r);
+    } else {
+        CHECK_EQ_INT(err.line, 4);
+        CHECK(strstr(err.msg, "longer than") != NULL);
+    }
+    /* the scene file is missing: the error is at the continued line's start */
+    snprintf(text, sizeof text, "# a\nscene= %s \\\n x.rad\n", path);
+    CHECK(write_file(path, text) == 0);
+    if (est_rif_read(path, NULL, &r, &err) == 0) {
+        FAILF("a missing scene file was accepted");
+        est_rif_free(&r);
+    } else {
+        CHECK_EQ_INT(err.line, 2);
+        CHECK(strstr(err.msg, "x.rad") != NULL);
+    }
+}
+
+/* Runs against the commands: each rpict step is the program, the run's
+** words, the octree and a redirection; the overture comes first, is
+** named so, and ends with rad's -x 64 -y 64 -ps 1. */
+static void check_runs(Tst *t, const char *name, const EstRif *r, int want_overture)
+{
+    int nover = 0, nrun = 0;
+    for (int i = 0; i < r->nstep; i++) {
+        const EstRifStep *s = &r->step[i];
+        RcBuf b = { 0 };
+        const EstRifRun *u;
+        if (s->kind != EST_RIF_RPICT) {
+            if (s->run != -1)
+                FAILF("%s: step %d is not rpict but names run %d", name, i, s->run);
+            continue;
+        }
+        if (s->run < 0 || s->run >= r->nrun) {
+            FAILF("%s: rpict step %d has no run", name, i);
+            continue;
+        }
+        u = &r->run[s->run];
+        nrun++;
+        rc_buf_puts(&b, r->rpict);
+        for (int k = 0; k < u->argc; k++) {
+            rc_buf_putc(&b, ' ');
+            rc_buf_puts(&b, u->argv[k]);
+        }
+        rc_buf_printf(&b, " %s > ", r->octree);
+        if (strncmp(s->command, b.s, b.len) != 0)
+            FAILF("%s: run %d words '%s' do not make the command '%s'", name, s->run, b.s,
+                  s->command);
+        if (u->overture) {
+            nover++;
+            CHECK(!strcmp(u->name, "overture"));
+            CHECK(u->argc >= 5 && !strcmp(u->argv[u->argc - 1], "1")
+                  && !strcmp(u->argv[u->argc - 2], "-ps") && !strcmp(u->argv[u->argc - 3], "64"));
+            CHECK(strstr(s->command, "> /dev/null") != NULL);
+            /* the render of the same view follows it */
+            CHECK(s->run + 1 < r->nrun && !r->run[s->run + 1].overture
+                  && !strcmp(r->run[s->run + 1].view, u->view));
+        } else {
+            CHECK(strcmp(u->name, u->view) == 0);
+        }
+        rc_buf_free(&b);
+    }
+    CHECK_EQ_INT(nrun, r->nrun);
+    if (want_overture >= 0)
+        CHECK_EQ_INT(nover, want_overture);
+}
+
+TEST(rif_runs_api)
+{
+    static const struct { const char *rif; int nrun, nover; const char *view0; } want[] = {
+        { "room.rif", 2, 1, "in" },           /* M, INDIRECT 1, AMBFILE: overture */
+        { "full.rif", 4, 0, "X" },            /* Low quality never runs one */
+        { "views.rif", 18, 0, "X" },
+        { "p.rif", 1, 0, "X" },               /* the default view */
+    };
+    const char *cases_path = tst_fixture("rif/CASES");
+    char data[4096], old[4096];
+    if (cases_path == NULL) {
+        tst_skip(t, "test/data/rif missing");
+        return;
+    }
+    snprintf(data, sizeof data, "%s", cases_path);
+    *strrchr(data, '/') = '\0';
+    if (getcwd(old, sizeof old) == NULL || chdir(data) != 0) {
+        FAILF("cannot chdir to %s", data);
+        return;
+    }
+    rc_set_warnings(0);
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        EstRif r;
+        RcErr err;
+        char msg[1600];
+        if (est_rif_read(want[i].rif, NULL, &r, &err) < 0) {
+            FAILF("%s: %s", want[i].rif, rc_err_text(&err, msg, sizeof msg));
+            continue;
+        }
+        CHECK_EQ_INT(r.nrun, want[i].nrun);
+        if (r.nrun > 0)
+            CHECK(!strcmp(r.run[0].view, want[i].view0));
+        check_runs(t, want[i].rif, &r, want[i].nover);
+        CHECK(r.cube_from == EST_RIF_CUBE_SCENE || r.cube_from == EST_RIF_CUBE_NONE);
+        est_rif_free(&r);
+    }
+    rc_set_warnings(1);
+    if (chdir(old) != 0)
+        FAILF("cannot chdir back");
+}
+
+/* Out of memory at every point of reading full.rif: a clean error. */
+TEST(rif_out_of_memory)
+{
+    const char *cases_path = tst_fixture("rif/CASES");
+    char data[4096], old[4096];
+    size_t saved = rc_mem_limit();
+    int nfail = 0, ok = 0;
+    if (cases_path == NULL) {
+        tst_skip(t, "test/data/rif missing");
+        return;
+    }
+    snprintf(data, sizeof data, "%s", cases_path);
+    *strrchr(data, '/') = '\0';
+    if (getcwd(old, sizeof old) == NULL || chdir(data) != 0) {
+        FAILF("cannot chdir to %s", data);
+        return;
+    }
+    rc_set_warnings(0);
+    for (size_t extra = 256; extra < (64u << 20) && !ok; extra += extra / 4) {
+        EstRif r;
+        RcErr err;
+        rc_set_mem_limit(rc_mem_used() + extra);
+        if (est_rif_read("full.rif", NULL, &r, &err) == 0) {
+            ok = 1;
+            est_rif_free(&r);
+        } else {
+            nfail++;
+        }
+        rc_set_mem_limit(saved);
+    }
+    rc_set_warnings(1);
+    if (chdir(old) != 0)
+        FAILF("cannot chdir back");
+    CHECK(ok);
+    CHECK(nfail > 3);
+}
