@@ -320,7 +320,7 @@ static int prefix_of(const char *s, const char *word)
     if (!*s)
         return 0;
     for (; *s; s++, word++)
-        if ((*s & ~0x20) != *word)
+        if (!*word || (*s & ~0x20) != *word)
             return 0;
     return 1;
 }
