@@ -70,22 +70,38 @@ static int copy_data(Tst *t, const char *data, char *dir, size_t n)
     return 0;
 }
 
-/* The shell command of one case, run in dir. */
+/* The shell command of one case, run in dir: make its files (octrees
+** from oct/, others empty, ~NAME dated 2001-01-01), run, remove them. */
 static void case_command(char *cmd, size_t n, const char *data, const char *dir,
                          const RifCase *c)
 {
-    char src[128];
-    if (strcmp(c->oct, "-") == 0) {
-        snprintf(cmd, n, "cd '%s' && '%s' rif -e %s %s", dir, tst_raycost(), c->rif, c->args);
-        return;
+    RcBuf b = { 0 }, rm = { 0 };
+    char files[64], *f, *save = NULL;
+    rc_buf_printf(&b, "cd '%s' || exit 99; ", dir);
+    snprintf(files, sizeof files, "%s", c->oct);
+    for (f = strtok_r(files, ",", &save); f; f = strtok_r(NULL, ",", &save)) {
+        const char *name = f + (f[0] == '~');
+        size_t len = strlen(name);
+        if (!strcmp(f, "-"))
+            continue;
+        rc_buf_printf(&b, "mkdir -p \"$(dirname '%s')\" || exit 99; ", name);
+        if (len > 4 && !strcmp(name + len - 4, ".oct")) {
+            rc_buf_printf(&b, "cp '%s/oct/", data);
+            for (const char *s = name; *s; s++)
+                rc_buf_putc(&b, *s == '/' ? '_' : *s);
+            rc_buf_printf(&b, "' '%s' || exit 99; ", name);
+        } else {
+            rc_buf_printf(&b, ": >'%s'; ", name);
+        }
+        if (f[0] == '~')
+            rc_buf_printf(&b, "touch -d 2001-01-01 '%s'; ", name);
+        rc_buf_printf(&rm, " '%s'", name);
     }
-    snprintf(src, sizeof src, "%s", c->oct);
-    for (char *s = src; *s; s++)
-        if (*s == '/')
-            *s = '_';
-    snprintf(cmd, n, "cd '%s' && cp '%s/oct/%s' '%s' || exit 99; '%s' rif -e %s %s; rc=$?;"
-             " rm -f '%s'; exit $rc", dir, data, src, c->oct, tst_raycost(), c->rif, c->args,
-             c->oct);
+    rc_buf_printf(&b, "'%s' rif -e %s %s; rc=$?; rm -f%s; exit $rc", tst_raycost(), c->rif,
+                  c->args, rm.s ? rm.s : " ''");
+    snprintf(cmd, n, "%s", b.s);
+    rc_buf_free(&b);
+    rc_buf_free(&rm);
 }
 
 static void first_difference(Tst *t, const char *name, const char *want, const char *got)
@@ -138,7 +154,7 @@ TEST(rif_rad_cases)
         case_command(cmd, sizeof cmd, data, dir, &c);
         rc = tst_run(cmd, &out, NULL, &err);
         if (rc == 99) {
-            FAILF("%s: no octree for the case in oct/ (run test/ref/rif.sh)", c.name);
+            FAILF("%s: cannot make the case's files (octrees: run test/ref/rif.sh)", c.name);
             rc = -1;
         }
         snprintf(want_path, sizeof want_path, "%s/expect/%s.out", data, c.name);

@@ -1,8 +1,9 @@
 #!/bin/sh
 # rif.sh — remake test/data/rif/expect/ and test/data/rif/oct/ with
 # Radiance's own rad: for each case of test/data/rif/CASES, in a fresh copy
-# of test/data/rif, optionally build the octree with the oconv command rad
-# prints (kept in oct/, path with / as _), then record the standard output
+# of test/data/rif, make the case's files (an octree with the oconv command
+# rad prints, kept in oct/ with / as _; other files empty; ~NAME dated
+# 2001-01-01), then record the standard output
 # of `rad -n -e RIF ARGS` (expect/NAME.out) and its exit status
 # (expect/STATUS).  mkillum's temporary file name (mktemp, different per
 # run) is written as ilXXXXXX.
@@ -26,17 +27,27 @@ mkdir -p "$here/expect" "$here/oct"
 status=$here/expect/STATUS
 : >"$status"
 
-grep -v '^#' "$here/CASES" | while read -r name rif oct args; do
+grep -v '^#' "$here/CASES" | while read -r name rif files args; do
     [ -n "$name" ] || continue
     d=$work/$name
     mkdir -p "$d"
     (cd "$here" && tar cf - --exclude=./CASES --exclude=./expect --exclude=./oct .) \
         | (cd "$d" && tar xf -)
-    if [ "$oct" != - ]; then
-        (cd "$d" && eval "rad -n $rif $args" 2>/dev/null | sed -n 's/^	\(oconv .*\)/\1/p' \
-            | head -1 >oconv.sh && sh oconv.sh && rm oconv.sh)
-        cp "$d/$oct" "$here/oct/$(echo "$oct" | tr / _)"
-    fi
+    # the case's files, in order: octrees built, others empty, ~ = old
+    for f in $(echo "$files" | tr , ' '); do
+        [ "$f" = - ] && continue
+        old=${f#\~}
+        mkdir -p "$d/$(dirname "$old")"
+        case $old in
+        *.oct)
+            (cd "$d" && eval "rad -n $rif $args" 2>/dev/null | sed -n 's/^	\(oconv .*\)/\1/p' \
+                | head -1 >oconv.sh && sh oconv.sh && rm oconv.sh)
+            cp "$d/$old" "$here/oct/$(echo "$old" | tr / _)" ;;
+        *)
+            : >"$d/$old" ;;
+        esac
+        [ "$old" = "$f" ] || touch -d 2001-01-01 "$d/$old"
+    done
     rc=0
     (cd "$d" && eval "rad -n -e $rif $args") >"$d.out" 2>"$d.err" || rc=$?
     sed 's/\( \)il[A-Za-z0-9]\{6\}\( \|$\)/\1ilXXXXXX\2/g' "$d.out" >"$here/expect/$name.out"
