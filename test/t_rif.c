@@ -398,3 +398,38 @@ TEST(rif_out_of_memory)
     CHECK(ok);
     CHECK(nfail > 3);
 }
+
+/* --json: the runs as argument lists, the overture named, the steps
+** that are not priced listed by kind; -h prints the usage and exits 0. */
+TEST(rif_cli_json_and_help)
+{
+    const char *cases_path = tst_fixture("rif/CASES");
+    char data[4096], cmd[16384], *out = NULL;
+    int rc;
+    if (cases_path == NULL) {
+        tst_skip(t, "test/data/rif missing");
+        return;
+    }
+    snprintf(data, sizeof data, "%s", cases_path);
+    *strrchr(data, '/') = '\0';
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' rif --json room.rif", data, tst_raycost());
+    rc = tst_run(cmd, &out, NULL, NULL);
+    CHECK_EQ_INT(rc, 0);
+    if (out) {
+        CHECK(strstr(out, "\"name\": \"overture\", \"view\": \"in\", \"overture\": true") != NULL);
+        CHECK(strstr(out, "\"rpict_options\": [\"-t\", \"150\", \"-e\", \"room.err\", \"-vp\"")
+              != NULL);
+        CHECK(strstr(out, "{\"kind\": \"oconv\", \"command\": \"oconv -f -n 8 mats.rad room.rad"
+                          " > room.oct\"}") != NULL);
+        CHECK(strstr(out, "{\"kind\": \"pfilt\"") != NULL);
+        CHECK(strstr(out, "\"cube\": {\"from\": \"scene\"") != NULL);
+    }
+    free(out);
+    out = NULL;
+    snprintf(cmd, sizeof cmd, "'%s' rif -h", tst_raycost());
+    CHECK_EQ_INT(tst_run(cmd, &out, NULL, NULL), 0);
+    CHECK(out && strstr(out, "usage: raycost rif") != NULL);
+    free(out);
+    snprintf(cmd, sizeof cmd, "'%s' rif", tst_raycost());
+    CHECK_EQ_INT(tst_run(cmd, NULL, NULL, NULL), 2);
+}
