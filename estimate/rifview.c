@@ -195,7 +195,8 @@ static int add_run(Rif *r, const char *view, int overture, int resume, const cha
     snprintf(run->view, sizeof run->view, "%s", view);
     run->overture = overture;
     run->resume = resume;
-    if (rif_split_words(r, args, &run->argc, &run->argv) < 0 || rif_step(r, EST_RIF_RPICT, cmd) < 0)
+    if (rif_split_words(r, args ? args : "", &run->argc, &run->argv) < 0
+        || rif_step(r, EST_RIF_RPICT, cmd) < 0)
         return -1;
     o->step[o->nstep - 1].run = o->nrun++;
     return 0;
@@ -226,68 +227,84 @@ static int view_name(Rif *r, const char *mv, int n, char *vs, size_t size)
     return 0;
 }
 
-static int one_view(Rif *r, const RunCtx *c, const char *vs, const char *vw)
+/* The rpict runs of one view: a raw file at least as new as the octree
+** is continued (-ro); else the overture, if any, then the render. */
+static int view_runs(Rif *r, const RunCtx *c, const char *vs, const char *vw, const char *zopt,
+                     const char *rawfile)
 {
-    const char *pic = rif_val(r, RV_PICTURE), *raw0 = rif_val(r, RV_RAWFILE);
-    RcBuf picfile = { 0 }, rawfile = { 0 }, zopt = { 0 }, cmd = { 0 }, args = { 0 };
-    int rc = -1, pfdt_ok;
-    time_t rfdt;
-    rc_buf_printf(&picfile, "%s_%s.hdr", pic, vs);
-    if (rif_val(r, RV_ZFILE))
-        rc_buf_printf(&zopt, " -z %s_%s.zbf", rif_val(r, RV_ZFILE), vs);
-    rc_buf_puts(&zopt, "");
-    pfdt_ok = rif_fdate(picfile.s) >= r->oct1date;      /* picture up to date */
-    if (pfdt_ok) {
-        rc = 0;
+    RcBuf cmd = { 0 }, args = { 0 };
+    int rc = -1;
+    if (rif_fdate(rawfile) >= r->oct1date) {
+        rc_buf_printf(&cmd, "%s%s%s%s%s -ro %s %s", r->c_rpict, c->rep, c->opts, c->po, zopt,
+                      rawfile, r->oct1name);
+        rc_buf_printf(&args, "%s%s%s%s -ro %s", c->rep, c->aopts, c->po, zopt, rawfile);
+        rc = add_run(r, vs, 0, 1, args.s, &cmd);
         goto done;
     }
-    rc_buf_printf(&rawfile, "%s_%s.unf", raw0 ? raw0 : pic, vs);
-    rfdt = rif_fdate(rawfile.s);
-    if (rfdt >= r->oct1date) {          /* a render under way is continued */
-        rc_buf_printf(&cmd, "%s%s%s%s%s -ro %s %s", r->c_rpict, c->rep, c->opts, c->po, zopt.s,
-                      rawfile.s, r->oct1name);
-        rc_buf_printf(&args, "%s%s%s%s -ro %s", c->rep, c->aopts, c->po, zopt.s, rawfile.s);
-        if (add_run(r, vs, 0, 1, args.s, &cmd) < 0)
+    if (r->overture) {
+        rc_buf_printf(&cmd, "%s%s %s%s%s -x 64 -y 64 -ps 1 %s > %s", r->c_rpict, c->rep, vw,
+                      c->opts, c->po, r->oct1name, NULL_DEVICE);
+        rc_buf_printf(&args, "%s %s%s%s -x 64 -y 64 -ps 1", c->rep, vw, c->aopts, c->po);
+        if (add_run(r, vs, 1, 0, args.s, &cmd) < 0)
             goto done;
-    } else {
-        if (r->overture) {
-            rc_buf_printf(&cmd, "%s%s %s%s%s -x 64 -y 64 -ps 1 %s > %s", r->c_rpict, c->rep, vw,
-                          c->opts, c->po, r->oct1name, NULL_DEVICE);
-            rc_buf_printf(&args, "%s %s%s%s -x 64 -y 64 -ps 1", c->rep, vw, c->aopts, c->po);
-            if (add_run(r, vs, 1, 0, args.s, &cmd) < 0)
-                goto done;
-            rc_buf_free(&args);
-        }
-        rc_buf_printf(&cmd, "%s%s %s %s%s%s%s %s > %s", r->c_rpict, c->rep, vw, c->res, c->opts,
-                      c->po, zopt.s, r->oct1name, rawfile.s);
-        rc_buf_printf(&args, "%s %s %s%s%s%s", c->rep, vw, c->res, c->aopts, c->po, zopt.s);
-        if (add_run(r, vs, 0, 0, args.s, &cmd) < 0)
-            goto done;
+        rc_buf_free(&args);
     }
+    rc_buf_printf(&cmd, "%s%s %s %s%s%s%s %s > %s", r->c_rpict, c->rep, vw, c->res, c->opts,
+                  c->po, zopt, r->oct1name, rawfile);
+    rc_buf_printf(&args, "%s %s %s%s%s%s", c->rep, vw, c->res, c->aopts, c->po, zopt);
+    rc = add_run(r, vs, 0, 0, args.s, &cmd);
+done:
+    rc_buf_free(&cmd);
+    rc_buf_free(&args);
+    return rc;
+}
+
+/* After the render: pfilt down to the picture (unless the raw file is
+** the picture), then the raw file removed or kept as RAWFILE_view.hdr. */
+static int view_finish(Rif *r, const RunCtx *c, const char *vs, const char *rawfile,
+                       const char *picfile)
+{
+    const char *pic = rif_val(r, RV_PICTURE), *raw0 = rif_val(r, RV_RAWFILE);
+    RcBuf cmd = { 0 };
     if (raw0 == NULL || strcmp(raw0, pic) != 0) {
         RcBuf pf = { 0 };
         rif_pfilt_opts(r, &pf);
         rc_buf_puts(&pf, "");
         if (c->mult > 1)
             rc_buf_printf(&cmd, "%s%s -x /%d -y /%d %s > %s", r->c_pfilt, pf.s, c->mult, c->mult,
-                          rawfile.s, picfile.s);
+                          rawfile, picfile);
         else
-            rc_buf_printf(&cmd, "%s%s %s > %s", r->c_pfilt, pf.s, rawfile.s, picfile.s);
+            rc_buf_printf(&cmd, "%s%s %s > %s", r->c_pfilt, pf.s, rawfile, picfile);
         rc_buf_free(&pf);
         if (rif_step(r, EST_RIF_PFILT, &cmd) < 0)
-            goto done;
+            return -1;
     }
     if (raw0)
-        rc_buf_printf(&cmd, "mv %s %s_%s.hdr", rawfile.s, raw0, vs);
+        rc_buf_printf(&cmd, "mv %s %s_%s.hdr", rawfile, raw0, vs);
     else
-        rc_buf_printf(&cmd, "rm -f %s", rawfile.s);
-    rc = rif_step(r, EST_RIF_FILE, &cmd);
-done:
+        rc_buf_printf(&cmd, "rm -f %s", rawfile);
+    return rif_step(r, EST_RIF_FILE, &cmd);
+}
+
+/* One view, unless its picture is already as new as the octree. */
+static int one_view(Rif *r, const RunCtx *c, const char *vs, const char *vw)
+{
+    const char *pic = rif_val(r, RV_PICTURE), *raw0 = rif_val(r, RV_RAWFILE);
+    RcBuf picfile = { 0 }, rawfile = { 0 }, zopt = { 0 };
+    int rc = 0;
+    rc_buf_printf(&picfile, "%s_%s.hdr", pic, vs);
+    rc_buf_printf(&rawfile, "%s_%s.unf", raw0 ? raw0 : pic, vs);
+    if (rif_val(r, RV_ZFILE))
+        rc_buf_printf(&zopt, " -z %s_%s.zbf", rif_val(r, RV_ZFILE), vs);
+    rc_buf_puts(&zopt, "");
+    if (picfile.oom || rawfile.oom || zopt.oom)
+        rc = rc_fail(r->err, r->path, 0, "out of memory planning the run");
+    else if (rif_fdate(picfile.s) < r->oct1date)
+        rc = view_runs(r, c, vs, vw, zopt.s, rawfile.s) < 0
+             || view_finish(r, c, vs, rawfile.s, picfile.s) < 0 ? -1 : 0;
     rc_buf_free(&picfile);
     rc_buf_free(&rawfile);
     rc_buf_free(&zopt);
-    rc_buf_free(&cmd);
-    rc_buf_free(&args);
     return rc;
 }
 
