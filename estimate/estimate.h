@@ -325,6 +325,8 @@ typedef struct EstRifOptions {
     int          nset;      /* extra VAR=value assignments, after the file's, */
     char *const *set;       /* as rad takes them on its command line */
     RadOptions   ro;        /* for reading scene files when their box is needed */
+    const char  *view;      /* rad -v: only this view (a number, a name in the
+                            ** file, a standard view, or view options); NULL: all */
 } EstRifOptions;
 
 /* Read the control file at `path` (NULL options: none) and plan rad's

@@ -64,7 +64,7 @@ done:
 
 int est_rif_read(const char *path, const EstRifOptions *o, EstRif *out, RcErr *err)
 {
-    static const EstRifOptions none = { 0, NULL, { 0, 0, 0 } };
+    static const EstRifOptions none = { 0, NULL, { 0, 0, 0 }, NULL };
     Rif r;
     memset(out, 0, sizeof *out);
     memset(&r, 0, sizeof r);

@@ -12,7 +12,7 @@
 static int usage(FILE *fp)
 {
     fprintf(fp,
-"usage: raycost rif [-e] [-w] [--json] [--allow-commands] file.rif [VAR=value ...]\n"
+"usage: raycost rif [-e] [-w] [-v view] [--json] [--allow-commands] file.rif [VAR=value ...]\n"
 "\n"
 "Prints the commands Radiance's rad would run for the control file, as\n"
 "`rad -n` prints them: oconv when the octree is out of date, the rpict run of\n"
@@ -22,6 +22,8 @@ static int usage(FILE *fp)
 "\n"
 "  -e                the variables first, as rad -e prints them\n"
 "  -w                no warnings\n"
+"  -v view           only this view, as rad -v: its number, its name, a\n"
+"                    standard view (xZ, ...) or view options\n"
 "  --json            the rpict runs (name, view, overture, rpict_options) and\n"
 "                    the steps that are not priced (oconv, mkillum, pfilt, ...)\n"
 "  --allow-commands  run !commands in scene files that are not built in, when\n"
@@ -91,6 +93,8 @@ int cmd_rif_main(int argc, char **argv)
             json = 1;
         else if (!strcmp(argv[i], "--allow-commands"))
             o.ro.allow_commands = 1;
+        else if (!strcmp(argv[i], "-v") && i + 1 < argc)
+            o.view = argv[++i];
         else {
             fprintf(stderr, "raycost rif: unknown option '%s'\n", argv[i]);
             return usage(stderr);

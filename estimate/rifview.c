@@ -16,6 +16,7 @@
 #include <ctype.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "estimate/rifint.h"
@@ -308,6 +309,62 @@ static int one_view(Rif *r, const RunCtx *c, const char *vs, const char *vw)
     return rc;
 }
 
+/* rad's matchword: the first word of s1 is the first word of s2. */
+static int match_word(const char *s1, const char *s2)
+{
+    while (isspace((unsigned char)*s1))
+        s1++;
+    while (isspace((unsigned char)*s2))
+        s2++;
+    while (*s1 && !isspace((unsigned char)*s1))
+        if (*s1++ != *s2++)
+            return 0;
+    return !*s2 || isspace((unsigned char)*s2);
+}
+
+static int is_int(const char *s)
+{
+    while (isspace((unsigned char)*s))
+        s++;
+    s += *s == '-' || *s == '+';
+    if (!isdigit((unsigned char)*s))
+        return 0;
+    while (isdigit((unsigned char)*s))
+        s++;
+    return *s == '\0';
+}
+
+/* View n of the list (or, with rad's -v, the one selected: a number, a
+** name in the list, a standard view, or options used as they are): its
+** name in vs and its options in vw.  1, 0 when there is none, -1. */
+static int get_view(Rif *r, int n, char *vs, size_t size, RcBuf *vw)
+{
+    const char *sel = r->opt->view, *mv;
+    if (sel) {
+        if (n)
+            return 0;
+        if (is_int(sel)) {
+            n = atoi(sel) - 1;
+        } else if (sel[0] == '-') {
+            snprintf(vs, size, "0");
+            rc_buf_puts(vw, sel);
+            return 1;
+        } else {
+            if (view_name(r, sel, 0, vs, size) < 0)
+                return -1;
+            for (int k = 0; (mv = rif_nval(r, RV_VIEWS, k)) != NULL; k++)
+                if (match_word(sel, mv))
+                    return spec_view(r, mv, vw);
+            return spec_view(r, sel, vw);
+        }
+    }
+    if (n < 0 || (mv = rif_nval(r, RV_VIEWS, n)) == NULL)
+        return 0;
+    if (view_name(r, mv, n, vs, size) < 0)
+        return -1;
+    return spec_view(r, mv, vw);
+}
+
 static int resolution(Rif *r, RunCtx *c)
 {
     int xres, yres, n;
@@ -345,23 +402,19 @@ int rif_runs(Rif *r, const char *opts, const char *po)
         return -1;
     }
     for (int n = 0; rc == 0; n++) {
-        const char *mv = rif_nval(r, RV_VIEWS, n);
         char vs[64];
         RcBuf vw = { 0 };
-        int got;
-        if (mv == NULL)
-            break;
-        if ((got = spec_view(r, mv, &vw)) <= 0) {
-            rc_buf_free(&vw);
-            rc = got;
-            break;
-        }
+        int got = get_view(r, n, vs, sizeof vs, &vw);
         rc_buf_puts(&vw, "");
-        rc = view_name(r, mv, n, vs, sizeof vs);
-        if (rc == 0)
-            rc = vw.oom ? rc_fail(r->err, r->path, 0, "out of memory planning the run")
-                        : one_view(r, &c, vs, vw.s);
+        if (got <= 0)
+            rc = got;
+        else if (vw.oom)
+            rc = rc_fail(r->err, r->path, 0, "out of memory planning the run");
+        else
+            rc = one_view(r, &c, vs, vw.s);
         rc_buf_free(&vw);
+        if (got == 0)
+            break;
     }
     rc_buf_free(&printed);
     return rc < 0 ? -1 : 0;

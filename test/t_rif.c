@@ -13,7 +13,7 @@
 #include "test/tst.h"
 
 typedef struct RifCase {
-    char name[64], rif[64], oct[64];
+    char name[64], rif[64], oct[64], opts[80];
     const char *args;
 } RifCase;
 
@@ -35,6 +35,14 @@ static int next_case(char **p, RifCase *c)
         if (sscanf(line, "%63s %63s %63s %n", c->name, c->rif, c->oct, &used) < 3)
             continue;
         rest = line + used;
+        c->opts[0] = '\0';
+        if (!strncmp(rest, "-v ", 3)) {    /* rad's option, not an assignment */
+            int k = 3;
+            while (rest[k] && rest[k] != ' ')
+                k++;
+            snprintf(c->opts, sizeof c->opts, "%.*s", k, rest);
+            rest += k;
+        }
         c->args = rest;
         return 1;
     }
@@ -97,8 +105,8 @@ static void case_command(char *cmd, size_t n, const char *data, const char *dir,
             rc_buf_printf(&b, "touch -d 2001-01-01 '%s'; ", name);
         rc_buf_printf(&rm, " '%s'", name);
     }
-    rc_buf_printf(&b, "'%s' rif -e %s %s; rc=$?; rm -f%s; exit $rc", tst_raycost(), c->rif,
-                  c->args, rm.s ? rm.s : " ''");
+    rc_buf_printf(&b, "'%s' rif -e %s %s %s; rc=$?; rm -f%s; exit $rc", tst_raycost(), c->opts,
+                  c->rif, c->args, rm.s ? rm.s : " ''");
     snprintf(cmd, n, "%s", b.s);
     rc_buf_free(&b);
     rc_buf_free(&rm);

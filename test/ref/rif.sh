@@ -29,6 +29,9 @@ status=$here/expect/STATUS
 
 grep -v '^#' "$here/CASES" | while read -r name rif files args; do
     [ -n "$name" ] || continue
+    # a leading "-v VIEW" is rad's option, not an assignment
+    opts=$(echo "$args" | sed -n 's/^\(-v [^ ]*\).*/\1/p')
+    args=${args#"$opts"}
     d=$work/$name
     mkdir -p "$d"
     (cd "$here" && tar cf - --exclude=./CASES --exclude=./expect --exclude=./oct .) \
@@ -49,7 +52,7 @@ grep -v '^#' "$here/CASES" | while read -r name rif files args; do
         [ "$old" = "$f" ] || touch -d 2001-01-01 "$d/$old"
     done
     rc=0
-    (cd "$d" && eval "rad -n -e $rif $args") >"$d.out" 2>"$d.err" || rc=$?
+    (cd "$d" && eval "rad -n -e $opts $rif $args") >"$d.out" 2>"$d.err" || rc=$?
     sed 's/\( \)il[A-Za-z0-9]\{6\}\( \|$\)/\1ilXXXXXX\2/g' "$d.out" >"$here/expect/$name.out"
     echo "$name $rc" >>"$status"
 done
