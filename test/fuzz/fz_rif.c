@@ -1,6 +1,6 @@
 /* fz_rif.c — libFuzzer target: rad's control files.  The input is a .rif
 ** (lines starting with '+' are given as command-line VAR=value settings
-** instead), read in a scratch directory that holds a small scene (s.rad),
+** instead, one starting with '=' as rad's -v view), read in a scratch directory that holds a small scene (s.rad),
 ** its materials (m.rad) and an octree of them (s.oct), so that file
 ** dates, both cube sources and the views are reached.  Inputs naming
 ** paths with '/' are skipped: they could name devices (/dev/zero as a
@@ -117,6 +117,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             *next++ = '\0';
         if (line[0] == '+' && o.nset < MAXSET) {
             set[o.nset++] = line + 1;
+        } else if (line[0] == '=') {
+            o.view = line + 1;      /* rad -v */
         } else {
             rc_buf_puts(&file, line);
             rc_buf_putc(&file, '\n');
