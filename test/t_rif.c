@@ -4,6 +4,7 @@
 ** (expect/NAME.out, made by test/ref/rif.sh), octree absent or built;
 ** broken files fail with file:line; the run list matches the commands.
 */
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -440,4 +441,111 @@ TEST(rif_cli_json_and_help)
     free(out);
     snprintf(cmd, sizeof cmd, "'%s' rif", tst_raycost());
     CHECK_EQ_INT(tst_run(cmd, NULL, NULL, NULL), 2);
+}
+
+/* POSIX cksum: CRC-32 (0x04C11DB7, most significant bit first) of the
+** bytes and then of the length, least significant byte first. */
+static uint32_t crc_byte(uint32_t crc, unsigned c)
+{
+    crc ^= (uint32_t)c << 24;
+    for (int k = 0; k < 8; k++)
+        crc = crc & 0x80000000u ? (crc << 1) ^ 0x04C11DB7u : crc << 1;
+    return crc;
+}
+
+static uint32_t posix_cksum(const char *p, size_t n)
+{
+    uint32_t crc = 0;
+    for (size_t i = 0; i < n; i++)
+        crc = crc_byte(crc, (unsigned char)p[i]);
+    for (size_t len = n; len; len >>= 8)
+        crc = crc_byte(crc, (unsigned)(len & 0xff));
+    return ~crc;
+}
+
+/* One GRID code (see test/ref/rif_grid.sh) as rad's command-line settings. */
+static int grid_settings(const char *code, char buf[8][64], char **set)
+{
+    static const char *const zone[2] = { "ZONE=I -5 5 -5 5 0 3", "ZONE=E -6 6 -6 6 -2 5" };
+    static const char *const res[3] = { "RESOLUTION=256", "RESOLUTION=300 200",
+                                        "RESOLUTION=640 480 1.2" };
+    int n = 0;
+    snprintf(buf[n++], 64, "QUALITY=%c", code[0]);
+    snprintf(buf[n++], 64, "DETAIL=%c", code[1]);
+    snprintf(buf[n++], 64, "VARIABILITY=%c", code[2]);
+    snprintf(buf[n++], 64, "PENUMBRAS=%c", code[3]);
+    snprintf(buf[n++], 64, "INDIRECT=%c", code[5]);
+    snprintf(buf[n++], 64, "%s", res[code[6] - '0']);
+    if (code[4] != '-')
+        snprintf(buf[n++], 64, "%s", zone[code[4] == 'E']);
+    if (code[6] != '0')
+        snprintf(buf[n++], 64, "AMBFILE=g.amb");
+    for (int i = 0; i < n; i++)
+        set[i] = buf[i];
+    return n;
+}
+
+/* Every cell of rad's table with every zone kind, INDIRECT 0..2 and three
+** ambient/resolution settings: our rad -n -e output has the checksum of
+** rad's (GRID, made by test/ref/rif_grid.sh). */
+TEST(rif_rad_grid)
+{
+    const char *grid_path = tst_fixture("rif/GRID");
+    char data[4096], old[4096], *text, *line, *next;
+    int ncase = 0, nsame = 0;
+    if (grid_path == NULL) {
+        tst_skip(t, "test/data/rif/GRID missing");
+        return;
+    }
+    CHECK(posix_cksum("123456789", 9) == 930766865u);
+    CHECK(posix_cksum("", 0) == 4294967295u);
+    snprintf(data, sizeof data, "%s", grid_path);
+    *strrchr(data, '/') = '\0';
+    if ((text = tst_slurp(grid_path, NULL)) == NULL || getcwd(old, sizeof old) == NULL
+        || chdir(data) != 0) {
+        FAILF("cannot read %s or chdir there", grid_path);
+        free(text);
+        return;
+    }
+    rc_set_warnings(0);
+    for (line = text; line && *line; line = next) {
+        char code[16], buf[8][64], *set[8];
+        unsigned long crc, bytes;
+        EstRifOptions o;
+        EstRif r;
+        RcErr err;
+        next = strchr(line, '\n');
+        if (next)
+            *next++ = '\0';
+        if (line[0] == '#' || sscanf(line, "%15s %lu %lu", code, &crc, &bytes) != 3)
+            continue;
+        if (strlen(code) != 7) {
+            FAILF("GRID: bad code '%s'", code);
+            continue;
+        }
+        ncase++;
+        memset(&o, 0, sizeof o);
+        o.nset = grid_settings(code, buf, set);
+        o.set = set;
+        if (est_rif_read("p.rif", &o, &r, &err) < 0) {
+            FAILF("%s: %s", code, err.msg);
+            continue;
+        } else {
+            RcBuf b = { 0 };
+            est_rif_print(&r, 1, &b);
+            if (b.len != bytes || posix_cksum(b.s, b.len) != crc)
+                FAILF("%s: output (%zu bytes) is not rad's (%lu bytes):\n%s", code, b.len, bytes,
+                      b.s ? b.s : "");
+            else
+                nsame++;
+            rc_buf_free(&b);
+            est_rif_free(&r);
+        }
+    }
+    rc_set_warnings(1);
+    if (chdir(old) != 0)
+        FAILF("cannot chdir back");
+    tst_note(t, "%d combinations, %d identical to rad -n -e", ncase, nsame);
+    CHECK(ncase >= 1000);
+    free(text);
 }
