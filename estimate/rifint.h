@@ -78,6 +78,7 @@ int   rif_var_kind(int v);
 const char *rif_val(const Rif *r, int v);          /* last (only) value or NULL */
 const char *rif_nval(const Rif *r, int v, int n);  /* n-th assignment or NULL */
 int   rif_line(const Rif *r, int v);               /* line of the last assignment */
+int   rif_nline(const Rif *r, int v, int n);       /* line of the n-th one */
 int   rif_let(const Rif *r, int v);                /* upper-cased first letter */
 int   rif_set(Rif *r, int v, const char *val);     /* a default (line 0) */
 int   rif_load(Rif *r, RcErr *err);                /* file, then opt->set */

@@ -72,6 +72,14 @@ const char *rif_nval(const Rif *r, int v, int n)
     return a ? a->val : NULL;
 }
 
+int rif_nline(const Rif *r, int v, int n)
+{
+    const RifAss *a = r->v[v].first;
+    while (a && n-- > 0)
+        a = a->next;
+    return a ? a->line : 0;
+}
+
 int rif_line(const Rif *r, int v)
 {
     return r->v[v].last ? r->v[v].last->line : 0;

@@ -220,9 +220,11 @@ static int view_name(Rif *r, const char *mv, int n, char *vs, size_t size)
     }
     while (mv[k] && !isspace((unsigned char)mv[k]))
         k++;
-    if (k >= size)
-        return rif_fail(r, RV_VIEWS, "view name '%.*s' longer than %d characters", (int)k, mv,
-                        (int)size - 1);
+    if (k >= size) {
+        int line = r->opt->view == mv ? -1 : rif_nline(r, RV_VIEWS, n);
+        return rc_fail(r->err, line < 0 ? NULL : r->path, line < 0 ? 0 : line,
+                       "view name '%.*s' longer than %d characters", (int)k, mv, (int)size - 1);
+    }
     memcpy(vs, mv, k);
     vs[k] = '\0';
     return 0;

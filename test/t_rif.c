@@ -214,6 +214,7 @@ TEST(rif_errors_file_line)
         { "bad_report.rif", "bad_report.rif:2:", "REPORT" },
         { "bad_octcmd.rif", "bad_octcmd.rif:2:", "OCTREE" },
         { "bad_noscene.rif", "bad_noscene.rif: ", "scene" },
+        { "bad_viewname.rif", "bad_viewname.rif:4:", "longer than 63" },
     };
     const char *cases_path = tst_fixture("rif/CASES");
     char data[4096];
