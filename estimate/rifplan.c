@@ -92,6 +92,10 @@ static int check_last(Rif *r, int v, time_t *last)
                 continue;
             }
             if ((d = rif_fdate(w)) == 0) {
+                if (strchr(w, 127))     /* rad's escape mark: a backslash it kept */
+                    return rc_fail(r->err, r->path, a->line < 0 ? 0 : a->line,
+                                   "%s: a backslash right after '=' stays in the value (as in"
+                                   " rad); start the value on the same line", rif_var_name(v));
                 if (a->line < 0)
                     return rc_fail(r->err, r->path, 0, "%s file '%s' (set on the command line)"
                                    " not found", rif_var_name(v), w);

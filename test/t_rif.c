@@ -280,6 +280,16 @@ TEST(rif_long_line_and_continuation)
         CHECK_EQ_INT(err.line, 2);
         CHECK(strstr(err.msg, "x.rad") != NULL);
     }
+    /* a continuation right after '=' leaves rad's escape mark in the value */
+    strcpy(text, "# a\nscene= \\\n x.rad\n");
+    CHECK(write_file(path, text) == 0);
+    if (est_rif_read(path, NULL, &r, &err) == 0) {
+        FAILF("an escape mark as a file name was accepted");
+        est_rif_free(&r);
+    } else {
+        CHECK_EQ_INT(err.line, 2);
+        CHECK(strstr(err.msg, "backslash") != NULL);
+    }
 }
 
 /* Runs against the commands: each rpict step is the program, the run's
