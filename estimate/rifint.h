@@ -70,6 +70,7 @@ typedef struct Rif {
     int         cube_from;      /* EST_RIF_CUBE_* */
     int         overture;       /* set by the quality tables, as rad's global */
     EstRif     *out;
+    int         capstep, caprun;    /* room in out->step, out->run */
 } Rif;
 
 /* rifvars.c */

@@ -41,13 +41,15 @@ int rif_step(Rif *r, int kind, RcBuf *cmd)
         return -1;
     if (o->nstep >= RIF_MAXSTEPS)
         return rc_fail(r->err, r->path, 0, "more than %d commands", RIF_MAXSTEPS);
-    if (o->nstep % 16 == 0) {
-        s = rc_arena_alloc(r->arena, (size_t)(o->nstep + 16) * sizeof *s);
+    if (o->nstep == r->capstep) {           /* doubling: the arena keeps old blocks */
+        int cap = r->capstep ? 2 * r->capstep : 16;
+        s = rc_arena_alloc(r->arena, (size_t)cap * sizeof *s);
         if (s == NULL)
             return rc_fail(r->err, r->path, 0, "out of memory planning the run");
         if (o->nstep)
             memcpy(s, o->step, (size_t)o->nstep * sizeof *s);
         o->step = s;
+        r->capstep = cap;
     }
     s = &o->step[o->nstep++];
     s->kind = kind;

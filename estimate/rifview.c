@@ -182,13 +182,15 @@ static int add_run(Rif *r, const char *view, int overture, int resume, const cha
 {
     EstRif *o = r->out;
     EstRifRun *run;
-    if (o->nrun % 16 == 0) {
-        run = rc_arena_alloc(r->arena, (size_t)(o->nrun + 16) * sizeof *run);
+    if (o->nrun == r->caprun) {             /* doubling: the arena keeps old blocks */
+        int cap = r->caprun ? 2 * r->caprun : 8;
+        run = rc_arena_alloc(r->arena, (size_t)cap * sizeof *run);
         if (run == NULL)
             return rc_fail(r->err, r->path, 0, "out of memory planning the run");
         if (o->nrun)
             memcpy(run, o->run, (size_t)o->nrun * sizeof *run);
         o->run = run;
+        r->caprun = cap;
     }
     run = &o->run[o->nrun];
     memset(run, 0, sizeof *run);

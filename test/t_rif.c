@@ -560,3 +560,48 @@ TEST(rif_rad_grid)
     CHECK(ncase >= 1000);
     free(text);
 }
+
+/* The view limit: 1000 views plan (quickly), 1001 are refused at the
+** line of the one too many. */
+TEST(rif_view_limit)
+{
+    const char *scene = tst_fixture("rif/prims.rad");
+    char path[4200];
+    RcBuf b = { 0 };
+    EstRif r;
+    RcErr err;
+    FILE *fp;
+    if (scene == NULL) {
+        tst_skip(t, "test/data/rif/prims.rad missing");
+        return;
+    }
+    snprintf(path, sizeof path, "%s/rif_views.rif", tst_tmpdir());
+    rc_buf_printf(&b, "scene= %s\nZONE= I 0 1 0 1 0 1\n", scene);
+    for (int i = 0; i < 1000; i++)
+        rc_buf_printf(&b, "view= v%d -vp %d 0 0\n", i, i);
+    for (int pass = 0; pass < 2; pass++) {
+        if ((fp = fopen(path, "w")) == NULL) {
+            FAILF("cannot write %s", path);
+            break;
+        }
+        fputs(b.s, fp);
+        fclose(fp);
+        if (pass == 0) {
+            if (est_rif_read(path, NULL, &r, &err) < 0) {
+                FAILF("1000 views: %s", err.msg);
+            } else {
+                CHECK_EQ_INT(r.nrun, 1000);
+                CHECK(!strcmp(r.run[999].name, "v999"));
+                est_rif_free(&r);
+            }
+            rc_buf_puts(&b, "view= one_too_many -vp 0 0 0\n");
+        } else if (est_rif_read(path, NULL, &r, &err) == 0) {
+            FAILF("1001 views were accepted");
+            est_rif_free(&r);
+        } else {
+            CHECK_EQ_INT(err.line, 1003);
+            CHECK(strstr(err.msg, "views") != NULL);
+        }
+    }
+    rc_buf_free(&b);
+}
