@@ -279,6 +279,16 @@ int cmd_estimate_main(int argc, char **argv)
         rc_free(a.inputs);
         return rc == 1 ? 0 : rc;
     }
+    if (a.ninputs == 1 && strlen(a.inputs[0]) > 4 &&
+        !strcmp(a.inputs[0] + strlen(a.inputs[0]) - 4, ".rif")) {
+        rc = est_rif_estimate(a.inputs[0], a.json, a.calib, &err);
+        rc_free(a.inputs);
+        if (rc < 0) {
+            fprintf(stderr, "raycost estimate: %s\n", rc_err_text(&err, msg, sizeof msg));
+            return 1;
+        }
+        return fflush(stdout) == 0 ? 0 : 1;
+    }
     if (est_load_calibration(a.calib, &r.machine, &err) < 0)
         goto fail;
     t0 = rc_now();

@@ -69,12 +69,19 @@ void est_rpict_text(FILE *fp, const EstRenderOpts *o)
 
 void est_rpict_json(RcBuf *b, const EstRenderOpts *o)
 {
-    const CalRpictPred *p = &o->rpred;
     while (b->len > 0 && (b->s[b->len - 1] == '\n' || b->s[b->len - 1] == ' '))
         b->len--;
     if (b->len > 0 && b->s[b->len - 1] == '}')
         b->len--;
-    rc_buf_printf(b, ",\n  \"render\": {\"renderer\": \"rpict\", \"xres\": %d, \"yres\": %d, "
+    rc_buf_puts(b, ",\n  \"render\": ");
+    est_rpict_render_object(b, o);
+    rc_buf_puts(b, "\n}\n");
+}
+
+void est_rpict_render_object(RcBuf *b, const EstRenderOpts *o)
+{
+    const CalRpictPred *p = &o->rpred;
+    rc_buf_printf(b, "{\"renderer\": \"rpict\", \"xres\": %d, \"yres\": %d, "
                   "\"sources\": %d, \"rays\": %.6g, \"rays_by_kind\": {", o->ro.xres, o->ro.yres,
                   p->nsources, p->total);
     for (int k = 0; k < TRC_NKINDS; k++)
@@ -94,5 +101,5 @@ void est_rpict_json(RcBuf *b, const EstRenderOpts *o)
         rc_json_quote(b, o->rfit.machine);
         rc_buf_printf(b, ", \"loo_mape\": %.4g}", o->rfit.loo_mape);
     }
-    rc_buf_puts(b, "}\n}\n");
+    rc_buf_puts(b, "}");
 }

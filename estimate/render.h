@@ -44,5 +44,9 @@ void est_render_json(RcBuf *b, const EstRenderOpts *o);
 int  est_rpict_predict(EstRenderOpts *o, OctTree *t, const char *calib, RcErr *err);
 void est_rpict_text(FILE *fp, const EstRenderOpts *o);
 void est_rpict_json(RcBuf *b, const EstRenderOpts *o);
+/* The "render" object alone ({...}, no newline). */
+void est_rpict_render_object(RcBuf *b, const EstRenderOpts *o);
+/* `raycost estimate file.rif`: every rpict run rad would make (cli_rif.c). */
+int  est_rif_estimate(const char *path, int json, const char *calib, RcErr *err);
 
 #endif
