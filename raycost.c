@@ -23,6 +23,7 @@ typedef int (*CmdFn)(int argc, char **argv);
 CMD(cmd_check) CMD(cmd_xform) CMD(cmd_genbox) CMD(cmd_oconv) CMD(cmd_getinfo)
 CMD(cmd_estimate) CMD(cmd_rays) CMD(cmd_trace) CMD(cmd_calibrate)
 CMD(cmd_model) CMD(cmd_obj2mesh) CMD(cmd_study)
+CMD(cmd_gensurf) CMD(cmd_genrev) CMD(cmd_genworm)
 #undef CMD
 
 /* The one table: name, entry (NULL while its module is not linked in),
@@ -40,6 +41,9 @@ static const struct Cmd {
     { "check", cmd_check_main, "check a scene a customer sent: objects, materials, problems" },
     { "xform", cmd_xform_main, "Radiance's xform, built in (no shell)" },
     { "genbox", cmd_genbox_main, "Radiance's genbox, built in" },
+    { "gensurf", cmd_gensurf_main, "Radiance's gensurf, built in (no shell)" },
+    { "genrev", cmd_genrev_main, "Radiance's genrev, built in (no shell)" },
+    { "genworm", cmd_genworm_main, "Radiance's genworm, built in (no shell)" },
     { "obj2mesh", cmd_obj2mesh_main, "convert Wavefront OBJ to a Radiance .rtm mesh" },
     { "model", cmd_model_main, "write one of the built-in test models (office, crate, ...)" },
     { "calibrate", cmd_calibrate_main, "fit the machine constants alpha and beta" },
