@@ -155,7 +155,11 @@ static void comprow(Surf *s, double sv, SurfPoint *row, int siz)
         SurfPoint *p = &row[i];
         st[1] = (double)i / siz;
         if (checkvalid && fval(s, "valid", st) <= 0.0) {
-            memset(p, 0, sizeof *p);
+            /* the normal is left as it was: Radiance does, and the Phong
+            ** matrices of squares next to a hole use it */
+            p->valid = 0;
+            memset(p->p, 0, sizeof p->p);
+            memset(p->uv, 0, sizeof p->uv);
             continue;
         }
         p->valid = 1;
