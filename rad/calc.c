@@ -80,6 +80,7 @@ int calc_eval_string(Calc *c, const char *src, const char *expr, double *v, RcEr
     if ((src = keep(c, src)) == NULL)
         return rc_fail(err, NULL, 0, "memory limit reached");
     c->rconst = 0;                  /* eval() does not fold */
+    c->steps = 0;
     calc_lex_init(c, src, 1, 0, expr, strlen(expr));
     n = calc_parse_e1(c);
     c->rconst = save;

@@ -277,6 +277,11 @@ double calc_value(Calc *c, const CalcNode *n)
     double v;
     if (c->failed)
         return 0.0;
+    if (++c->steps > CALC_MAX_STEPS) {
+        calc_fail_at(c, n->src, n->line, n->col, "evaluation takes more than %ld steps",
+                     CALC_MAX_STEPS);
+        return 0.0;
+    }
     if (++c->depth > CALC_MAX_DEPTH) {
         calc_fail_at(c, n->src, n->line, n->col, "evaluation nested deeper than %d "
                      "levels (a definition that calls itself without end?)", CALC_MAX_DEPTH);
@@ -382,6 +387,7 @@ int calc_call(Calc *c, const char *name, int n, const double *a, double *v, RcEr
     CalcAct act;
     CalcVar *var = calc_var_find(c, name);
     c->err = err;
+    c->steps = 0;
     if (c->failed)
         return -1;
     act.name = var ? var->name : name;

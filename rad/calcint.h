@@ -89,6 +89,7 @@ struct Calc {
     int rconst;                 /* fold constants while parsing */
     int cerrno;                 /* Radiance's cal_errno: EDOM, ERANGE or 0 */
     int depth;                  /* nested evaluations */
+    long steps;                 /* evaluations since the last entry point */
     long nnodes;
     int failed;                 /* sticky: an error is in *err */
     RcErr *err;

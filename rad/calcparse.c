@@ -75,6 +75,7 @@ static CalcNode *fold(Calc *c, CalcNode *n)
 {
     double v;
     c->cerrno = 0;
+    c->steps = 0;
     v = calc_value(c, n);
     if (c->failed)
         return NULL;
