@@ -18,7 +18,14 @@ Calc *calc_new(void)
         return NULL;
     }
     c->rconst = 1;      /* the generators all ask Radiance for folding */
+    c->max_steps = CALC_MAX_STEPS;
     return c;
+}
+
+void calc_set_step_limit(Calc *c, long steps)
+{
+    if (steps > 0 && steps < CALC_MAX_STEPS)
+        c->max_steps = steps;
 }
 
 void calc_free(Calc *c)
@@ -59,7 +66,7 @@ int calc_compile(Calc *c, const char *src, int line, int colshift,
                  const char *text, size_t len, RcErr *err)
 {
     c->err = err;
-    if (c->failed)
+    if (calc_stopped(c, err) < 0)
         return -1;
     if ((src = keep(c, src)) == NULL)
         return rc_fail(err, NULL, 0, "memory limit reached");
@@ -75,7 +82,7 @@ int calc_eval_string(Calc *c, const char *src, const char *expr, double *v, RcEr
     CalcNode *n;
     int save = c->rconst;
     c->err = err;
-    if (c->failed)
+    if (calc_stopped(c, err) < 0)
         return -1;
     if ((src = keep(c, src)) == NULL)
         return rc_fail(err, NULL, 0, "memory limit reached");
@@ -86,7 +93,7 @@ int calc_eval_string(Calc *c, const char *src, const char *expr, double *v, RcEr
     c->rconst = save;
     if (n && c->lx.nextc >= 0)
         calc_syntax(c, "unexpected character");
-    if (c->failed)
+    if (calc_stopped(c, err) < 0)
         return -1;
     *v = calc_value(c, n);
     return c->failed ? -1 : 0;
@@ -137,7 +144,7 @@ int calc_compile_file(Calc *c, const char *dir, const char *name, RcErr *err)
 {
     RcBuf shown = {0}, path = {0}, text = {0};
     int rc;
-    if (c->failed)
+    if (calc_stopped(c, err) < 0)
         return -1;
     if (find(dir, name, &shown, &path) < 0) {
         rc = shown.oom || path.oom ? rc_fail(err, NULL, 0, "memory limit reached")

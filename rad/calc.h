@@ -39,6 +39,9 @@ typedef double (*CalcLibFn)(Calc *c, void *ud);
 Calc *calc_new(void);                   /* NULL when out of memory */
 void  calc_free(Calc *c);
 
+/* Lower the evaluation budget of one call (default CALC_MAX_STEPS). */
+void calc_set_step_limit(Calc *c, long steps);
+
 /* Set constant `name` (a ':' definition), as Radiance's varset. */
 int calc_set_const(Calc *c, const char *name, double v, RcErr *err);
 /* Add or replace a library function with nargs arguments; `constant`

@@ -277,9 +277,9 @@ double calc_value(Calc *c, const CalcNode *n)
     double v;
     if (c->failed)
         return 0.0;
-    if (++c->steps > CALC_MAX_STEPS) {
+    if (++c->steps > c->max_steps) {
         calc_fail_at(c, n->src, n->line, n->col, "evaluation takes more than %ld steps",
-                     CALC_MAX_STEPS);
+                     c->max_steps);
         return 0.0;
     }
     if (++c->depth > CALC_MAX_DEPTH) {
@@ -388,7 +388,7 @@ int calc_call(Calc *c, const char *name, int n, const double *a, double *v, RcEr
     CalcVar *var = calc_var_find(c, name);
     c->err = err;
     c->steps = 0;
-    if (c->failed)
+    if (calc_stopped(c, err) < 0)
         return -1;
     act.name = var ? var->name : name;
     act.prev = c->cur;

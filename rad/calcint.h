@@ -90,15 +90,20 @@ struct Calc {
     int cerrno;                 /* Radiance's cal_errno: EDOM, ERANGE or 0 */
     int depth;                  /* nested evaluations */
     long steps;                 /* evaluations since the last entry point */
+    long max_steps;
     long nnodes;
     int failed;                 /* sticky: an error is in *err */
     RcErr *err;
+    RcErr first;                /* the error that stopped it, for later calls */
     CalcLex lx;
     int pdepth;                 /* parser recursion */
     const char **params;        /* parameters of the function being parsed */
     int nparams;
     int warned_domain;
 };
+
+/* -1 with *err set to the stored error when the evaluator has failed. */
+int calc_stopped(Calc *c, RcErr *err);
 
 /* calclex.c */
 void calc_lex_init(Calc *c, const char *src, int line, int colshift,

@@ -89,11 +89,20 @@ int calc_fail_at(Calc *c, const char *src, int line, int col, const char *fmt, .
     vsnprintf(msg, sizeof msg, fmt, ap);
     va_end(ap);
     c->failed = 1;
-    if (c->err == NULL)
-        return -1;
-    rc_fail(c->err, NULL, 0, "%s", msg);
-    snprintf(c->err->file, sizeof c->err->file, "%s:%d:%d", src ? src : "expression",
+    rc_fail(&c->first, NULL, 0, "%s", msg);
+    snprintf(c->first.file, sizeof c->first.file, "%s:%d:%d", src ? src : "expression",
              line, col);
+    if (c->err)
+        *c->err = c->first;
+    return -1;
+}
+
+int calc_stopped(Calc *c, RcErr *err)
+{
+    if (!c->failed)
+        return 0;
+    if (err)
+        *err = c->first;
     return -1;
 }
 
