@@ -3,9 +3,9 @@
 **
 ** A command line is split into a pipeline on unquoted '|' and each stage
 ** into words the way sh would (single and double quotes, backslashes,
-** backslash-newline).  xform and genbox stages run in-process, each stage
-** reading the previous one's output.  Other stages go to /bin/sh (so
-** `gensurf ... | xform ...` works on a machine without Radiance), and a
+** backslash-newline).  xform, genbox, gensurf, genrev and genworm stages
+** run in-process, each stage reading the previous one's output.  Other
+** stages go to /bin/sh (so `genblinds ... | xform ...` works), and a
 ** line using more shell syntax than pipes goes to /bin/sh whole; both only
 ** when the user allowed it: scene files come from customers, and running
 ** their shell commands by default is a hole.

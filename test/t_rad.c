@@ -858,8 +858,8 @@ TEST(rad_check_bad_inputs)
               "hostile2.rad:1:", "left");
     bad_scene(t, "hostile3.rad", "void plastic red 99999999999999999999999 a\n", "",
               "hostile3.rad:1:", "too large");
-    bad_scene(t, "gensurf.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
-              "!gensurf red s '0' '0' 't' 4 4\n", "", "gensurf.rad:2: command 'gensurf red",
+    bad_scene(t, "genblinds.rad", "void plastic red 0 0 5 .5 .5 .5 0 0\n"
+              "!genblinds red s .1 1 1 20 0\n", "", "genblinds.rad:2: command 'genblinds red",
               "not run; pass --allow-commands to run shell commands from scene files");
     write_file(tst_tmpdir(), "tri.rad", "void polygon p 0 0 9 0 0 0 1 0 0 0 1 0\n");
     bad_scene(t, "big.rad", "void plastic m 0 0 0\n!xform -a 20000 -t 1 0 0 tri.rad\n",
