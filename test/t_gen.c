@@ -245,3 +245,16 @@ TEST(gen_scene_error)
     }
     rad_scene_free(sc);
 }
+
+TEST(gen_cli_help)
+{
+    static const char *const prog[] = { "gensurf", "genrev", "genworm" };
+    int i;
+    for (i = 0; i < 3; i++) {
+        char cmd[4200], *out = NULL;
+        snprintf(cmd, sizeof cmd, "'%s' %s -h", tst_raycost(), prog[i]);
+        CHECK_EQ_INT(tst_run(cmd, &out, NULL, NULL), 0);
+        CHECK(out && strstr(out, "usage: raycost") && strstr(out, prog[i]));
+        free(out);
+    }
+}
