@@ -258,3 +258,32 @@ TEST(gen_cli_help)
         free(out);
     }
 }
+
+/* Under every memory ceiling a generator line either works or stops with
+** "memory limit reached", and gives all its memory back. */
+TEST(gen_memory_ceiling)
+{
+    const char *text = "void plastic m 0 0 5 .5 .5 .5 0 0\n"
+        "!gensurf m s 'f(s)' 't' 's*t' 6 5 -s -e 'f(x)=x+g(x);g(y):y^2;K:3'\n"
+        "!genrev m r 't' '1+t' 4 -s\n!genworm m w t 0 0 .1 3\n";
+    size_t old = rc_mem_limit(), base, extra;
+    int ok = 0, failed = 0;
+    for (extra = 64; extra < (4u << 20); extra = extra * 3 / 2) {
+        RadScene *sc;
+        RcErr err;
+        int rc;
+        base = rc_mem_used();
+        rc_set_mem_limit(base + extra);
+        sc = rad_scene_new(NULL);
+        rc = sc ? rad_read_text(sc, "mem.rad", NULL, text, strlen(text), &err) : -1;
+        if (sc && rc < 0 && !strstr(err.msg, "memory limit"))
+            FAILF("ceiling +%zu: %s: %s", extra, err.file, err.msg);
+        rc == 0 ? ok++ : failed++;
+        rad_scene_free(sc);
+        rc_set_mem_limit(old);
+        if (rc_mem_used() != base)
+            FAILF("ceiling +%zu: %zu bytes not given back", extra, rc_mem_used() - base);
+    }
+    CHECK(ok > 0 && failed > 0);
+    tst_note(t, "%d ceilings failed cleanly, %d worked", failed, ok);
+}
