@@ -25,13 +25,11 @@ static const char *const HELP[] = {
 };
 static const char *const NAME[] = { "gensurf", "genrev", "genworm" };
 
-/* Standard input, read whole (gensurf's "-" data file). */
+/* Standard input, read whole when it is gensurf's data file ("-" as z). */
 static int read_stdin(RcBuf *b, int argc, char **argv, RcErr *err)
 {
-    int i;
-    for (i = 5; i < argc && i < 6; i++)
-        if (!strcmp(argv[i], "-"))
-            return rc_buf_read_file(b, "-", err);
+    if (argc > 5 && !strcmp(argv[5], "-"))
+        return rc_buf_read_file(b, "-", err);
     return 0;
 }
 

@@ -34,9 +34,6 @@ void gen_header(RcBuf *out, int argc, char **argv);
 double gen_dot(const double a[3], const double b[3]);
 double gen_normalize(double v[3]);
 
-/* Call a function of the evaluator; errors are prefixed by the program. */
-int gen_call(Calc *c, const char *fname, int n, const double *a, double *v, RcErr *err);
-
 /* The programs.  argv[0] is the name as typed; `dir` is where relative
 ** files are read from; `in` is standard input (gensurf's "-" data). */
 int rad_gensurf_main(const RadOptions *opt, const char *dir, int argc, char **argv,

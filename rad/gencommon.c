@@ -142,8 +142,3 @@ void gen_header(RcBuf *out, int argc, char **argv)
     }
     rc_buf_putc(out, '\n');
 }
-
-int gen_call(Calc *c, const char *fname, int n, const double *a, double *v, RcErr *err)
-{
-    return calc_call(c, fname, n, a, v, err);
-}

@@ -23,7 +23,7 @@ typedef struct Rev {
 static double fval(Rev *r, const char *fn, double t)
 {
     double v = 0;
-    if (!r->failed && gen_call(r->c, fn, 1, &t, &v, r->err) < 0)
+    if (!r->failed && calc_call(r->c, fn, 1, &t, &v, r->err) < 0)
         r->failed = 1;
     return v;
 }

@@ -134,7 +134,7 @@ typedef struct Surf {
 static double fval(Surf *s, const char *fn, const double st[2])
 {
     double v = 0;
-    if (!s->failed && gen_call(s->c, fn, 2, st, &v, s->err) < 0)
+    if (!s->failed && calc_call(s->c, fn, 2, st, &v, s->err) < 0)
         s->failed = 1;
     return v;
 }

@@ -47,7 +47,7 @@ static int worm(Calc *c, char **argv, long nseg, RcBuf *out, RcErr *err)
     for (i = 0; i <= nseg && !out->oom; i++) {
         t = (double)i / nseg;
         for (k = 0; k < 4; k++)
-            if (gen_call(c, FNAME[k], 1, &t, &v[k], err) < 0)
+            if (calc_call(c, FNAME[k], 1, &t, &v[k], err) < 0)
                 return -1;
         if (i)
             joint(out, argv, i, lastp, lastr, v, v[3]);
