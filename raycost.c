@@ -20,10 +20,10 @@
 typedef int (*CmdFn)(int argc, char **argv);
 
 #define CMD(name) extern int name##_main(int, char **) __attribute__((weak));
+CMD(cmd_gensurf) CMD(cmd_genrev) CMD(cmd_genworm)
 CMD(cmd_check) CMD(cmd_xform) CMD(cmd_genbox) CMD(cmd_oconv) CMD(cmd_getinfo)
 CMD(cmd_estimate) CMD(cmd_rays) CMD(cmd_trace) CMD(cmd_calibrate)
 CMD(cmd_model) CMD(cmd_obj2mesh) CMD(cmd_study)
-CMD(cmd_gensurf) CMD(cmd_genrev) CMD(cmd_genworm)
 #undef CMD
 
 /* The one table: name, entry (NULL while its module is not linked in),
