@@ -23,6 +23,7 @@ typedef int (*CmdFn)(int argc, char **argv);
 CMD(cmd_check) CMD(cmd_xform) CMD(cmd_genbox) CMD(cmd_oconv) CMD(cmd_getinfo)
 CMD(cmd_estimate) CMD(cmd_rays) CMD(cmd_trace) CMD(cmd_calibrate)
 CMD(cmd_model) CMD(cmd_obj2mesh) CMD(cmd_study)
+CMD(cmd_genprism) CMD(cmd_gensky)
 #undef CMD
 
 /* The one table: name, entry (NULL while its module is not linked in),
@@ -40,6 +41,8 @@ static const struct Cmd {
     { "check", cmd_check_main, "check a scene a customer sent: objects, materials, problems" },
     { "xform", cmd_xform_main, "Radiance's xform, built in (no shell)" },
     { "genbox", cmd_genbox_main, "Radiance's genbox, built in" },
+    { "genprism", cmd_genprism_main, "Radiance's genprism, built in" },
+    { "gensky", cmd_gensky_main, "Radiance's gensky, built in" },
     { "obj2mesh", cmd_obj2mesh_main, "convert Wavefront OBJ to a Radiance .rtm mesh" },
     { "model", cmd_model_main, "write one of the built-in test models (office, crate, ...)" },
     { "calibrate", cmd_calibrate_main, "fit the machine constants alpha and beta" },

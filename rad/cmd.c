@@ -12,6 +12,7 @@
 */
 #include "rad/rad.h"
 #include "rad/names.h"
+#include "rad/genmisc.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -187,7 +188,8 @@ static int is_builtin(const Stage *s)
     if (s->argc == 0)
         return 0;
     b = base_name(s->argv[0]);
-    return strcmp(b, "xform") == 0 || strcmp(b, "genbox") == 0;
+    return strcmp(b, "xform") == 0 || strcmp(b, "genbox") == 0 ||
+           strcmp(b, "genprism") == 0 || strcmp(b, "gensky") == 0;
 }
 
 /* ---- the pipeline ------------------------------------------------------ */
@@ -211,6 +213,10 @@ static int run_stage(const RadOptions *opt, const char *dir, const Pipeline *pl,
     }
     if (strcmp(base_name(s->argv[0]), "xform") == 0)
         return rad_xform_main(opt, dir, (int)s->argc, s->argv, in, inlen, out, depth, err);
+    if (strcmp(base_name(s->argv[0]), "genprism") == 0)
+        return rad_genprism_main(dir, (int)s->argc, s->argv, in, inlen, out, err);
+    if (strcmp(base_name(s->argv[0]), "gensky") == 0)
+        return rad_gensky_main((int)s->argc, s->argv, out, err);
     return rad_genbox_main((int)s->argc, s->argv, out, err);
 }
 
