@@ -38,7 +38,7 @@ int oct_clip(const double a0[3], const double b0[3], const double lo[3], const d
         a[i] = plane;
         for (int j = 0; j < 3; j++)
             if (j != i)
-                a[j] = a[j] + (b[j] - a[j]) * d;
+                a[j] = fma(b[j] - a[j], d, a[j]);   /* as the stock build fuses it */
         la = oct_loc(a, lo, hi);
         chops++;
     }
@@ -96,14 +96,16 @@ int oct_cube_face(const RadFace *f, const double org[3], double size)
             A[j] = hi[j]; B[j] = lo[j];
         }
     }
-    d1 = rc_dot(A, f->norm) - f->offset;
+    /* fma where the stock build fuses (see rad/prim.c): the polygons of
+    ** the SPD gears are in or out of cells by these last bits */
+    d1 = fma(A[2], f->norm[2], fma(A[0], f->norm[0], A[1] * f->norm[1])) - f->offset;
     if (d1 > FTINY)
         return OCT_MISS;
-    d2 = rc_dot(B, f->norm) - f->offset;
+    d2 = fma(B[2], f->norm[2], fma(B[0], f->norm[0], B[1] * f->norm[1])) - f->offset;
     if (d2 < -FTINY)
         return OCT_MISS;
     for (j = 0; j < 3; j++)
-        P[j] = (A[j] * d2 - B[j] * d1) / (d2 - d1);
+        P[j] = fma(A[j], d2, -(B[j] * d1)) / (d2 - d1);
     return rad_inside_face(f, P) ? OCT_HIT : OCT_MISS;
 }
 
