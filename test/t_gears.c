@@ -17,10 +17,11 @@ static void check_octree(Tst *t, const char *scene, const char *name, int n,
 {
     char oct[600], cmd[2400], *out = NULL, *err = NULL;
     int st;
+    /* in the scene's directory: !commands run there, as oconv runs them */
     snprintf(oct, sizeof oct, "%s/%s.n%d.oct", tst_tmpdir(), name, n);
-    snprintf(cmd, sizeof cmd, "'%s' oconv -f -n %d '%s' > '%s' && "
+    snprintf(cmd, sizeof cmd, "cd \"$(dirname '%s')\" && '%s' oconv -f -n %d '%s' > '%s' && "
              "tail -c +$(( $(grep -abm1 '^$' '%s' | cut -d: -f1) + 2 )) '%s' | sha256sum",
-             tst_raycost(), n, scene, oct, oct, oct);
+             scene, tst_raycost(), n, scene, oct, oct, oct);
     st = tst_run(cmd, &out, NULL, &err);
     if (st != 0 || !out || strlen(out) < 64)
         FAILF("%s -n %d: oconv failed (%d): %s", name, n, st, err ? err : "");
@@ -81,4 +82,18 @@ TEST(gears_full_octrees)
         return;
     }
     CHECK_EQ_INT(check_all(t, scene, "gears"), 5);
+}
+
+/* Gears of the same kind made by !genprism | xform lines: the built-in
+** generators and the face set-up together. */
+TEST(gears_prism_octrees)
+{
+    const char *p = tst_fixture("gears/prismgears.rad");
+    char scene[4096];
+    if (!p) {
+        tst_skip(t, "fixture gears/prismgears.rad not found");
+        return;
+    }
+    snprintf(scene, sizeof scene, "%s", p);
+    CHECK_EQ_INT(check_all(t, scene, "prismgears"), 5);
 }

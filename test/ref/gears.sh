@@ -10,6 +10,8 @@
 # gears_cut.rad is three polygons of `gears -s 2` (p878, p889, p890, with
 # the lights and materials) on which a strict, unfused face set-up put
 # polygon p889 (object 18), a tooth side, out of a cell that oconv lists.
+# prismgears.rad makes gears of the same kind with !genprism | xform lines
+# (Radiance's genprism and xform, found on PATH, for the reference).
 set -e
 : "${RADBIN:?}" "${RADSRC:?}" "${RADLIB:?}" "${SPDSRC:?}"
 here=$(cd "$(dirname "$0")/../data/gears" && pwd)
@@ -32,10 +34,10 @@ body() {    # sha256 of an octree's bytes after its information header, and its 
 }
 {
     echo "# sha256-after-header size name (oconv -f -n N scene.rad)"
-    for scene in "$here/gears_cut.rad" "$work/gears.rad"; do
+    for scene in "$here/gears_cut.rad" "$here/prismgears.rad" "$work/gears.rad"; do
         b=$(basename "$scene" .rad)
         for n in 2 4 6 10 16; do
-            "$RADBIN/oconv" -f -n $n "$scene" > "$work/o.oct"
+            (cd "$(dirname "$scene")" && PATH="$RADBIN:$PATH" oconv -f -n $n "$scene") > "$work/o.oct"
             echo "$(body "$work/o.oct") $b.n$n"
         done
     done
