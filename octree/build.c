@@ -249,6 +249,28 @@ static void bbox_cube(OctTree *t, double lo[3], double hi[3])
         t->org[i] = ((hi[i] + lo[i]) - t->size) * 0.5;
 }
 
+/* The polygons' OctFaceRef array (NULL if out of memory: the tests then
+** read the object records, with the same answers). */
+static OctFaceRef *face_refs(RadScene *sc, int32_t start)
+{
+    OctFaceRef *fr = rc_calloc((size_t)sc->nobj, sizeof *fr);
+    RcErr ignore;
+    if (fr == NULL)
+        return NULL;
+    for (int32_t i = start; i < sc->nobj; i++) {
+        const RadFace *f;
+        if (sc->obj[i].type != RAD_POLYGON || rad_prepare(sc, i, &ignore) <= 0
+            || (f = rad_face(sc, i)) == NULL)
+            continue;
+        fr[i].f = f;
+        memcpy(fr[i].lo, f->v, sizeof fr[i].lo);
+        memcpy(fr[i].hi, f->v, sizeof fr[i].hi);
+        for (int k = 1; k < f->nv; k++)
+            ext_point(fr[i].lo, fr[i].hi, f->v + 3 * k);
+    }
+    return fr;
+}
+
 int oct_insert_objects(OctTree *t, int32_t start, const OctParams *p, int have_cube,
                        RcErr *err)
 {
@@ -287,11 +309,14 @@ int oct_insert_objects(OctTree *t, int32_t start, const OctParams *p, int have_c
         t->node[0] = OCT_MAKE(OCT_EMPTY, 0);
     } else if (oct_relayout(t, &b.pool, err) < 0)
         return -1;
+    b.ctx.faces = face_refs(sc, start);
     for (i = start; i < sc->nobj; i++)
         if (oct_add(&b, 0, t->org, t->size, 0, i) < 0) {
+            rc_free(b.ctx.faces);
             oct_pool_free(&b.pool);
             return -1;
         }
+    rc_free(b.ctx.faces);
     oct_combine(t, &b.pool, 0);
     t->nobj = sc->nobj;
     return oct_compact(t, &b.pool, err);

@@ -109,6 +109,17 @@ int oct_cube_face(const RadFace *f, const double org[3], double size)
     return rad_inside_face(f, P) ? OCT_HIT : OCT_MISS;
 }
 
+/* The same answer, after the bounding box check (OctFaceRef). */
+int oct_cube_faceref(const OctFaceRef *r, const double org[3], double size)
+{
+    for (int j = 0; j < 3; j++) {
+        double lo = org[j] - FTINY, hi = (lo + size) + 2.0 * FTINY;
+        if (r->hi[j] < lo - FTINY || r->lo[j] > hi + FTINY)
+            return OCT_MISS;
+    }
+    return oct_cube_face(r->f, org, size);
+}
+
 /* ---- sphere ----------------------------------------------------------------- */
 
 int oct_cube_sphere(const double c[3], double r, const double org[3], double size)
@@ -246,6 +257,8 @@ int oct_cube_test(OctCtx *ctx, int32_t i, const double org[3], double size)
     RadObj *o = &sc->obj[i];
     int r;
 
+    if (ctx->faces != NULL && ctx->faces[i].f != NULL)
+        return oct_cube_faceref(&ctx->faces[i], org, size);
     switch (o->type) {
     case RAD_POLYGON:
         if ((r = rad_prepare(sc, i, ctx->err)) <= 0)

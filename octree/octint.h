@@ -45,10 +45,20 @@ void    oct_combine(OctTree *t, OctPool *p, uint32_t ni);
 
 /* ---- cube tests (cell.c, spec §2.6) -------------------------------------- */
 
+/* What the cube test of one polygon reads, per object in one array (the
+** object and face records lie far apart in memory), and the vertices'
+** bounding box: a cube beyond one side of it misses, exactly as the
+** vertex codes of §2.6 step 3 would say, after 6 comparisons. */
+typedef struct OctFaceRef {
+    const RadFace *f;           /* NULL: not a usable polygon (use the record) */
+    double lo[3], hi[3];
+} OctFaceRef;
+
 typedef struct OctCtx {
     OctTree  *t;                /* the tree being built (scene, instances) */
     double    mincusize;        /* size/resolu - FTINY */
     RcErr    *err;
+    OctFaceRef *faces;          /* per object of t->scene, or NULL */
 } OctCtx;
 
 /* loc(), clip(), dist2lseg() of §2.6.  loc is the innermost test of all
@@ -69,6 +79,7 @@ double oct_dist2lseg(const double p[3], const double a[3], const double b[3]);
 
 /* The polygon test on a face record (shared with the mesh octree). */
 int oct_cube_face(const RadFace *f, const double org[3], double size);
+int oct_cube_faceref(const OctFaceRef *r, const double org[3], double size);
 int oct_cube_sphere(const double c[3], double r, const double org[3], double size);
 int oct_cube_cone(const RadCone *c, const double org[3], double size, double mincusize);
 int oct_cube_instance(const OctInstance *in, const double org[3], double size);

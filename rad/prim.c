@@ -10,6 +10,7 @@
 ** roles) is computed once and kept in RadObj.geom, in the scene arena.
 */
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #include "rad/rad.h"
@@ -26,14 +27,19 @@ typedef struct RadGeom {
     } u;
 } RadGeom;
 
+/* A face record takes a third of a cone's and a sphere needs none:
+** allocate only the member used (a big scene is mostly faces or spheres,
+** and oconv touches each one). */
 static RadGeom *geom_new(RadScene *sc, RadObj *o, int kind, RcErr *err)
 {
-    RadGeom *g = rc_arena_alloc(sc->arena, sizeof *g);
+    size_t n = kind == GEOM_FACE ? offsetof(RadGeom, u) + sizeof(RadFace)
+             : kind == GEOM_SPHERE ? offsetof(RadGeom, u) : sizeof(RadGeom);
+    RadGeom *g = rc_arena_alloc(sc->arena, n);
     if (g == NULL) {
         rc_fail(err, o->file, o->line, "memory limit reached");
         return NULL;
     }
-    memset(g, 0, sizeof *g);
+    memset(g, 0, n);
     g->kind = kind;
     o->geom = g;
     return g;
@@ -139,9 +145,10 @@ static int prep_face(RadScene *sc, RadObj *o, RcErr *err)
     if (fabs(n[2]) > fabs(n[f->ax]))
         f->ax = 2;
     /* Only a warning: the face is used as it is. */
+    double tol = 1e-3 * sqrt(f->area);
     for (int k = 0; k < nv; k++) {
         double dev = rc_dot(n, v + 3 * k) - f->offset;
-        if (dev > 1e-3 * sqrt(f->area) || dev < -1e-3 * sqrt(f->area)) {
+        if (dev > tol || dev < -tol) {
             warn_obj(o, "non-planar vertex");
             break;
         }
