@@ -125,6 +125,57 @@ static int oom(RcErr *err)
     return rc_fail(err, NULL, 0, "memory limit reached while building the octree");
 }
 
+/* A child being filled by split.  Until it holds objlim objects every
+** object that meets it is simply added (addfull's rule), so they are
+** gathered here and the child's set is made once, not once per object;
+** from the next one on (which may split the child) oct_add takes over. */
+typedef struct Kid {
+    uint32_t ni;
+    double   org[3], size;
+    int      depth;
+    int      open;              /* still gathering */
+    int      n;
+    int32_t  m[OCT_MAXSET];
+} Kid;
+
+static int kid_close(OctBuild *b, Kid *kid)
+{
+    OctTree *t = b->ctx.t;
+    int64_t ref;
+    kid->open = 0;
+    if (kid->n == 0)
+        return 0;
+    for (int i = 1; i < kid->n; i++) {          /* ascending, as sets are kept */
+        int32_t x = kid->m[i];
+        int j = i;
+        for (; j > 0 && kid->m[j - 1] > x; j--)
+            kid->m[j] = kid->m[j - 1];
+        kid->m[j] = x;
+    }
+    if ((ref = oct_set_intern(t, &b->pool, kid->m, kid->n)) < 0)
+        return oom(b->ctx.err);
+    t->node[kid->ni] = OCT_MAKE(OCT_FULL, ref);
+    return 0;
+}
+
+static int kid_add(OctBuild *b, Kid *kid, int32_t obj)
+{
+    int r;
+    if (kid->open && kid->n >= b->objlim && kid_close(b, kid) < 0)
+        return -1;
+    if (!kid->open)
+        return oct_add(b, kid->ni, kid->org, kid->size, kid->depth, obj);
+    if (kid->n >= OCT_MAXSET) {         /* objlim above the set limit: addfull's warning */
+        if (kid_close(b, kid) < 0)
+            return -1;
+        return oct_add(b, kid->ni, kid->org, kid->size, kid->depth, obj);
+    }
+    if ((r = oct_cube_test(&b->ctx, obj, kid->org, kid->size)) <= 0)
+        return r;
+    kid->m[kid->n++] = obj;
+    return 0;
+}
+
 static int split(OctBuild *b, uint32_t ni, const double org[3], double size, int depth,
                  int32_t obj)
 {
@@ -159,19 +210,25 @@ static int split(OctBuild *b, uint32_t ni, const double org[3], double size, int
         return oom(b->ctx.err);
     t->node[ni] = OCT_MAKE(OCT_TREE, first);
     for (k = 0; k < 8; k++) {
-        double co[3];
-        oct_child_org(org, size, k, co);
+        Kid kid;
+        kid.ni = (uint32_t)first + k;
+        kid.n = 0;
+        kid.open = b->objlim > 0;
+        kid.size = size * 0.5;
+        kid.depth = depth + 1;
+        oct_child_org(org, size, k, kid.org);
         for (pass = 0; pass < 4; pass++) {
             if (pass == 1) {
-                if (oct_add(b, (uint32_t)first + k, co, size * 0.5, depth + 1, obj) < 0)
+                if (kid_add(b, &kid, obj) < 0)
                     return -1;
                 continue;
             }
             for (j = 0; j < n; j++)
-                if (kind[j] == (pass == 0 ? 0 : pass - 1)
-                    && oct_add(b, (uint32_t)first + k, co, size * 0.5, depth + 1, mem[j]) < 0)
+                if (kind[j] == (pass == 0 ? 0 : pass - 1) && kid_add(b, &kid, mem[j]) < 0)
                     return -1;
         }
+        if (kid.open && kid_close(b, &kid) < 0)
+            return -1;
     }
     return 0;
 }
@@ -249,11 +306,12 @@ static void bbox_cube(OctTree *t, double lo[3], double hi[3])
         t->org[i] = ((hi[i] + lo[i]) - t->size) * 0.5;
 }
 
-/* The polygons' OctFaceRef array (NULL if out of memory: the tests then
-** read the object records, with the same answers). */
-static OctFaceRef *face_refs(RadScene *sc, int32_t start)
+/* The OctObjRef array, polygons filled in (spheres are at their first
+** test); NULL if out of memory: the tests then read the object records,
+** with the same answers. */
+static OctObjRef *object_refs(RadScene *sc, int32_t start)
 {
-    OctFaceRef *fr = rc_calloc((size_t)sc->nobj, sizeof *fr);
+    OctObjRef *fr = rc_calloc((size_t)sc->nobj, sizeof *fr);
     RcErr ignore;
     if (fr == NULL)
         return NULL;
@@ -262,6 +320,7 @@ static OctFaceRef *face_refs(RadScene *sc, int32_t start)
         if (sc->obj[i].type != RAD_POLYGON || rad_prepare(sc, i, &ignore) <= 0
             || (f = rad_face(sc, i)) == NULL)
             continue;
+        fr[i].kind = OCT_REF_FACE;
         fr[i].f = f;
         memcpy(fr[i].lo, f->v, sizeof fr[i].lo);
         memcpy(fr[i].hi, f->v, sizeof fr[i].hi);
@@ -309,14 +368,14 @@ int oct_insert_objects(OctTree *t, int32_t start, const OctParams *p, int have_c
         t->node[0] = OCT_MAKE(OCT_EMPTY, 0);
     } else if (oct_relayout(t, &b.pool, err) < 0)
         return -1;
-    b.ctx.faces = face_refs(sc, start);
+    b.ctx.refs = object_refs(sc, start);
     for (i = start; i < sc->nobj; i++)
         if (oct_add(&b, 0, t->org, t->size, 0, i) < 0) {
-            rc_free(b.ctx.faces);
+            rc_free(b.ctx.refs);
             oct_pool_free(&b.pool);
             return -1;
         }
-    rc_free(b.ctx.faces);
+    rc_free(b.ctx.refs);
     oct_combine(t, &b.pool, 0);
     t->nobj = sc->nobj;
     return oct_compact(t, &b.pool, err);

@@ -109,8 +109,8 @@ int oct_cube_face(const RadFace *f, const double org[3], double size)
     return rad_inside_face(f, P) ? OCT_HIT : OCT_MISS;
 }
 
-/* The same answer, after the bounding box check (OctFaceRef). */
-int oct_cube_faceref(const OctFaceRef *r, const double org[3], double size)
+/* The same answer, after the bounding box check (OctObjRef). */
+int oct_cube_faceref(const OctObjRef *r, const double org[3], double size)
 {
     for (int j = 0; j < 3; j++) {
         double lo = org[j] - FTINY, hi = (lo + size) + 2.0 * FTINY;
@@ -257,8 +257,19 @@ int oct_cube_test(OctCtx *ctx, int32_t i, const double org[3], double size)
     RadObj *o = &sc->obj[i];
     int r;
 
-    if (ctx->faces != NULL && ctx->faces[i].f != NULL)
-        return oct_cube_faceref(&ctx->faces[i], org, size);
+    if (ctx->refs != NULL) {
+        OctObjRef *ref = &ctx->refs[i];
+        if (ref->kind == OCT_REF_FACE)
+            return oct_cube_faceref(ref, org, size);
+        if (ref->kind == OCT_REF_SPHERE)
+            return oct_cube_sphere(ref->sphere, ref->sphere[3], org, size);
+        if ((o->type == RAD_SPHERE || o->type == RAD_BUBBLE)
+            && (r = rad_prepare(sc, i, ctx->err)) > 0) {
+            ref->kind = OCT_REF_SPHERE;     /* prepared here, at its first test,
+                                            ** so its warnings come when oconv's do */
+            ref->sphere = o->fargs;
+        }
+    }
     switch (o->type) {
     case RAD_POLYGON:
         if ((r = rad_prepare(sc, i, ctx->err)) <= 0)

@@ -45,20 +45,24 @@ void    oct_combine(OctTree *t, OctPool *p, uint32_t ni);
 
 /* ---- cube tests (cell.c, spec §2.6) -------------------------------------- */
 
-/* What the cube test of one polygon reads, per object in one array (the
-** object and face records lie far apart in memory), and the vertices'
-** bounding box: a cube beyond one side of it misses, exactly as the
-** vertex codes of §2.6 step 3 would say, after 6 comparisons. */
-typedef struct OctFaceRef {
-    const RadFace *f;           /* NULL: not a usable polygon (use the record) */
-    double lo[3], hi[3];
-} OctFaceRef;
+/* What the cube test of a polygon or sphere reads, per object in one
+** array (object records, face records and arguments lie far apart in
+** memory).  A polygon's entry holds its vertices' bounding box: a cube
+** beyond one side of it misses, exactly as the vertex codes of §2.6 step 3
+** would say, after 6 comparisons. */
+enum { OCT_REF_RECORD, OCT_REF_FACE, OCT_REF_SPHERE };
+typedef struct OctObjRef {
+    int kind;                   /* OCT_REF_RECORD: test from the object record */
+    const RadFace *f;           /* OCT_REF_FACE */
+    const double *sphere;       /* OCT_REF_SPHERE: centre and (prepared) radius */
+    double lo[3], hi[3];        /* OCT_REF_FACE: bounding box */
+} OctObjRef;
 
 typedef struct OctCtx {
     OctTree  *t;                /* the tree being built (scene, instances) */
     double    mincusize;        /* size/resolu - FTINY */
     RcErr    *err;
-    OctFaceRef *faces;          /* per object of t->scene, or NULL */
+    OctObjRef *refs;            /* per object of t->scene, or NULL */
 } OctCtx;
 
 /* loc(), clip(), dist2lseg() of §2.6.  loc is the innermost test of all
@@ -79,7 +83,7 @@ double oct_dist2lseg(const double p[3], const double a[3], const double b[3]);
 
 /* The polygon test on a face record (shared with the mesh octree). */
 int oct_cube_face(const RadFace *f, const double org[3], double size);
-int oct_cube_faceref(const OctFaceRef *r, const double org[3], double size);
+int oct_cube_faceref(const OctObjRef *r, const double org[3], double size);
 int oct_cube_sphere(const double c[3], double r, const double org[3], double size);
 int oct_cube_cone(const RadCone *c, const double org[3], double size, double mincusize);
 int oct_cube_instance(const OctInstance *in, const double org[3], double size);
