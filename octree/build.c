@@ -306,28 +306,40 @@ static void bbox_cube(OctTree *t, double lo[3], double hi[3])
         t->org[i] = ((hi[i] + lo[i]) - t->size) * 0.5;
 }
 
-/* The OctObjRef array, polygons filled in (spheres are at their first
-** test); NULL if out of memory: the tests then read the object records,
-** with the same answers. */
-static OctObjRef *object_refs(RadScene *sc, int32_t start)
+/* The OctObjRef array and the polygons' boxes, polygons filled in
+** (spheres are at their first test).  On out of memory both stay NULL:
+** the tests then read the object records, with the same answers. */
+static void object_refs(OctCtx *ctx, RadScene *sc, int32_t start)
 {
     OctObjRef *fr = rc_calloc((size_t)sc->nobj, sizeof *fr);
+    double (*box)[6];
+    int32_t nface = 0;
     RcErr ignore;
     if (fr == NULL)
-        return NULL;
+        return;
+    for (int32_t i = start; i < sc->nobj; i++)
+        nface += sc->obj[i].type == RAD_POLYGON;
+    if ((box = rc_alloc((size_t)(nface ? nface : 1) * sizeof *box)) == NULL) {
+        rc_free(fr);
+        return;
+    }
+    nface = 0;
     for (int32_t i = start; i < sc->nobj; i++) {
         const RadFace *f;
+        double *lo = box[nface], *hi = box[nface] + 3;
         if (sc->obj[i].type != RAD_POLYGON || rad_prepare(sc, i, &ignore) <= 0
             || (f = rad_face(sc, i)) == NULL)
             continue;
         fr[i].kind = OCT_REF_FACE;
-        fr[i].f = f;
-        memcpy(fr[i].lo, f->v, sizeof fr[i].lo);
-        memcpy(fr[i].hi, f->v, sizeof fr[i].hi);
+        fr[i].box = nface++;
+        fr[i].p = f;
+        memcpy(lo, f->v, 3 * sizeof *lo);
+        memcpy(hi, f->v, 3 * sizeof *hi);
         for (int k = 1; k < f->nv; k++)
-            ext_point(fr[i].lo, fr[i].hi, f->v + 3 * k);
+            ext_point(lo, hi, f->v + 3 * k);
     }
-    return fr;
+    ctx->refs = fr;
+    ctx->boxes = box;
 }
 
 int oct_insert_objects(OctTree *t, int32_t start, const OctParams *p, int have_cube,
@@ -368,14 +380,16 @@ int oct_insert_objects(OctTree *t, int32_t start, const OctParams *p, int have_c
         t->node[0] = OCT_MAKE(OCT_EMPTY, 0);
     } else if (oct_relayout(t, &b.pool, err) < 0)
         return -1;
-    b.ctx.refs = object_refs(sc, start);
+    object_refs(&b.ctx, sc, start);
     for (i = start; i < sc->nobj; i++)
         if (oct_add(&b, 0, t->org, t->size, 0, i) < 0) {
             rc_free(b.ctx.refs);
+            rc_free(b.ctx.boxes);
             oct_pool_free(&b.pool);
             return -1;
         }
     rc_free(b.ctx.refs);
+    rc_free(b.ctx.boxes);
     oct_combine(t, &b.pool, 0);
     t->nobj = sc->nobj;
     return oct_compact(t, &b.pool, err);

@@ -109,15 +109,16 @@ int oct_cube_face(const RadFace *f, const double org[3], double size)
     return rad_inside_face(f, P) ? OCT_HIT : OCT_MISS;
 }
 
-/* The same answer, after the bounding box check (OctObjRef). */
-int oct_cube_faceref(const OctObjRef *r, const double org[3], double size)
+/* The same answer, after the check against the vertices' bounding box
+** (lo, hi in box; see OctObjRef). */
+int oct_cube_faceref(const RadFace *f, const double box[6], const double org[3], double size)
 {
     for (int j = 0; j < 3; j++) {
         double lo = org[j] - FTINY, hi = (lo + size) + 2.0 * FTINY;
-        if (r->hi[j] < lo - FTINY || r->lo[j] > hi + FTINY)
+        if (box[3 + j] < lo - FTINY || box[j] > hi + FTINY)
             return OCT_MISS;
     }
-    return oct_cube_face(r->f, org, size);
+    return oct_cube_face(f, org, size);
 }
 
 /* ---- sphere ----------------------------------------------------------------- */
@@ -260,14 +261,16 @@ int oct_cube_test(OctCtx *ctx, int32_t i, const double org[3], double size)
     if (ctx->refs != NULL) {
         OctObjRef *ref = &ctx->refs[i];
         if (ref->kind == OCT_REF_FACE)
-            return oct_cube_faceref(ref, org, size);
-        if (ref->kind == OCT_REF_SPHERE)
-            return oct_cube_sphere(ref->sphere, ref->sphere[3], org, size);
+            return oct_cube_faceref(ref->p, ctx->boxes[ref->box], org, size);
+        if (ref->kind == OCT_REF_SPHERE) {
+            const double *c = ref->p;
+            return oct_cube_sphere(c, c[3], org, size);
+        }
         if ((o->type == RAD_SPHERE || o->type == RAD_BUBBLE)
             && (r = rad_prepare(sc, i, ctx->err)) > 0) {
             ref->kind = OCT_REF_SPHERE;     /* prepared here, at its first test,
                                             ** so its warnings come when oconv's do */
-            ref->sphere = o->fargs;
+            ref->p = o->fargs;
         }
     }
     switch (o->type) {

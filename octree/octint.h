@@ -52,10 +52,9 @@ void    oct_combine(OctTree *t, OctPool *p, uint32_t ni);
 ** would say, after 6 comparisons. */
 enum { OCT_REF_RECORD, OCT_REF_FACE, OCT_REF_SPHERE };
 typedef struct OctObjRef {
-    int kind;                   /* OCT_REF_RECORD: test from the object record */
-    const RadFace *f;           /* OCT_REF_FACE */
-    const double *sphere;       /* OCT_REF_SPHERE: centre and (prepared) radius */
-    double lo[3], hi[3];        /* OCT_REF_FACE: bounding box */
+    int32_t kind;               /* OCT_REF_RECORD: test from the object record */
+    int32_t box;                /* OCT_REF_FACE: its bounding box, OctCtx.boxes[box] */
+    const void *p;              /* the RadFace, or the sphere's centre and radius */
 } OctObjRef;
 
 typedef struct OctCtx {
@@ -63,6 +62,7 @@ typedef struct OctCtx {
     double    mincusize;        /* size/resolu - FTINY */
     RcErr    *err;
     OctObjRef *refs;            /* per object of t->scene, or NULL */
+    double  (*boxes)[6];        /* lo[3], hi[3] per polygon of refs */
 } OctCtx;
 
 /* loc(), clip(), dist2lseg() of §2.6.  loc is the innermost test of all
@@ -83,7 +83,7 @@ double oct_dist2lseg(const double p[3], const double a[3], const double b[3]);
 
 /* The polygon test on a face record (shared with the mesh octree). */
 int oct_cube_face(const RadFace *f, const double org[3], double size);
-int oct_cube_faceref(const OctObjRef *r, const double org[3], double size);
+int oct_cube_faceref(const RadFace *f, const double box[6], const double org[3], double size);
 int oct_cube_sphere(const double c[3], double r, const double org[3], double size);
 int oct_cube_cone(const RadCone *c, const double org[3], double size, double mincusize);
 int oct_cube_instance(const OctInstance *in, const double org[3], double size);

@@ -6,6 +6,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <unistd.h>
+#include <sys/stat.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -323,21 +324,34 @@ void rc_buf_free(RcBuf *b)
 int rc_buf_read_file(RcBuf *b, const char *path, RcErr *err)
 {
     FILE *fp = strcmp(path, "-") == 0 ? stdin : fopen(path, "rb");
-    char chunk[65536];
-    size_t n, total = 0;
+    size_t n, total = 0, room = 65536;
     const char *nul = NULL;
+    struct stat st;
     if (fp == NULL)
         return rc_fail(err, path, 0, "cannot open: %s", strerror(errno));
+    /* A plain file is read straight into the buffer, sized once. */
+    if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0)
+        room = (size_t)st.st_size + 1;
     /* Every caller reads text: stop at the first NUL byte (binary data,
     ** /dev/zero) or once memory runs out, rather than read on forever. */
-    while (!b->oom && (n = fread(chunk, 1, sizeof chunk, fp)) > 0) {
-        if ((nul = memchr(chunk, 0, n)) != NULL) {
-            total += (size_t)(nul - chunk);
+    while (!b->oom) {
+        if (b->cap - b->len < 2 && rc_grow((void **)&b->s, &b->cap, b->len + room, 1) < 0) {
+            b->oom = 1;
             break;
         }
-        rc_buf_add(b, chunk, n);
+        room = 65536;
+        if ((n = fread(b->s + b->len, 1, b->cap - b->len - 1, fp)) == 0)
+            break;
+        if ((nul = memchr(b->s + b->len, 0, n)) != NULL) {
+            total += (size_t)(nul - (b->s + b->len));
+            break;
+        }
+        b->len += n;
+        b->s[b->len] = '\0';
         total += n;
     }
+    if (b->s != NULL)
+        b->s[b->len] = '\0';
     if (nul) {
         if (fp != stdin)
             fclose(fp);
