@@ -11,6 +11,7 @@
 #define FTINY RC_FTINY
 #define ROOT3 1.732050808
 
+OCT_FMA_CLONES
 int oct_clip(const double a0[3], const double b0[3], const double lo[3], const double hi[3])
 {
     double pa[3], pb[3], *a = pa, *b = pb, *tp;
@@ -64,6 +65,7 @@ double oct_dist2lseg(const double p[3], const double a[3], const double b[3])
 
 /* ---- polygon -------------------------------------------------------------- */
 
+OCT_FMA_CLONES
 int oct_cube_face(const RadFace *f, const double org[3], double size)
 {
     double lo[3], hi[3], A[3], B[3], P[3], d1, d2;
@@ -123,6 +125,7 @@ int oct_cube_faceref(const RadFace *f, const double box[6], const double org[3],
 
 /* ---- sphere ----------------------------------------------------------------- */
 
+OCT_FMA_CLONES
 int oct_cube_sphere(const double c[3], double r, const double org[3], double size)
 {
     double h = (ROOT3 / 2) * size, v[3], w[3], D, x;
@@ -130,7 +133,7 @@ int oct_cube_sphere(const double c[3], double r, const double org[3], double siz
         return OCT_MISS;
     for (int i = 0; i < 3; i++)
         v[i] = (org[i] + size * 0.5) - c[i];
-    D = rc_dot(v, v);
+    D = fma(v[2], v[2], fma(v[0], v[0], v[1] * v[1]));    /* fused as the stock build */
     x = r + h + FTINY;
     if (D > x * x)
         return OCT_MISS;
@@ -151,7 +154,7 @@ int oct_cube_sphere(const double c[3], double r, const double org[3], double siz
             w[i] = 0.0;
     }
     x = r + FTINY;
-    return rc_dot(w, w) <= x * x ? OCT_HIT : OCT_MISS;
+    return fma(w[2], w[2], fma(w[0], w[0], w[1] * w[1])) <= x * x ? OCT_HIT : OCT_MISS;
 }
 
 /* ---- cone family -------------------------------------------------------------- */

@@ -45,6 +45,17 @@ void    oct_combine(OctTree *t, OctPool *p, uint32_t ni);
 
 /* ---- cube tests (cell.c, spec §2.6) -------------------------------------- */
 
+/* The cube tests call fma() where the stock build fuses (spec §9).  On x86
+** with GCC they get a second copy for FMA hardware, chosen at load time,
+** where fma() is one instruction instead of a library call; the results
+** are the same bits either way (fma rounds once by definition), and
+** -ffp-contract=off still keeps every other expression unfused. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define OCT_FMA_CLONES __attribute__((target_clones("fma", "default")))
+#else
+#define OCT_FMA_CLONES
+#endif
+
 /* What the cube test of a polygon or sphere reads, per object in one
 ** array (object records, face records and arguments lie far apart in
 ** memory).  A polygon's entry holds its vertices' bounding box: a cube
