@@ -139,7 +139,13 @@ void oct_set_free(OctTree *t, OctPool *p, uint32_t ref)
 
     if (--t->set[b] > 0)
         return;
-    j = hash_find(t, p, t->set + ref + 1, n, hash_members(t->set + ref + 1, n), &found);
+    /* the slot holding exactly this block: no set comparisons needed */
+    j = hash_members(t->set + ref + 1, n) & (p->hcap - 1);
+    for (found = 0; p->hash[j] != 0; j = (j + 1) & (p->hcap - 1))
+        if (p->hash[j] == ref + 1) {
+            found = 1;
+            break;
+        }
     if (found)
         p->hash[j] = TOMB;
     p->hcount--;
