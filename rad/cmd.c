@@ -13,6 +13,7 @@
 #include "rad/rad.h"
 #include "rad/names.h"
 #include "rad/gen.h"
+#include "rad/genmisc.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -190,7 +191,8 @@ static int is_builtin(const Stage *s)
     b = base_name(s->argv[0]);
     return strcmp(b, "xform") == 0 || strcmp(b, "genbox") == 0 ||
            strcmp(b, "gensurf") == 0 || strcmp(b, "genrev") == 0 ||
-           strcmp(b, "genworm") == 0;
+           strcmp(b, "genworm") == 0 ||
+           strcmp(b, "genprism") == 0 || strcmp(b, "gensky") == 0;
 }
 
 /* ---- the pipeline ------------------------------------------------------ */
@@ -220,6 +222,10 @@ static int run_stage(const RadOptions *opt, const char *dir, const Pipeline *pl,
         return rad_genrev_main(opt, dir, (int)s->argc, s->argv, out, err);
     if (strcmp(base_name(s->argv[0]), "genworm") == 0)
         return rad_genworm_main(opt, dir, (int)s->argc, s->argv, out, err);
+    if (strcmp(base_name(s->argv[0]), "genprism") == 0)
+        return rad_genprism_main(dir, (int)s->argc, s->argv, in, inlen, out, err);
+    if (strcmp(base_name(s->argv[0]), "gensky") == 0)
+        return rad_gensky_main((int)s->argc, s->argv, out, err);
     return rad_genbox_main((int)s->argc, s->argv, out, err);
 }
 
