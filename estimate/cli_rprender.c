@@ -4,6 +4,7 @@
 ** those options ask for, at its full resolution, and its CPU time when
 ** this machine has an rpict calibration.
 */
+#include <math.h>
 #include <string.h>
 
 #include "estimate/render.h"
@@ -53,8 +54,10 @@ void est_rpict_text(FILE *fp, const EstRenderOpts *o)
             per(p->tests, p->total));
     fprintf(fp, "  ambient records    %.0f", p->records);
     if (!p->exact && o->ro.ab > 0 && o->ro.aa > 1e-6)
-        fprintf(fp, " (records ~ pixels^%.2f, from passes of %.0f and %.0f pixels)",
-                p->record_growth, p->pass_pixels[0], p->pass_pixels[1]);
+        fprintf(fp, " (a pass of %.0f pixels made %.0f; priced at full size: growth "
+                "pixels^%.2f)", p->pass_pixels[0],
+                p->records / pow(p->pass_pixels[1] / p->pass_pixels[0], p->record_growth),
+                p->record_growth);
     fprintf(fp, "\n");
     if (o->rfit.ok)
         fprintf(fp, "  time               %.4g s CPU (range %.3g..%.3g s) = %.4g core-hours, "
