@@ -1,0 +1,218 @@
+#!/bin/sh
+# make-ref.sh — remake the rpict reference tables in test/data/ref/.
+#
+# Run from the top of the worktree:
+#
+#   RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin test/ref/make-ref.sh
+#
+# RADBIN   stock Radiance binaries (oconv, rpict): the CPU-time tables
+# RADCBIN  counting rpict (prints RCOUNT lines): the ray-count tables
+# RAYCOST  raycost binary for the five models (default ./raycost)
+# FIXTURES the fixture folder (default ../shared/fixtures)
+# OUT      where the tables go (default test/data/ref)
+# WORK     scratch folder for models and octrees (default: a new temp dir)
+# LIMIT    CPU seconds above which a run is skipped (default 300)
+# PHASES, SCENES  optional: a subset of the runs (see their defaults below)
+# RADGIT   optional: Radiance git dir, to record its commit
+#
+# The runs go one at a time under nice -n 19, cheapest option sets and
+# resolutions first.  A run's cost is estimated as four times that of the
+# same scene and set at half the resolution (set c is probed at 64 for
+# that); a run estimated above LIMIT is skipped and logged with its
+# estimate.  A run with no estimate gets a CPU ceiling of 1.5 LIMIT.
+# Re-running the script resumes: runs already in rpict-runs.tsv are kept.
+
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+: "${RADBIN:?set RADBIN to the stock Radiance bin folder}"
+: "${RADCBIN:?set RADCBIN to the counting Radiance bin folder}"
+RAYCOST=${RAYCOST:-./raycost}
+FIXTURES=${FIXTURES:-../shared/fixtures}
+OUT=${OUT:-test/data/ref}
+LIMIT=${LIMIT:-300}
+WORK=${WORK:-$(mktemp -d "${TMPDIR:-/tmp}/radref.XXXXXX")}
+RAYPATH=${RAYPATH:-.:$RADBIN/../lib}
+export RAYPATH
+case $RAYCOST in /*) ;; *) RAYCOST=$(pwd)/$RAYCOST ;; esac
+case $FIXTURES in /*) ;; *) FIXTURES=$(pwd)/$FIXTURES ;; esac
+mkdir -p "$OUT" "$WORK" || exit 1
+
+CPUTIME=$WORK/cputime
+export CPUTIME
+cc -O2 -std=c11 -o "$CPUTIME" "$here/cputime.c" || exit 1
+
+MODELS="office conference crate balls teapot"
+FIXSCENES="prims office balls cmds chair inst terrain"
+# Cheap first: by option set and resolution, then by scene size.
+PHASES=${PHASES:-"128:a 128:e 128:d 128:b 64:c 256:a 256:e 256:d 256:b 128:c 256:c"}
+SCENES=${SCENES:-"fixture:cmds fixture:chair fixture:inst fixture:prims fixture:terrain
+        fixture:balls model:teapot model:balls fixture:office model:office
+        model:conference model:crate"}
+
+COUNTHDR="scene	set	res	calls	cells	fullcells	tests	primary	shadow	ambient	specular	trans	other	xres	yres"
+CPUHDR="scene	set	res	xres	yres	user_s	sys_s	cpu_s	wall_s"
+RUNHDR="source	scene	set	res	build	status	cpu_s	est_cpu_s	wall_s	command"
+RUNS=$OUT/rpict-runs.tsv
+
+options() {
+    case $1 in
+    a) echo "-ab 0" ;;
+    b) echo "-ab 1" ;;
+    c) echo "-ab 2 -aa .15 -ar 128 -ad 1024 -as 256" ;;
+    d) echo "-ab 1 -aa 0 -ad 64 -as 0 -ps 1" ;;
+    e) echo "-ab 0 -ps 1 -dt 0 -ds 0 -dr 0" ;;
+    esac
+}
+
+start_table() {  # file header
+    [ -s "$1" ] || printf '%s\n' "$2" >"$1"
+}
+
+sha_after_header() {  # the octree's bytes after its information header
+    python3 -c '
+import hashlib, sys
+d = open(sys.argv[1], "rb").read()
+print(hashlib.sha256(d[d.index(b"\n\n") + 2:]).hexdigest())' "$1"
+}
+
+# The five models: scene text from raycost, octree from real oconv, and
+# the check that raycost's own oconv writes the same octree.
+make_models() {
+    t=$OUT/models.tsv
+    printf 'model\trad_sha256\toct_sha256_after_header\toct_bytes\traycost_oconv_same\tview\n' >"$t"
+    for m in $MODELS; do
+        "$RAYCOST" model "$m" -o "$WORK/$m.rad" || exit 1
+        "$RAYCOST" model "$m" --view >"$WORK/$m.vf" || exit 1
+        (cd "$WORK" && "$RADBIN/oconv" -f "$m.rad" >"$m.oct") || exit 1
+        (cd "$WORK" && "$RAYCOST" oconv -f "$m.rad" >"$m.rc.oct") || exit 1
+        a=$(sha_after_header "$WORK/$m.oct")
+        b=$(sha_after_header "$WORK/$m.rc.oct")
+        same=no; [ "$a" = "$b" ] && same=yes
+        r=$(sha256sum <"$WORK/$m.rad" | cut -d' ' -f1)
+        n=$(wc -c <"$WORK/$m.oct" | tr -d ' ')
+        printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$m" "$r" "$a" "$n" "$same" "$(cat "$WORK/$m.vf")" >>"$t"
+    done
+}
+
+describe_machine() {
+    {
+        printf 'nproc\t%s\n' "$(nproc)"
+        printf 'cpu\t%s\n' "$(grep -m1 '^model name' /proc/cpuinfo | sed 's/^[^:]*: *//')"
+        printf 'mhz\t%s\n' "$(grep -m1 '^cpu MHz' /proc/cpuinfo | sed 's/^[^:]*: *//')"
+        printf 'cache\t%s\n' "$(grep -m1 '^cache size' /proc/cpuinfo | sed 's/^[^:]*: *//')"
+        printf 'memory_kb\t%s\n' "$(awk '/^MemTotal/ { print $2 }' /proc/meminfo)"
+        printf 'kernel\t%s\n' "$(uname -sr)"
+        printf 'date\t%s\n' "$(date -u +%Y-%m-%d)"
+    } >"$OUT/machine.txt"
+    {
+        printf 'rpict -version\t%s\n' "$("$RADBIN/rpict" -version 2>&1)"
+        if [ -n "${RADGIT:-}" ]; then
+            printf 'commit\t%s\n' "$(git -C "$RADGIT" log -1 --format='%H %ad %s' --date=short)"
+        fi
+    } >"$OUT/radiance.txt"
+}
+
+# Where a scene's octree lives and what view it has.
+scene_dir() { [ "$1" = model ] && echo "$WORK" || echo "$FIXTURES/scenes"; }
+scene_oct() { [ "$1" = model ] && echo "$2.oct" || echo "../octrees/$2.oct"; }
+scene_view() {
+    if [ "$1" = model ]; then cat "$WORK/$2.vf"
+    else awk -v s="$2" '$1 == s { $1 = ""; sub(/^ /, ""); print }' "$FIXTURES/views.txt"; fi
+}
+
+# Field FIELD of the run log row for source scene set res build ("" if none).
+logged() {
+    [ -f "$RUNS" ] || return 0
+    awk -F'\t' -v s="$1" -v n="$2" -v o="$3" -v r="$4" -v b="$5" -v f="$6" \
+        '$1 == s && $2 == n && $3 == o && $4 == r && $5 == b { print $f; exit }' "$RUNS"
+}
+
+# Estimated CPU seconds of a run, from the one at half the resolution.
+estimate() {  # source scene set res -> seconds or "-"
+    h=$(($4 / 2))
+    st=$(logged "$1" "$2" "$3" "$h" count 6)
+    case $st in
+    done)    awk -v c="$(logged "$1" "$2" "$3" "$h" count 7)" 'BEGIN { printf "%.1f", 4 * c }' ;;
+    skipped|killed) e=$(logged "$1" "$2" "$3" "$h" count 8)
+             awk -v c="${e#>}" 'BEGIN { printf "%.1f", 4 * c }' ;;
+    *)       echo - ;;
+    esac
+}
+
+# ">N" (a run killed at its ceiling) counts as over the limit.
+over_limit() {
+    case $1 in ">"*) return 0 ;; esac
+    awk -v e="$1" -v l="$LIMIT" 'BEGIN { exit !(e != "-" && e + 0 > l + 0) }'
+}
+
+cheap_run() {  # runone row: done and under 2 CPU seconds
+    printf '%s\n' "$1" | awk -F'\t' '{ exit !($1 == "done" && $4 + $5 < 2) }'
+}
+
+log_run() {  # source scene set res build status cpu est wall command
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@" >>"$RUNS"
+}
+
+# One build's run of one scene, set and resolution, logged and tabled.
+run() {  # source scene set res build est
+    src=$1 sc=$2 opt=$3 res=$4 build=$5 est=$6
+    [ -n "$(logged "$src" "$sc" "$opt" "$res" "$build" 6)" ] && return 0
+    if [ "$build" = count ]; then bin=$RADCBIN/rpict; else bin=$RADBIN/rpict; fi
+    view=$(scene_view "$src" "$sc") opts=$(options "$opt")
+    oct=$(scene_oct "$src" "$sc")
+    cmd="rpict $view -x $res -y $res $opts $oct"
+    if over_limit "$est"; then
+        log_run "$src" "$sc" "$opt" "$res" "$build" skipped - "$est" - "$cmd"
+        return 0
+    fi
+    cap=$(awk -v l="$LIMIT" -v e="$est" 'BEGIN { c = (e == "-") ? 1.5 * l : 1.2 * e + 10
+                                                 printf "%d", (c > 1.5 * l) ? 1.5 * l : c }')
+    row=$(sh "$here/runone.sh" "$bin" "$(scene_dir "$src")" "$oct" "$res" "$view" "$opts" "$cap")
+    # A stock run under 2 s is mostly start-up and noise on a shared
+    # machine: it is run three times and the least CPU kept.
+    reps=1
+    while [ "$build" = stock ] && [ $reps -lt 3 ] && cheap_run "$row"; do
+        again=$(sh "$here/runone.sh" "$bin" "$(scene_dir "$src")" "$oct" "$res" "$view" "$opts" "$cap")
+        row=$(printf '%s\n%s\n' "$row" "$again" | awk -F'\t' '
+              $1 == "done" && (best == "" || $4 + $5 < min) { min = $4 + $5; best = $0 }
+              END { print best }')
+        reps=$((reps + 1))
+    done
+    set -- $row
+    st=$1 xres=$2 yres=$3 user=$4 sys=$5 wall=$6
+    cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.6f", u + s }')
+    [ "$st" = killed ] && est=">$cpu"
+    log_run "$src" "$sc" "$opt" "$res" "$build" "$st" "$cpu" "$est" "$wall" "$cmd"
+    [ "$st" = done ] || return 0
+    if [ "$build" = count ]; then
+        shift 6
+        printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' \
+            "$sc" "$opt" "$res" "$@" "$xres" "$yres" >>"$OUT/rpict-counts-${src}s.tsv"
+    else
+        printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$sc" "$opt" "$res" "$xres" "$yres" \
+            "$user" "$sys" "$cpu" "$wall" >>"$OUT/rpict-cpu-${src}s.tsv"
+    fi
+}
+
+make_models
+describe_machine
+for src in model fixture; do
+    start_table "$OUT/rpict-counts-${src}s.tsv" "$COUNTHDR"
+    start_table "$OUT/rpict-cpu-${src}s.tsv" "$CPUHDR"
+done
+start_table "$RUNS" "$RUNHDR"
+
+for phase in $PHASES; do
+    res=${phase%:*} opt=${phase#*:}
+    for s in $SCENES; do
+        src=${s%%:*} sc=${s#*:}
+        run "$src" "$sc" "$opt" "$res" count "$(estimate "$src" "$sc" "$opt" "$res")"
+        [ "$res" -ge 128 ] || continue
+        # The stock rpict costs at most what the counting one did.
+        case $(logged "$src" "$sc" "$opt" "$res" count 6) in
+        done) run "$src" "$sc" "$opt" "$res" stock "$(logged "$src" "$sc" "$opt" "$res" count 7)" ;;
+        *)    run "$src" "$sc" "$opt" "$res" stock "$(logged "$src" "$sc" "$opt" "$res" count 8)" ;;
+        esac
+    done
+done
+echo "make-ref: done; tables in $OUT"
