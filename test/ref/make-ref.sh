@@ -17,9 +17,10 @@
 #
 # The runs go one at a time under nice -n 19, cheapest option sets and
 # resolutions first.  A run's cost is estimated as four times that of the
-# same scene and set at half the resolution (set c is probed at 64 for
+# same scene and set at half the resolution (set c is probed at 32 and 64 for
 # that); a run estimated above LIMIT is skipped and logged with its
-# estimate.  A run with no estimate gets a CPU ceiling of 1.5 LIMIT.
+# estimate.  A probe (under 128) is skipped when the run it is for would
+# be.  A run with no estimate gets a CPU ceiling of 1.5 LIMIT.
 # Re-running the script resumes: runs already in rpict-runs.tsv are kept.
 
 set -u
@@ -44,7 +45,7 @@ cc -O2 -std=c11 -o "$CPUTIME" "$here/cputime.c" || exit 1
 MODELS="office conference crate balls teapot"
 FIXSCENES="prims office balls cmds chair inst terrain"
 # Cheap first: by option set and resolution, then by scene size.
-PHASES=${PHASES:-"128:a 128:e 128:d 128:b 64:c 256:a 256:e 256:d 256:b 128:c 256:c"}
+PHASES=${PHASES:-"128:a 128:e 128:d 128:b 32:c 256:a 256:e 256:d 256:b 64:c 128:c 256:c"}
 SCENES=${SCENES:-"fixture:cmds fixture:chair fixture:inst fixture:prims fixture:terrain
         fixture:balls model:teapot model:balls fixture:office model:office
         model:conference model:crate"}
@@ -140,6 +141,8 @@ estimate() {  # source scene set res -> seconds or "-"
 }
 
 # ">N" (a run killed at its ceiling) counts as over the limit.
+times4() { case $1 in -) echo - ;; *) awk -v c="${1#>}" 'BEGIN { printf "%.1f", 4 * c }' ;; esac; }
+
 over_limit() {
     case $1 in ">"*) return 0 ;; esac
     awk -v e="$1" -v l="$LIMIT" 'BEGIN { exit !(e != "-" && e + 0 > l + 0) }'
@@ -161,7 +164,7 @@ run() {  # source scene set res build est
     view=$(scene_view "$src" "$sc") opts=$(options "$opt")
     oct=$(scene_oct "$src" "$sc")
     cmd="rpict $view -x $res -y $res $opts $oct"
-    if over_limit "$est"; then
+    if over_limit "$est" || { [ "$res" -lt 128 ] && over_limit "$(times4 "$est")"; }; then
         log_run "$src" "$sc" "$opt" "$res" "$build" skipped - "$est" - "$cmd"
         return 0
     fi
