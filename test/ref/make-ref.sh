@@ -13,6 +13,8 @@
 # WORK     scratch folder for models and octrees (default: a new temp dir)
 # LIMIT    CPU seconds above which a run is skipped (default 300)
 # PHASES, SCENES  optional: a subset of the runs (see their defaults below)
+# NORUN    if set, run nothing: log the runs not yet made as "notrun" with
+#          their estimates (for a session out of time; a later run makes them)
 # RADGIT   optional: Radiance git dir, to record its commit
 #
 # The runs go one at a time under nice -n 19, cheapest option sets and
@@ -20,7 +22,8 @@
 # same scene and set at half the resolution (set c is probed at 32 and 64 for
 # that); a run estimated above LIMIT is skipped and logged with its
 # estimate.  A probe (under 128) is skipped when the run it is for would
-# be.  A run with no estimate gets a CPU ceiling of 1.5 LIMIT.
+# be, and killed past LIMIT * (RES/128)^2.  Another run with no estimate
+# gets a CPU ceiling of 1.5 LIMIT.
 # Re-running the script resumes: runs already in rpict-runs.tsv are kept.
 
 set -u
@@ -121,11 +124,13 @@ scene_view() {
     else awk -v s="$2" '$1 == s { $1 = ""; sub(/^ /, ""); print }' "$FIXTURES/views.txt"; fi
 }
 
-# Field FIELD of the run log row for source scene set res build ("" if none).
+# Field FIELD of the last run log row for source scene set res build
+# ("" if none).
 logged() {
     [ -f "$RUNS" ] || return 0
     awk -F'\t' -v s="$1" -v n="$2" -v o="$3" -v r="$4" -v b="$5" -v f="$6" \
-        '$1 == s && $2 == n && $3 == o && $4 == r && $5 == b { print $f; exit }' "$RUNS"
+        '$1 == s && $2 == n && $3 == o && $4 == r && $5 == b { v = $f }
+         END { print v }' "$RUNS"
 }
 
 # Estimated CPU seconds of a run, from the one at half the resolution.
@@ -134,14 +139,20 @@ estimate() {  # source scene set res -> seconds or "-"
     st=$(logged "$1" "$2" "$3" "$h" count 6)
     case $st in
     done)    awk -v c="$(logged "$1" "$2" "$3" "$h" count 7)" 'BEGIN { printf "%.1f", 4 * c }' ;;
-    skipped|killed) e=$(logged "$1" "$2" "$3" "$h" count 8)
-             awk -v c="${e#>}" 'BEGIN { printf "%.1f", 4 * c }' ;;
+    skipped|killed|notrun) times4 "$(logged "$1" "$2" "$3" "$h" count 8)" ;;
     *)       echo - ;;
     esac
 }
 
 # ">N" (a run killed at its ceiling) counts as over the limit.
-times4() { case $1 in -) echo - ;; *) awk -v c="${1#>}" 'BEGIN { printf "%.1f", 4 * c }' ;; esac; }
+# Four times an estimate, keeping "-" (none) and ">" (at least).
+times4() {
+    case $1 in
+    -)    echo - ;;
+    ">"*) awk -v c="${1#>}" 'BEGIN { printf ">%.1f", 4 * c }' ;;
+    *)    awk -v c="$1" 'BEGIN { printf "%.1f", 4 * c }' ;;
+    esac
+}
 
 over_limit() {
     case $1 in ">"*) return 0 ;; esac
@@ -159,7 +170,10 @@ log_run() {  # source scene set res build status cpu est wall command
 # One build's run of one scene, set and resolution, logged and tabled.
 run() {  # source scene set res build est
     src=$1 sc=$2 opt=$3 res=$4 build=$5 est=$6
-    [ -n "$(logged "$src" "$sc" "$opt" "$res" "$build" 6)" ] && return 0
+    case $(logged "$src" "$sc" "$opt" "$res" "$build" 6) in
+    ""|notrun) ;;
+    *) return 0 ;;
+    esac
     if [ "$build" = count ]; then bin=$RADCBIN/rpict; else bin=$RADBIN/rpict; fi
     view=$(scene_view "$src" "$sc") opts=$(options "$opt")
     oct=$(scene_oct "$src" "$sc")
@@ -168,8 +182,17 @@ run() {  # source scene set res build est
         log_run "$src" "$sc" "$opt" "$res" "$build" skipped - "$est" - "$cmd"
         return 0
     fi
-    cap=$(awk -v l="$LIMIT" -v e="$est" 'BEGIN { c = (e == "-") ? 1.5 * l : 1.2 * e + 10
-                                                 printf "%d", (c > 1.5 * l) ? 1.5 * l : c }')
+    if [ -n "${NORUN:-}" ]; then
+        [ "$(logged "$src" "$sc" "$opt" "$res" "$build" 6)" = notrun ] ||
+            log_run "$src" "$sc" "$opt" "$res" "$build" notrun - "$est" - "$cmd"
+        return 0
+    fi
+    # A probe may cost no more than the 128 run it is for would allow:
+    # ambient sampling makes set c cost far more than its pixels suggest.
+    cap=$(awk -v l="$LIMIT" -v e="$est" -v r="$res" 'BEGIN {
+              c = (e == "-") ? 1.5 * l : 1.2 * e + 10
+              m = (r < 128) ? l * (r / 128) * (r / 128) : 1.5 * l
+              printf "%d", (c > m) ? m + 1 : c }')
     row=$(sh "$here/runone.sh" "$bin" "$(scene_dir "$src")" "$oct" "$res" "$view" "$opts" "$cap")
     # A stock run under 2 s is mostly start-up and noise on a shared
     # machine: it is run three times and the least CPU kept.
