@@ -64,6 +64,11 @@ bench: $(BUILD)/raycost
 study: raycost
 	./raycost study -o docs/study
 
+# raycost's rpict prediction against the committed reference renders:
+# docs/rpict-study.md (about 10 minutes on 2 cores; needs ../shared)
+rpict-study: raycost
+	python3 test/rpict_study.py docs/rpict-study.md
+
 install: raycost
 	install -d $(DESTDIR)$(PREFIX)/bin
 	install -m 755 raycost $(DESTDIR)$(PREFIX)/bin/raycost
@@ -71,7 +76,7 @@ install: raycost
 clean:
 	rm -rf build build-check build-fuzz raycost
 
-.PHONY: all test check bench study install clean
+.PHONY: all test check bench study rpict-study install clean
 
 # == fuzzing (clang's libFuzzer): make fuzz FUZZ_TIME=60 =====================
 FUZZ_TIME ?= 60

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""rpict_study.py -- docs/rpict-study.md from the committed reference runs.
+
+For every stock rpict run in test/data/ref/rpict-runs.tsv (fixture scenes and
+the built-in models, option sets a-e, 128 and 256 pixels): raycost's predicted
+rays (raycost estimate's method: a pass of about 128x128 priced to full size)
+against the counting rpict's, and the predicted CPU seconds against the stock
+rpict's, with the rpict time constants fitted leaving out the scene predicted
+(raycost calibrate --rpict --runs).  Timings are of the machine in
+test/data/ref/machine.txt.  Run from the project root: make rpict-study.
+"""
+import json, os, subprocess, sys, tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+REF = os.path.join(ROOT, "test", "data", "ref")
+FIX = os.path.join(ROOT, "..", "shared", "fixtures")
+RAYCOST = os.path.join(ROOT, "raycost")
+SETS = {"a": "-ab 0", "b": "-ab 1", "c": "-ab 2 -aa .15 -ar 128 -ad 1024 -as 256",
+        "d": "-ab 1 -aa 0 -ad 64 -as 0 -ps 1", "e": "-ab 0 -ps 1 -dt 0 -ds 0 -dr 0"}
+
+
+def table(name):
+    rows = []
+    with open(os.path.join(REF, name)) as f:
+        head = f.readline().rstrip("\n").split("\t")
+        for line in f:
+            rows.append(dict(zip(head, line.rstrip("\n").split("\t"))))
+    return rows
+
+
+def model_octrees(tmp):
+    for m in table("models.tsv"):
+        rad, oct = os.path.join(tmp, m["model"] + ".rad"), os.path.join(tmp, m["model"] + ".oct")
+        subprocess.run([RAYCOST, "model", m["model"], "-o", rad], check=True)
+        with open(oct, "wb") as f:
+            subprocess.run([RAYCOST, "oconv", "-f", rad], stdout=f, check=True)
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "docs", "rpict-study.md")
+    counts = {}
+    for t in ("rpict-counts-fixtures.tsv", "rpict-counts-models.tsv"):
+        for r in table(t):
+            counts[(r["scene"], r["set"], r["res"])] = float(r["calls"])
+    runs = [r for r in table("rpict-runs.tsv") if r["build"] == "stock" and r["status"] == "done"
+            and r["res"] in ("128", "256") and (r["scene"], r["set"], r["res"]) in counts]
+    tmp = tempfile.mkdtemp(prefix="raycost-study-")
+    model_octrees(tmp)
+    lines = []
+    for r in runs:
+        words = r["command"].split()
+        octname = os.path.basename(words[-1])
+        oct = (os.path.join(FIX, "octrees", octname) if r["source"] == "fixture"
+               else os.path.join(tmp, octname))
+        lines.append("%s %s %s\n" % (r["cpu_s"], " ".join(words[:-1]), oct))
+    runfile = os.path.join(tmp, "runs.txt")
+    with open(runfile, "w") as f:
+        f.writelines(lines)
+    res = subprocess.run([RAYCOST, "calibrate", "--rpict", "rpict", "--runs", runfile, "--json",
+                          "-o", os.path.join(tmp, "calib.json")], cwd=os.path.join(FIX, "scenes"),
+                         capture_output=True, text=True)
+    if res.returncode != 0:
+        sys.exit("raycost calibrate failed: " + res.stderr)
+    fit = json.loads(res.stdout)
+    rows, nr, nt, errs = [], 0, 0, []
+    for r, p in zip(runs, fit["runs"]):
+        meas = counts[(r["scene"], r["set"], r["res"])]
+        dr = p["rays"] / meas - 1
+        dt = p["predicted_seconds"] / float(r["cpu_s"]) - 1
+        nr += abs(dr) <= 0.15
+        nt += abs(dt) <= 0.25
+        errs.append(abs(dt))
+        rows.append("| %s | %s | %s | %dx%d | %.0f | %.0f | %+.1f %% %s | %.3f | %.3f | %+.1f %% %s |"
+                    % (r["source"], r["scene"], r["set"], p["xres"], p["yres"], meas, p["rays"],
+                       100 * dr, "" if abs(dr) <= 0.15 else "**miss**", float(r["cpu_s"]),
+                       p["predicted_seconds"], 100 * dt, "" if abs(dt) <= 0.25 else "**miss**"))
+    errs.sort()
+    med = errs[len(errs) // 2] if errs else 0
+    with open(out, "w") as f:
+        f.write("# Predicting rpict: rays and CPU seconds against real renders\n\n")
+        f.write("Made by `make rpict-study` (test/rpict_study.py) from the committed reference "
+                "runs in test/data/ref/ (their README says how they were made: a counting and a "
+                "stock build of Radiance %s). Machine: see test/data/ref/machine.txt.\n\n"
+                % open(os.path.join(REF, "radiance.txt")).readline().strip())
+        f.write("Predicted rays: `raycost estimate`'s method (docs/calibration.md, \"Predicting "
+                "rpict\"). Predicted seconds: this machine's rpict constants fitted on all the "
+                "other scenes' runs (leave-one-scene-out), applied to the predicted counts.\n\n")
+        f.write("Option sets: " + "; ".join("%s `%s`" % (k, v) for k, v in SETS.items()) + ".\n\n")
+        f.write("Rays within 15 %%: %d of %d; CPU seconds within 25 %%: %d of %d; median CPU "
+                "error %.1f %%. Fit: CPU s = %.3g + %.3g/ray + %.3g/cell + %.3g/test + "
+                "%.3g/record.\n\n" % (nr, len(rows), nt, len(rows), 100 * med, fit["c0"],
+                                      fit["c_ray"], fit["c_cell"], fit["c_test"], fit["c_record"]))
+        f.write("| source | scene | set | size | rpict rays | predicted | error | rpict CPU s "
+                "| predicted | error |\n|---|---|---|---|---|---|---|---|---|---|\n")
+        f.write("\n".join(rows) + "\n")
+    print("wrote %s: rays %d/%d within 15 %%, seconds %d/%d within 25 %%, median %.1f %%"
+          % (out, nr, len(rows), nt, len(rows), 100 * med))
+
+
+if __name__ == "__main__":
+    main()
