@@ -163,7 +163,7 @@ TEST(calibrate_ray_model_predicts_trace)
                  tst_tmpdir(), tst_raycost(), models[k], tst_raycost());
         CHECK(tst_run(cmd, NULL, NULL, NULL) == 0);
         for (ab = 0; ab <= 1; ab++) {
-            snprintf(cmd, sizeof cmd, "cd %s && RAYCOST_CALIB=none.json %s estimate m.oct %s -x 40 -y 40 -ab %d -ad 8 "
+            snprintf(cmd, sizeof cmd, "cd %s && RAYCOST_CALIB=none.json %s estimate --mini m.oct %s -x 40 -y 40 -ab %d -ad 8 "
                      "--json", tst_tmpdir(), tst_raycost(), view, ab);
             if (tst_run(cmd, &out, NULL, NULL) != 0) {
                 FAILF("%s: %s failed", models[k], cmd);
@@ -172,7 +172,7 @@ TEST(calibrate_ray_model_predicts_trace)
             }
             pred = json_num(strstr(out, "\"render\""), "rays");
             free(out);
-            snprintf(cmd, sizeof cmd, "cd %s && %s trace m.oct %s -x 40 -y 40 -ab %d -ad 8 "
+            snprintf(cmd, sizeof cmd, "cd %s && %s trace --mini m.oct %s -x 40 -y 40 -ab %d -ad 8 "
                      "--json -q -t 1", tst_tmpdir(), tst_raycost(), view, ab);
             if (tst_run(cmd, &out, NULL, NULL) != 0) {
                 FAILF("%s: %s failed", models[k], cmd);

@@ -580,7 +580,7 @@ static void mpi_case(Tst *t, const char *mpi, const char *oct, const char *view,
     char cmd[6 * PATH_MAX], one[PATH_MAX], many[PATH_MAX];
     char *o1 = NULL, *o2 = NULL, *e2 = NULL, *p1, *p2;
     size_t l1 = 0, l2 = 0;
-    const char *opts = "-x 40 -y 40 -ab 1 -ad 8 -s 7 -q --json";
+    const char *opts = "--mini -x 40 -y 40 -ab 1 -ad 8 -s 7 -q --json";
     snprintf(one, sizeof one, "%s/%s.one.hdr", tst_tmpdir(), tag);
     snprintf(many, sizeof many, "%s/%s.np%d.hdr", tst_tmpdir(), tag, np);
     snprintf(cmd, sizeof cmd, "'%s' trace %s %s -t 2 -o '%s' '%s'", tst_raycost(), view, opts,

@@ -6,6 +6,7 @@
 ** cache's records and lookups.  `--mini` hands over to the mini tracer.
 */
 #include "trace/trace.h"
+#include "trace/scale.h"     /* trc_mpi_render: set in the MPI build */
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -233,6 +234,11 @@ int cmd_trace_main(int argc, char **argv)
             fputs(usage_text, stdout);
             return 0;
         }
+    if (trc_mpi_render) {       /* rpict's policy is sequential: nothing to share out */
+        fprintf(stderr, "raycost trace: the MPI build renders with the mini tracer only "
+                "(add --mini)\n");
+        return 1;
+    }
     if (parse(&c, argc, argv, &err) < 0 || run(&c, argc, argv, &err) < 0) {
         fprintf(stderr, "raycost trace: %s\n", rc_err_text(&err, buf, sizeof buf));
         return 1;
