@@ -757,7 +757,7 @@ static void primary_counts(Tst *t, const char *scene)
         snprintf(vopt, sizeof vopt, "%s", b.s ? b.s : "");
         rc_buf_free(&b);
     }
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' trace -q --json %s -x 40 -y 40 -ab 0 -t 2 '%s'",
+    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' trace --mini -q --json %s -x 40 -y 40 -ab 0 -t 2 '%s'",
              scenes, tst_raycost(), vopt, oct);
     if (tst_run(cmd, &out, &len, &err) != 0) {
         FAILF("%s: raycost trace failed: %.300s", scene, err ? err : "");
@@ -791,7 +791,7 @@ TEST(trace_cli_json)
         tst_skip(t, "octrees/prims.oct not present");
         return;
     }
-    snprintf(cmd, sizeof cmd, "'%s' trace -q --json -vp 8 -7 4 -vd -1 1 -0.45 -vh 50 -vv 40 "
+    snprintf(cmd, sizeof cmd, "'%s' trace --mini -q --json -vp 8 -7 4 -vd -1 1 -0.45 -vh 50 -vv 40 "
              "-x 16 -y 16 -ab 1 -ad 4 '%s' -o '%s/p.hdr'", tst_raycost(), oct, tst_tmpdir());
     if (tst_run(cmd, &out, &len, &err) != 0) {
         FAILF("trace failed: %.300s", err ? err : "");
@@ -841,7 +841,7 @@ TEST(trace_cli_errors)
         return;
     }
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        snprintf(cmd, sizeof cmd, "'%s' trace -q -x 4 -y 4 %s '%s'", tst_raycost(), bad[i], oct);
+        snprintf(cmd, sizeof cmd, "'%s' trace --mini -q -x 4 -y 4 %s '%s'", tst_raycost(), bad[i], oct);
         int st = tst_run(cmd, &out, &len, &err);
         if (st == 0 || !err || !strstr(err, msg[i]))
             FAILF("'%s': status %d, stderr '%s'", bad[i], st, err ? err : "");
