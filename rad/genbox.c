@@ -11,6 +11,7 @@
 ** shows (genround.c), the rest is refused rather than guessed.
 */
 #include "rad/rad.h"
+#include "rad/genmisc.h"
 #include "rad/genround.h"
 
 #include <stdlib.h>
@@ -123,15 +124,7 @@ static int usage(RcErr *err, const char *prog)
 /* The header: "# " + the command line, program basename, §3.1 quoting. */
 static void header(RcBuf *out, int argc, char **argv)
 {
-    const char *prog = strrchr(argv[0], '/');
-    int i;
-    rc_buf_puts(out, "# ");
-    rad_quote_word(out, prog ? prog + 1 : argv[0]);
-    for (i = 1; i < argc; i++) {
-        rc_buf_putc(out, ' ');
-        rad_quote_word(out, argv[i]);
-    }
-    rc_buf_putc(out, '\n');
+    rad_gen_header(out, argc, argv);
 }
 
 int rad_genbox_main(int argc, char **argv, RcBuf *out, RcErr *err)

@@ -3,6 +3,7 @@
 ** spline functions they add to the library, -e/-f, the header line.
 */
 #include "rad/gen.h"
+#include "rad/genmisc.h"
 
 #include <math.h>
 #include <string.h>
@@ -132,13 +133,5 @@ int gen_count(Calc *c, const char *what, const char *expr, long max, long *n, Rc
 
 void gen_header(RcBuf *out, int argc, char **argv)
 {
-    const char *prog = strrchr(argv[0], '/');
-    int i;
-    rc_buf_puts(out, "# ");
-    rad_quote_word(out, prog ? prog + 1 : argv[0]);
-    for (i = 1; i < argc; i++) {
-        rc_buf_putc(out, ' ');
-        rad_quote_word(out, argv[i]);
-    }
-    rc_buf_putc(out, '\n');
+    rad_gen_header(out, argc, argv);        /* one header for every generator */
 }

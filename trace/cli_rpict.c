@@ -187,11 +187,7 @@ static int run(const Cli *c, int argc, char **argv, RcErr *err)
         goto done;
     if (c->out) {
         RcBuf cmd = { 0 };
-        rc_buf_puts(&cmd, "raycost");
-        for (int i = 0; i < argc; i++) {
-            rc_buf_putc(&cmd, ' ');
-            rad_quote_word(&cmd, argv[i]);
-        }
+        trc_command_line(&cmd, argc, argv);
         rc = trc_image_write(&img, c->out, &c->o.view, cmd.s, 0, err);
         rc_buf_free(&cmd);
         if (rc < 0)

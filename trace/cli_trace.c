@@ -299,7 +299,7 @@ static void report_text(FILE *fp, const Opts *o, const TrcRenderParams *rp,
                 o->cost_image, o->cost_scale->lo, o->cost_scale->hi, o->cost_scale->sum);
 }
 
-static void command_line(RcBuf *b, int argc, char **argv)
+void trc_command_line(RcBuf *b, int argc, char **argv)
 {
     rc_buf_puts(b, "raycost");
     for (int i = 0; i < argc; i++) {
@@ -360,7 +360,7 @@ static int run(const Opts *o, int argc, char **argv, RcErr *err)
     }
     if (o->out) {
         RcBuf cmd = { 0 };
-        command_line(&cmd, argc, argv);
+        trc_command_line(&cmd, argc, argv);
         rc = trc_image_write(&img, o->out, &rp.view, cmd.s, 0, err);
         rc_buf_free(&cmd);
         if (rc < 0)

@@ -334,6 +334,9 @@ int  trc_ropts_finish(TrcROpts *o, RcErr *err);
 /* The octree of a scene file: a .oct read, or scene text built in memory
 ** as oconv would (default -n 6 -r 16384).  NULL with err. */
 OctTree *trc_load_octree(const char *path, RcErr *err);
+/* "raycost ARGV..." with each word quoted as a shell would need it, for
+** the headers of the files a command writes (cli_trace.c). */
+void trc_command_line(RcBuf *b, int argc, char **argv);
 /* `raycost trace --mini ...`: the mini tracer's command (cli_trace.c). */
 int trc_mini_main(int argc, char **argv);
 
