@@ -31,6 +31,7 @@ typedef struct Calc Calc;
 #define CALC_MAX_HEIGHT    1000     /* nesting of one expression */
 #define CALC_MAX_DEPTH     10000    /* nested evaluation (recursive definitions) */
 #define CALC_MAX_STEPS     10000000L /* node evaluations in one call (f(n)=f(n-1)+f(n-1)) */
+#define CALC_MAX_TOTAL_STEPS 50000000L /* in all the calls of one evaluator */
 #define CALC_MAX_NAME      127      /* Radiance keeps this much of a name */
 
 /* A library function: it reads its arguments with calc_arg(). */

@@ -277,6 +277,11 @@ double calc_value(Calc *c, const CalcNode *n)
     double v;
     if (c->failed)
         return 0.0;
+    if (++c->total_steps > CALC_MAX_TOTAL_STEPS) {
+        calc_fail_at(c, n->src, n->line, n->col, "evaluations take more than %ld steps in all",
+                     (long)CALC_MAX_TOTAL_STEPS);
+        return 0.0;
+    }
     if (++c->steps > c->max_steps) {
         calc_fail_at(c, n->src, n->line, n->col, "evaluation takes more than %ld steps",
                      c->max_steps);

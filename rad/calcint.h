@@ -91,6 +91,9 @@ struct Calc {
     int depth;                  /* nested evaluations */
     long steps;                 /* evaluations since the last entry point */
     long max_steps;
+    long total_steps;           /* evaluations since the evaluator was made:
+                                ** a generator calling a slow function on
+                                ** many points stops at CALC_MAX_TOTAL_STEPS */
     long nnodes;
     int failed;                 /* sticky: an error is in *err */
     RcErr *err;
