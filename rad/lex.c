@@ -57,6 +57,15 @@ int lex_word(RadLex *lx, char *buf)
         return 0;
     }
     lx->word_line = lx->line;
+    /* fast path: plain characters (no quote, no white space, hence no line
+    ** end) are copied without take()'s line counting */
+    while (lx->p < lx->end && n < LEX_WORDMAX) {
+        c = (unsigned char)*lx->p;
+        if (c == '"' || c == '\'' || isspace(c))
+            break;
+        buf[n++] = (char)c;
+        lx->p++;
+    }
     while ((c = take(lx)) >= 0) {
         if (quote) {
             if (c == quote) {
