@@ -33,24 +33,28 @@ static uint32_t hash_members(const int32_t *m, int32_t n)
 
 /* ---- hash table of interned sets ------------------------------------------ */
 
+/* Slot j is hash[2j] (the entry: ref+1, 0 empty, TOMB deleted) and
+** hash[2j+1] (the set's hash): a probe rejects most other sets without
+** reading them, and growing needs no set read at all. */
 static int hash_grow(OctTree *t, OctPool *p)
 {
     size_t ncap = 1024;
     uint32_t *nh;
+    (void)t;
     while (ncap < (p->hcount + 1) * 4)     /* live sets fill at most a quarter */
         ncap *= 2;
-    nh = rc_calloc(ncap, sizeof *nh);
+    nh = rc_calloc(2 * ncap, sizeof *nh);
     if (nh == NULL)
         return -1;
     for (size_t i = 0; i < p->hcap; i++) {
-        uint32_t e = p->hash[i];
+        uint32_t e = p->hash[2 * i], h = p->hash[2 * i + 1];
         if (e == 0 || e == TOMB)
             continue;
-        const int32_t *s = t->set + (e - 1);
-        size_t j = hash_members(s + 1, s[0]) & (ncap - 1);
-        while (nh[j])
+        size_t j = h & (ncap - 1);
+        while (nh[2 * j])
             j = (j + 1) & (ncap - 1);
-        nh[j] = e;
+        nh[2 * j] = e;
+        nh[2 * j + 1] = h;
     }
     rc_free(p->hash);
     p->hash = nh;
@@ -65,7 +69,7 @@ static size_t hash_find(const OctTree *t, const OctPool *p, const int32_t *m, in
 {
     size_t j = h & (p->hcap - 1), free_at = (size_t)-1;
     for (;; j = (j + 1) & (p->hcap - 1)) {
-        uint32_t e = p->hash[j];
+        uint32_t e = p->hash[2 * j];
         if (e == 0) {
             *found = 0;
             return free_at != (size_t)-1 ? free_at : j;
@@ -75,6 +79,8 @@ static size_t hash_find(const OctTree *t, const OctPool *p, const int32_t *m, in
                 free_at = j;
             continue;
         }
+        if (p->hash[2 * j + 1] != h)
+            continue;
         const int32_t *s = t->set + (e - 1);
         if (s[0] == n && !memcmp(s + 1, m, (size_t)n * sizeof *m)) {
             *found = 1;
@@ -115,17 +121,18 @@ int64_t oct_set_intern(OctTree *t, OctPool *p, const int32_t *m, int32_t n)
         return -1;
     j = hash_find(t, p, m, n, h, &found);
     if (found) {
-        t->set[p->hash[j] - 2]++;
-        return p->hash[j] - 1;
+        t->set[p->hash[2 * j] - 2]++;
+        return p->hash[2 * j] - 1;
     }
     if ((b = block_new(t, p, n)) < 0)
         return -1;
     t->set[b] = 1;
     t->set[b + 1] = n;
     memcpy(t->set + b + 2, m, (size_t)n * sizeof *m);
-    if (p->hash[j] == 0)
+    if (p->hash[2 * j] == 0)
         p->hused++;
-    p->hash[j] = (uint32_t)b + 2;
+    p->hash[2 * j] = (uint32_t)b + 2;
+    p->hash[2 * j + 1] = h;
     p->hcount++;
     return b + 1;
 }
@@ -141,13 +148,13 @@ void oct_set_free(OctTree *t, OctPool *p, uint32_t ref)
         return;
     /* the slot holding exactly this block: no set comparisons needed */
     j = hash_members(t->set + ref + 1, n) & (p->hcap - 1);
-    for (found = 0; p->hash[j] != 0; j = (j + 1) & (p->hcap - 1))
-        if (p->hash[j] == ref + 1) {
+    for (found = 0; p->hash[2 * j] != 0; j = (j + 1) & (p->hcap - 1))
+        if (p->hash[2 * j] == ref + 1) {
             found = 1;
             break;
         }
     if (found)
-        p->hash[j] = TOMB;
+        p->hash[2 * j] = TOMB;
     p->hcount--;
     t->set[b] = (int32_t)p->freeset[n];
     p->freeset[n] = b + 1;
