@@ -217,8 +217,10 @@ static int palette_index(const unsigned char *c, const unsigned char pal[][3], i
 }
 
 /* The PNG read back through the palette: each image pixel's cost to
-** within the palette's steps, so the colours sum to the counts (3 %). */
-static void check_cost_png(Tst *t, const char *png, const char *json)
+** within the palette's steps, so the colours sum to the counts (3 %):
+** all cells and tests (mini tracer), or those in pixels (rpict: its
+** start-up walks are in none, and the scale's sum must say less). */
+static void check_cost_png(Tst *t, const char *png, const char *json, int rpict)
 {
     enum { NPAL = 2048 };
     static unsigned char pal[NPAL][3];
@@ -229,7 +231,12 @@ static void check_cost_png(Tst *t, const char *png, const char *json)
     int w, h, unread = 0;
     size_t n;
     unsigned char *bytes = (unsigned char *)tst_slurp(png, &n), *rgb = NULL;
-    CHECK_EQ_INT((long long)json_num(json, "sum"), (long long)(cells + tests));
+    if (rpict) {
+        CHECK(json_num(json, "sum") > 0 && json_num(json, "sum") < cells + tests);
+        cells = json_num(json, "sum");
+        tests = 0;
+    } else
+        CHECK_EQ_INT((long long)json_num(json, "sum"), (long long)(cells + tests));
     if (!bytes || tp_png_read(bytes, n, &rgb, &w, &h) < 0) {
         FAILF("%s: not a PNG we can read", png);
         free(bytes);
@@ -280,7 +287,7 @@ TEST(report_trace_cost_image)
         FAILF("%s: %s", cmd, err ? err : "");
     } else {
         CHECK(strstr(out, "\"cost_image\": {") != NULL);
-        check_cost_png(t, png, out);
+        check_cost_png(t, png, out, 0);
     }
     free(out);
     free(err);
@@ -296,6 +303,15 @@ TEST(report_trace_cost_image)
     } else
         FAILF("%s failed", cmd);
     free(out);
+    /* raycost trace's rpict policy */
+    snprintf(cmd, sizeof cmd, "%s trace %s -x 48 -y 36 -q --cost-image '%s' --json '%s'",
+             tst_raycost(), room_view, png, scene);
+    if (tst_run(cmd, &out, NULL, &err) != 0)
+        FAILF("%s: %s", cmd, err ? err : "");
+    else
+        check_cost_png(t, png, out, 1);
+    free(out);
+    free(err);
     snprintf(cmd, sizeof cmd, "%s trace --mini %s -q --cost-image x.jpg '%s'", tst_raycost(), room_view,
              scene);
     CHECK(tst_run(cmd, NULL, NULL, &err) == 1 && err && strstr(err, "--cost-image"));
