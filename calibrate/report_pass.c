@@ -11,16 +11,15 @@
 #include "calibrate/report.h"
 
 #define PASS_MIN_SIDE   8
+#define PROBE_SIDE      16      /* rpict's first pass, which prices the others */
 #define COST_MAP_RAYS   4096    /* raycost estimate --cost-map's default */
 
 /* The pass's size: the quoted view's aspect, at most pass_max on a side,
-** smaller while the predicted rays per pixel would take it past the
-** budget (an -ab 2 render costs thousands of rays a pixel). */
-static int pass_size(Report *r, TrcROpts *po, RcErr *err)
+** smaller while rpp rays a pixel would take it past the budget (an -ab 2
+** render costs thousands of rays a pixel), not below minside. */
+static int pass_size(Report *r, TrcROpts *po, double rpp, int minside, RcErr *err)
 {
     const EstRenderOpts *o = &r->render;
-    double npix = (double)r->q.xres * r->q.yres;
-    double rpp = npix > 0 && r->q.total > 0 ? r->q.total / npix : 1;
     int side = r->pass_max;
     for (;;) {
         r->pass_side = r->pass_x = r->pass_y = side;
@@ -34,9 +33,9 @@ static int pass_size(Report *r, TrcROpts *po, RcErr *err)
             r->pass_x = po->xres;
             r->pass_y = po->yres;
         }
-        if ((double)r->pass_x * r->pass_y * rpp <= r->pass_budget || side <= PASS_MIN_SIDE)
+        if ((double)r->pass_x * r->pass_y * rpp <= r->pass_budget || side <= minside)
             return 0;
-        side = side * 3 / 4 > PASS_MIN_SIDE ? side * 3 / 4 : PASS_MIN_SIDE;
+        side = side * 3 / 4 > minside ? side * 3 / 4 : minside;
     }
 }
 
@@ -127,6 +126,55 @@ static int pass_rpict(Report *r, TrcScene *ts, TrcROpts *po, TrcImage *img, floa
     return 0;
 }
 
+/* One rpict pass of side s (at most) into *img and *cost (rc_alloc'ed). */
+static int rpict_side(Report *r, TrcScene *ts, TrcROpts *po, int s, TrcImage *img,
+                      float **cost, RcErr *err)
+{
+    int pside = r->pass_max;
+    r->pass_max = s;
+    if (pass_size(r, po, 0, s, err) < 0) {
+        r->pass_max = pside;
+        return -1;
+    }
+    r->pass_max = pside;
+    if (!(*cost = rc_calloc((size_t)r->pass_x * r->pass_y, sizeof **cost)))
+        return rc_fail(err, NULL, 0, "memory limit reached (pass)");
+    return pass_rpict(r, ts, po, img, *cost, err);
+}
+
+static int64_t pass_rays(const Report *r)
+{
+    int64_t n = 0;
+    for (int k = 0; k < TRC_NKINDS; k++)
+        n += r->pass_cnt.k[k].rays;
+    return n;
+}
+
+/* rpict's pass: its rays a pixel vary with the size (the ambient cache
+** holds more records a pixel in a small picture), so a first small pass
+** prices the pixel, and the pass is that one unless a larger one fits
+** the budget at that price (an upper bound: a pixel costs less in a
+** larger picture). */
+static int rpict_pass(Report *r, TrcScene *ts, TrcImage *img, float **cost, RcErr *err)
+{
+    TrcROpts po;
+    int probe = r->pass_max < PROBE_SIDE ? r->pass_max : PROBE_SIDE;
+    double rpp;
+    if (rpict_side(r, ts, &po, probe, img, cost, err) < 0)
+        return -1;
+    rpp = (double)pass_rays(r) / ((double)r->pass_x * r->pass_y);
+    if (r->pass_max <= probe)
+        return 0;
+    if (pass_size(r, &po, rpp, probe, err) < 0)
+        return -1;
+    if (r->pass_side <= probe)
+        return 0;                   /* the probe is the pass (pass_x, pass_y its size) */
+    trc_image_free(img);
+    rc_free(*cost);
+    *cost = NULL;
+    return rpict_side(r, ts, &po, r->pass_side, img, cost, err);
+}
+
 int rpt_pass(Report *r, RcErr *err)
 {
     TrcImage img = { 0, 0, NULL };
@@ -134,16 +182,20 @@ int rpt_pass(Report *r, RcErr *err)
     TrcScene *ts = NULL;
     float *cost = NULL;
     int rc = -1;
-    if (pass_size(r, &po, err) < 0)
-        return -1;
-    if (!(cost = rc_calloc((size_t)r->pass_x * r->pass_y, sizeof *cost))) {
-        rc_fail(err, NULL, 0, "memory limit reached (pass)");
-        goto done;
-    }
     if (!(ts = trc_scene_new(r->tree, err)))
         goto done;
-    if ((r->mini ? pass_mini(r, ts, &img, cost, err) : pass_rpict(r, ts, &po, &img, cost, err))
-        < 0)
+    if (r->mini) {
+        double npix = (double)r->q.xres * r->q.yres;
+        if (pass_size(r, &po, npix > 0 && r->q.total > 0 ? r->q.total / npix : 1,
+                      PASS_MIN_SIDE, err) < 0)
+            goto done;
+        if (!(cost = rc_calloc((size_t)r->pass_x * r->pass_y, sizeof *cost))) {
+            rc_fail(err, NULL, 0, "memory limit reached (pass)");
+            goto done;
+        }
+        if (pass_mini(r, ts, &img, cost, err) < 0)
+            goto done;
+    } else if (rpict_pass(r, ts, &img, &cost, err) < 0)
         goto done;
     {
         PassOut out = { &img, cost, &r->cost_scale, err };
