@@ -12,13 +12,16 @@
 static const char usage_text[] =
 "usage: raycost report [estimate options] [render options] scene.oct|scene.rad ...\n"
 "                      -o quote.html [--json]\n"
+"       raycost report [estimate options] file.rif -o quote.html [--json]\n"
 "\n"
 "Writes the quote of a render as one self-contained HTML page (no scripts,\n"
 "no files beside it): the scene check's summary and warnings, the paper's\n"
 "octree figures, the predicted CPU time and core-hours with their range and\n"
 "the calibration behind them, rays by kind, the cost image of a\n"
 "low-resolution pass beside its picture, the ten costliest octree regions,\n"
-"and the commands that give every number again.\n"
+"and the commands that give every number again.  A rad control file (.rif)\n"
+"quotes each of its views with the rpict options rad would give it, on the\n"
+"octree it names (which must exist).\n"
 "\n"
 "  -o FILE          the page (.html)\n"
 "  --json           the same content as one JSON object on stdout\n"
@@ -35,6 +38,12 @@ static const char usage_text[] =
 "  --region-depth D the cost map's regions are the subtrees at depth D (default 3)\n"
 "  -w               no warnings   --allow-commands  run !commands other than\n"
 "                   xform and genbox\n";
+
+static int ends_with(const char *s, const char *e)
+{
+    size_t n = strlen(s), k = strlen(e);
+    return n >= k && !strcmp(s + n - k, e);
+}
 
 static int bad(RcErr *err, const char *what, const char *opt)
 {
@@ -150,6 +159,12 @@ static int parse(Report *r, int argc, char **argv, RcErr *err)
     }
     if (r->ninputs == 0)
         return rc_fail(err, NULL, 0, "no scene given (try -h)");
+    if (r->ninputs == 1 && ends_with(r->inputs[0], ".rif")) {
+        r->rif = r->inputs[0];
+        if (r->render_args[0] || r->mini)
+            return rc_fail(err, r->rif, 0, "a control file gives the views and their options: "
+                           "no render options beside it");
+    }
     if (!r->out && !r->json)
         return rc_fail(err, NULL, 0, "give -o quote.html, --json or both");
     return 0;
@@ -280,22 +295,10 @@ static void quote_rpict(Report *r)
              "c_record records, fitted on this machine's rpict");
 }
 
-static int gather(Report *r, RcErr *err)
+/* The view being worked on: predicted, its pass made, the regions found
+** in it, and kept as views[nview]. */
+static int do_view(Report *r, RcErr *err)
 {
-    if (load(r, err) < 0)
-        return -1;
-    if (r->tree->scene) {
-        if (rad_check(&r->check, r->tree->scene) < 0)
-            return rc_fail(err, NULL, 0, "memory limit reached during the check");
-        r->checked = 1;
-    }
-    if (est_load_calibration(r->calib, &r->est.machine, err) < 0)
-        return -1;
-    snprintf(r->est.source, sizeof r->est.source, "%s", r->inputs[0]);
-    if (est_run(r->tree, &r->eo, &r->est, err) < 0)
-        return -1;
-    if (!r->render.have_view && default_view(r, err) < 0)
-        return -1;
     r->render.on = 1;
     if (est_render_predict(&r->render, r->tree, &r->est, NULL, r->calib, err) < 0)
         return -1;
@@ -303,13 +306,90 @@ static int gather(Report *r, RcErr *err)
         quote_mini(r);
     else
         quote_rpict(r);
-    if (rpt_pass(r, err) < 0 || rpt_regions(r, err) < 0)
+    if (rpt_pass(r, err) < 0)
         return -1;
-    rpt_collect(r);
+    rpt_locate(r);
+    rpt_view_save(r, r->nview++);
     return 0;
 }
 
-static int write_out(const Report *r, RcErr *err)
+/* A control file: rad's plan for it, and its octree, which must exist. */
+static int read_rif(Report *r, EstRif *rif, RcErr *err)
+{
+    EstRifOptions o;
+    FILE *fp;
+    memset(&o, 0, sizeof o);
+    o.ro = r->ro;
+    if (est_rif_read(r->rif, &o, rif, err) < 0)
+        return -1;
+    snprintf(r->rifoct, sizeof r->rifoct, "%s", rif->octree ? rif->octree : "");
+    if (!(fp = fopen(r->rifoct, "rb")))
+        return rc_fail(err, r->rif, 0, "its octree '%s' is not there yet: rad would build it "
+                       "first (raycost rif %s shows how)", r->rifoct, r->rif);
+    fclose(fp);
+    r->from_oct = 1;
+    return oct_read(&r->tree, r->rifoct, 2, &r->ro, err);
+}
+
+/* Each rpict run of the file (not the overture that fills its ambient
+** file) is a view of the quote, with rpict's options as rad gives them. */
+static int rif_views(Report *r, const EstRif *rif, RcErr *err)
+{
+    for (int v = 0; v < rif->nrun; v++) {
+        const EstRifRun *u = &rif->run[v];
+        if (u->overture)
+            continue;
+        if (r->nview >= RPT_MAXVIEWS)
+            return rc_fail(err, r->rif, 0, "more than %d views", RPT_MAXVIEWS);
+        est_render_default(&r->render);
+        r->render_args[0] = '\0';
+        snprintf(r->view_name, sizeof r->view_name, "%s", u->view[0] ? u->view : u->name);
+        for (int i = 0, k; i < u->argc; i += k)
+            if ((k = render_option(r, u->argc, u->argv, i)) <= 0)
+                return rc_fail(err, r->rif, 0, "view %s: rpict option '%s' not understood",
+                               r->view_name, u->argv[i]);
+        if (do_view(r, err) < 0)
+            return -1;
+    }
+    return r->nview ? 0 : rc_fail(err, r->rif, 0, "no view to render");
+}
+
+static int gather(Report *r, RcErr *err)
+{
+    EstRif rif;
+    int rc = -1;
+    memset(&rif, 0, sizeof rif);
+    if (!(r->views = rc_calloc(RPT_MAXVIEWS, sizeof *r->views)))
+        return rc_fail(err, NULL, 0, "memory limit reached");
+    if (r->rif ? read_rif(r, &rif, err) < 0 : load(r, err) < 0)
+        goto done;
+    if (r->tree->scene) {
+        if (rad_check(&r->check, r->tree->scene) < 0) {
+            rc_fail(err, NULL, 0, "memory limit reached during the check");
+            goto done;
+        }
+        r->checked = 1;
+    }
+    if (est_load_calibration(r->calib, &r->est.machine, err) < 0)
+        goto done;
+    snprintf(r->est.source, sizeof r->est.source, "%.500s", r->rif ? r->rifoct : r->inputs[0]);
+    if (est_run(r->tree, &r->eo, &r->est, err) < 0 || rpt_regions(r, err) < 0)
+        goto done;
+    if (r->rif)
+        rc = rif_views(r, &rif, err);
+    else if (!r->render.have_view && default_view(r, err) < 0)
+        goto done;
+    else
+        rc = do_view(r, err);
+    if (rc == 0)
+        rpt_collect(r);
+done:
+    if (r->rif)
+        est_rif_free(&rif);
+    return rc;
+}
+
+static int write_out(Report *r, RcErr *err)
 {
     RcBuf b = { 0 };
     if (r->out) {
@@ -344,8 +424,13 @@ static void report_free(Report *r)
 {
     if (r->checked)
         rad_check_free(&r->check);
-    rc_buf_free(&r->png_cost);
+    rc_buf_free(&r->png_cost);          /* a view's, before it was kept */
     rc_buf_free(&r->png_picture);
+    for (int i = 0; r->views && i < r->nview; i++) {
+        rc_buf_free(&r->views[i].png_cost);
+        rc_buf_free(&r->views[i].png_picture);
+    }
+    rc_free(r->views);
     oct_free(r->tree);
     rc_free(r->inputs);
 }

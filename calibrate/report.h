@@ -20,9 +20,10 @@
 #include "estimate/render.h"     /* the prediction of `raycost estimate -x ...` */
 #include "rad/check.h"
 
-#define RPT_MAXFIGS     64
+#define RPT_MAXFIGS     1024
 #define RPT_MAXREGIONS  10
-#define RPT_MAXCMDS     8
+#define RPT_MAXVIEWS    32      /* views of one .rif */
+#define RPT_MAXCMDS     (8 + 2 * RPT_MAXVIEWS)
 #define RPT_MAXMSGS     40      /* check messages listed; the rest are counted */
 
 /* How a figure reads for people (report_fmt.c). */
@@ -31,7 +32,7 @@ enum { RPT_COUNT, RPT_SECONDS, RPT_HOURS, RPT_RATIO, RPT_PERCENT };
 /* One number the page shows: the key it has in the JSON twin and in the
 ** page's data-key attribute, its exact value and how it reads. */
 typedef struct RptFig {
-    const char *key;
+    char        key[48];
     double      v;
     int         kind;
 } RptFig;
@@ -45,7 +46,7 @@ typedef struct RptRegion {
 } RptRegion;
 
 typedef struct RptCmd {
-    const char *what;           /* which numbers it gives */
+    char        what[128];      /* which numbers it gives */
     char        line[2048];
 } RptCmd;
 
@@ -63,6 +64,22 @@ typedef struct RptQuote {
     int    runs;                    /* calibration runs fitted */
     char   renderer[256], machine[256], form[256];
 } RptQuote;
+
+/* One view's part of the quote (a .rif has several); the Report's own
+** fields of the same names hold the view being worked on. */
+typedef struct RptView {
+    char         name[64];
+    EstRenderOpts render;
+    char         render_args[1024];
+    RptQuote     q;
+    int          pass_side, pass_x, pass_y;
+    TrcCounts    pass_cnt, pass_startup;
+    double       pass_cpu;
+    TrcCostScale cost_scale;
+    RcBuf        png_cost, png_picture;
+    int          seen[RPT_MAXREGIONS];
+    double       rx[RPT_MAXREGIONS], ry[RPT_MAXREGIONS];
+} RptView;
 
 typedef struct Report {
     /* options */
@@ -101,6 +118,13 @@ typedef struct Report {
     RptRegion   region[RPT_MAXREGIONS];
     int         nregion;
     long        nrows;          /* rows of the cost map */
+    /* the views: one, or a .rif's */
+    const char *rif;            /* the input was this control file */
+    char        rifoct[1024];   /* the octree its rpict runs read */
+    char        view_name[64];  /* of the view being worked on */
+    RptView    *views;          /* nview of them (rc_alloc'ed) */
+    int         nview;
+    char        prefix[24];     /* of figure keys: "" or "view2_" */
     /* the page's numbers and commands */
     RptFig      fig[RPT_MAXFIGS];
     int         nfig;
@@ -113,19 +137,26 @@ int  cmd_report_main(int argc, char **argv);
 /* report_pass.c */
 int  rpt_pass(Report *r, RcErr *err);
 int  rpt_regions(Report *r, RcErr *err);
+/* Where the regions' centres fall in the current view. */
+void rpt_locate(Report *r);
+/* The current view into views[i], or views[i] back into it; and the
+** figure key prefix of view i. */
+void rpt_view_save(Report *r, int i);
+void rpt_view_load(Report *r, int i);
 
 /* report_fmt.c */
 /* v for people: "14 M", "2.3 h", "0.42"; into buf (n >= 32). */
 const char *rpt_human(double v, int kind, char *buf, size_t n);
 void rpt_base64(RcBuf *b, const unsigned char *d, size_t n);
-/* Append a figure (quietly ignored past RPT_MAXFIGS). */
+/* Append a figure, its key after r->prefix (quietly ignored past RPT_MAXFIGS). */
 void rpt_fig(Report *r, const char *key, double v, int kind);
+/* The figure r->prefix + key, NULL if none. */
 const RptFig *rpt_fig_find(const Report *r, const char *key);
 /* Fill r->fig and r->cmd from what was found. */
 void rpt_collect(Report *r);
 
 /* report_html.c, report_json.c */
-void rpt_html(RcBuf *b, const Report *r);
-void rpt_json(RcBuf *b, const Report *r);
+void rpt_html(RcBuf *b, Report *r);
+void rpt_json(RcBuf *b, Report *r);
 
 #endif

@@ -80,14 +80,21 @@ void rpt_base64(RcBuf *b, const unsigned char *d, size_t n)
 
 void rpt_fig(Report *r, const char *key, double v, int kind)
 {
-    if (r->nfig < RPT_MAXFIGS)
-        r->fig[r->nfig++] = (RptFig){ key, v, kind };
+    RptFig *f;
+    if (r->nfig >= RPT_MAXFIGS)
+        return;
+    f = &r->fig[r->nfig++];
+    snprintf(f->key, sizeof f->key, "%s%s", r->prefix, key);
+    f->v = v;
+    f->kind = kind;
 }
 
 const RptFig *rpt_fig_find(const Report *r, const char *key)
 {
+    char k[64];
+    snprintf(k, sizeof k, "%s%s", r->prefix, key);
     for (int i = 0; i < r->nfig; i++)
-        if (!strcmp(r->fig[i].key, key))
+        if (!strcmp(r->fig[i].key, k))
             return &r->fig[i];
     return NULL;
 }
@@ -163,65 +170,116 @@ static void cmd_add(Report *r, const char *what, const char *fmt, ...)
     if (r->ncmd >= RPT_MAXCMDS)
         return;
     c = &r->cmd[r->ncmd++];
-    c->what = what;
+    if (r->nview > 1)
+        snprintf(c->what, sizeof c->what, "view %s: %s", r->view_name, what);
+    else
+        snprintf(c->what, sizeof c->what, "%s", what);
     va_start(ap, fmt);
     vsnprintf(c->line, sizeof c->line, fmt, ap);
     va_end(ap);
 }
 
-/* The scene as the commands name it, quoted for the shell. */
+/* The scene as the commands name it, quoted for the shell: the files
+** given, or the octree a .rif's runs read. */
 static void scene_words(const Report *r, RcBuf *b)
 {
+    if (r->rif) {
+        rc_buf_putc(b, ' ');
+        rad_quote_word(b, r->rifoct);
+        return;
+    }
     for (int i = 0; i < r->ninputs; i++) {
         rc_buf_putc(b, ' ');
         rad_quote_word(b, r->inputs[i]);
     }
 }
 
-static void commands(Report *r)
+typedef struct CmdWords {
+    RcBuf sc, calib;
+    const char *scene, *oconv, *mini;
+    int own_oct;                /* trace builds with oconv's defaults: give it the octree */
+} CmdWords;
+
+static void shared_commands(Report *r, CmdWords *w)
 {
-    RcBuf sc = { 0 }, calib = { 0 };
-    const char *scene, *oconv = r->from_oct ? "" : r->oconv_args, *mini = r->mini ? " --mini" : "";
-    int own_oct = !r->from_oct && r->oconv_args[0];   /* trace builds with oconv's defaults */
-    scene_words(r, &sc);
-    scene = sc.s ? sc.s : "";
-    if (!r->from_oct)
-        cmd_add(r, "the scene summary and warnings", "raycost check%s", scene);
-    if (r->calib) {
-        rc_buf_puts(&calib, " -c ");
-        rad_quote_word(&calib, r->calib);
-    }
-    cmd_add(r, "the octree figures (eqs 4-8)", "raycost estimate%s%s --json%s", oconv,
-            calib.s ? calib.s : "", scene);
+    if (r->rif) {
+        RcBuf f = { 0 };
+        rad_quote_word(&f, r->rif);
+        cmd_add(r, "the views and their rpict options, as rad would run them",
+                "raycost rif --json %s", f.s ? f.s : "");
+        rc_buf_free(&f);
+    } else if (!r->from_oct)
+        cmd_add(r, "the scene summary and warnings", "raycost check%s", w->scene);
+    cmd_add(r, "the octree figures (eqs 4-8)", "raycost estimate%s%s --json%s", w->oconv,
+            w->calib.s ? w->calib.s : "", w->scene);
+    if (w->own_oct)
+        cmd_add(r, "the octree the passes render", "raycost oconv%s%s > scene.oct",
+                r->oconv_args, w->scene);
+    cmd_add(r, "the costliest regions (sort by load)",
+            "raycost estimate%s --cost-map regions.csv --cost-depth %d%s", w->oconv,
+            r->region_depth, w->scene);
+}
+
+static void view_commands(Report *r, const CmdWords *w)
+{
     cmd_add(r, "rays by kind and the predicted time", "raycost estimate%s%s%s%s --json%s",
-            oconv, calib.s ? calib.s : "", mini, r->render_args, scene);
-    if (own_oct)
-        cmd_add(r, "the octree the pass renders", "raycost oconv%s%s > scene.oct",
-                r->oconv_args, scene);
+            w->oconv, w->calib.s ? w->calib.s : "", w->mini, r->render_args, w->scene);
     cmd_add(r, "the low-resolution pass, its picture and cost image",
             "raycost trace%s%s -x %d -y %d%s -o picture.png --cost-image cost.png --json%s",
-            mini, r->render_args, r->pass_side, r->pass_side,
-            r->mini ? " -s 1 -q --no-predict" : "", own_oct ? " scene.oct" : scene);
-    cmd_add(r, "the costliest regions (sort by load)",
-            "raycost estimate%s --cost-map regions.csv --cost-depth %d%s", oconv,
-            r->region_depth, scene);
-    rc_buf_free(&sc);
-    rc_buf_free(&calib);
+            w->mini, r->render_args, r->pass_side, r->pass_side,
+            r->mini ? " -s 1 -q --no-predict" : "", w->own_oct ? " scene.oct" : w->scene);
+}
+
+static void totals(Report *r)
+{
+    double rays = 0, cpu = 0;
+    int timed = 1;
+    for (int i = 0; i < r->nview; i++) {
+        rays += r->views[i].q.total;
+        cpu += r->views[i].q.cpu;
+        timed &= r->views[i].q.timed;
+    }
+    rpt_fig(r, "rays", rays, RPT_COUNT);
+    if (timed) {
+        rpt_fig(r, "cpu_seconds", cpu, RPT_SECONDS);
+        rpt_fig(r, "core_hours", cpu / 3600, RPT_HOURS);
+    }
 }
 
 void rpt_collect(Report *r)
 {
+    static const char *const keys[RPT_MAXREGIONS] = {
+        "region_1_share", "region_2_share", "region_3_share", "region_4_share",
+        "region_5_share", "region_6_share", "region_7_share", "region_8_share",
+        "region_9_share", "region_10_share"
+    };
+    CmdWords w = { { 0 }, { 0 }, "", "", "", 0 };
     r->nfig = r->ncmd = 0;
+    r->prefix[0] = '\0';
     octree_figures(r);
-    prediction_figures(r);
-    pass_figures(r);
-    for (int i = 0; i < r->nregion; i++) {
-        static const char *const keys[RPT_MAXREGIONS] = {
-            "region_1_share", "region_2_share", "region_3_share", "region_4_share",
-            "region_5_share", "region_6_share", "region_7_share", "region_8_share",
-            "region_9_share", "region_10_share"
-        };
+    for (int i = 0; i < r->nregion; i++)
         rpt_fig(r, keys[i], 100 * r->region[i].share, RPT_PERCENT);
+    if (r->nview > 1)
+        totals(r);
+    scene_words(r, &w.sc);
+    w.scene = w.sc.s ? w.sc.s : "";
+    w.oconv = r->from_oct ? "" : r->oconv_args;
+    w.mini = r->mini ? " --mini" : "";
+    w.own_oct = !r->from_oct && r->oconv_args[0];
+    if (r->calib) {
+        rc_buf_puts(&w.calib, " -c ");
+        rad_quote_word(&w.calib, r->calib);
     }
-    commands(r);
+    shared_commands(r, &w);
+    for (int i = 0; i < r->nview; i++) {
+        rpt_view_load(r, i);
+        prediction_figures(r);
+        pass_figures(r);
+        view_commands(r, &w);
+    }
+    memset(&r->png_cost, 0, sizeof r->png_cost);       /* lent by the last view */
+    memset(&r->png_picture, 0, sizeof r->png_picture);
+    r->prefix[0] = '\0';
+    rc_buf_free(&w.sc);
+    rc_buf_free(&w.calib);
 }

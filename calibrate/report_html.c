@@ -61,6 +61,7 @@ static const char css[] =
 "svg text{font:14px system-ui,sans-serif}svg.chart{max-width:640px;display:block}"
 "pre{background:var(--card);padding:10px;border-radius:6px;white-space:pre-wrap;"
 "word-break:break-all;font-size:.85em}"
+"h2.view{font-size:1.35em;border-bottom:3px solid var(--acc);margin-top:2em}"
 "ul.msgs{padding-left:1.2em;font-size:.9em}.err{color:#b00020}"
 "footer{margin-top:2em;font-size:.8em;color:var(--mut)}"
 "@media (max-width:600px){body{font-size:15px}main{padding:10px}.card .big{font-size:1.4em}"
@@ -87,18 +88,29 @@ static void card(RcBuf *b, const Report *r, const char *key, const char *label)
     rc_buf_printf(b, "</span><span class=\"lab\">%s</span></div>\n", label);
 }
 
-static void headline(RcBuf *b, const Report *r)
+static void headline(RcBuf *b, Report *r)
 {
     rc_buf_puts(b, "<header><h1>Render quote</h1><p class=\"sub\">");
     for (int i = 0; i < r->ninputs; i++) {
         esc(b, r->inputs[i]);
         rc_buf_putc(b, ' ');
     }
-    rc_buf_printf(b, "&middot; %s at %d &times; %d pixels &middot; options:",
-                  r->mini ? "raycost trace --mini" : "rpict", r->q.xres, r->q.yres);
-    esc(b, r->render_args);
-    if (r->default_view)
-        rc_buf_puts(b, " (none given: Radiance rad's default view X of the octree cube)");
+    if (r->nview > 1) {
+        rc_buf_printf(b, "&middot; %d views by rpict on ", r->nview);
+        esc(b, r->rifoct);
+        rc_buf_puts(b, ":");
+        for (int i = 0; i < r->nview; i++) {
+            rc_buf_puts(b, i ? ", " : " ");
+            esc(b, r->views[i].name);
+        }
+        rc_buf_puts(b, " (the cards: all views together)");
+    } else {
+        rc_buf_printf(b, "&middot; %s at %d &times; %d pixels &middot; options:",
+                      r->mini ? "raycost trace --mini" : "rpict", r->q.xres, r->q.yres);
+        esc(b, r->render_args);
+        if (r->default_view)
+            rc_buf_puts(b, " (none given: Radiance rad's default view X of the octree cube)");
+    }
     rc_buf_puts(b, "</p></header>\n<section class=\"cards\">\n");
     card(b, r, "cpu_seconds", "CPU time, predicted");
     card(b, r, "core_hours", "core-hours");
@@ -111,7 +123,7 @@ static void time_section(RcBuf *b, const Report *r)
 {
     const EstRenderOpts *o = &r->render;
     const RptQuote *q = &r->q;
-    rc_buf_puts(b, "<section id=\"time\"><h2>Predicted time</h2>\n");
+    rc_buf_puts(b, "<section class=\"time\"><h2>Predicted time</h2>\n");
     if (!q->timed) {
         rc_buf_printf(b, "<p>This machine has no calibration for %s, so only rays and cells "
                       "are predicted, not seconds. Run <code>raycost calibrate%s</code> (looked "
@@ -185,7 +197,7 @@ static void rays_section(RcBuf *b, const Report *r)
 {
     const RptQuote *q = &r->q;
     const EstRayPred *mq = &r->render.pred.rays;
-    rc_buf_puts(b, "<section id=\"rays\"><h2>Rays by kind</h2>\n");
+    rc_buf_puts(b, "<section class=\"rays\"><h2>Rays by kind</h2>\n");
     rays_chart(b, r);
     rc_buf_puts(b, "<div class=\"wrap\"><table><tr><th>kind</th><th class=\"r\">rays, predicted"
                 "</th></tr>\n");
@@ -231,7 +243,7 @@ static void region_marks(RcBuf *b, const Report *r)
 
 static void pass_section(RcBuf *b, const Report *r)
 {
-    rc_buf_printf(b, "<section id=\"pass\"><h2>Where the time goes</h2>\n<p>A low-resolution "
+    rc_buf_printf(b, "<section class=\"pass\"><h2>Where the time goes</h2>\n<p>A low-resolution "
                   "pass of the same render (%d &times; %d pixels, %s): ", r->pass_x, r->pass_y,
                   r->mini ? "one ray a pixel as raycost trace --mini renders"
                           : "rpict's ray policy, the quoted options but the size");
@@ -284,9 +296,18 @@ static void regions_section(RcBuf *b, const Report *r)
         rc_buf_printf(b, "<tr><td>%d</td><td class=\"r\">", i + 1);
         num(b, r, key);
         rc_buf_printf(b, "</td><td>%.4g %.4g %.4g</td><td class=\"r\">%.4g</td><td class=\"r\">"
-                      "%ld</td><td class=\"r\">%ld</td><td>%s</td></tr>\n", g->cell.org[0],
+                      "%ld</td><td class=\"r\">%ld</td><td>", g->cell.org[0],
                       g->cell.org[1], g->cell.org[2], g->cell.size, g->cell.objects,
-                      g->cell.full, g->seen ? "yes" : "no");
+                      g->cell.full);
+        if (r->nview == 1)
+            rc_buf_puts(b, r->views[0].seen[i] ? "yes" : "no");
+        else
+            for (int v = 0, n = 0; v < r->nview; v++)
+                if (r->views[v].seen[i]) {
+                    rc_buf_puts(b, n++ ? ", " : "");
+                    esc(b, r->views[v].name);
+                }
+        rc_buf_puts(b, "</td></tr>\n");
     }
     rc_buf_puts(b, "</table></div></section>\n");
 }
@@ -378,13 +399,29 @@ static void commands_section(RcBuf *b, const Report *r)
     rc_buf_puts(b, "</section>\n");
 }
 
-void rpt_html(RcBuf *b, const Report *r)
+void rpt_html(RcBuf *b, Report *r)
 {
     head(b, r);
+    rpt_view_load(r, 0);
+    r->prefix[0] = '\0';               /* the cards: the view, or all of them */
     headline(b, r);
-    time_section(b, r);
-    rays_section(b, r);
-    pass_section(b, r);
+    for (int i = 0; i < r->nview; i++) {
+        rpt_view_load(r, i);
+        if (r->nview > 1) {
+            rc_buf_puts(b, "<h2 class=\"view\">View ");
+            esc(b, r->view_name);
+            rc_buf_printf(b, " (%d of %d): rpict at %d &times; %d,", i + 1, r->nview, r->q.xres,
+                          r->q.yres);
+            esc(b, r->render_args);
+            rc_buf_puts(b, "</h2>\n");
+        }
+        time_section(b, r);
+        rays_section(b, r);
+        pass_section(b, r);
+    }
+    memset(&r->png_cost, 0, sizeof r->png_cost);       /* lent by the last view */
+    memset(&r->png_picture, 0, sizeof r->png_picture);
+    r->prefix[0] = '\0';
     regions_section(b, r);
     octree_section(b, r);
     scene_section(b, r);

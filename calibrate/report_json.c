@@ -29,13 +29,15 @@ static void figures(RcBuf *b, const Report *r)
 static void render(RcBuf *b, const Report *r)
 {
     const RptQuote *q = &r->q;
-    rc_buf_printf(b, ",\n  \"render\": {\"renderer\": \"%s\", \"xres\": %d, \"yres\": %d, "
-                  "\"threads\": %d, \"sources\": %d, \"options\": ",
-                  r->mini ? "raycost trace --mini" : "rpict", q->xres, q->yres, q->threads,
-                  q->nsources);
+    rc_buf_puts(b, "{\"name\": ");
+    rc_json_quote(b, r->view_name);
+    rc_buf_printf(b, ", \"figure_prefix\": \"%s\",\n   \"render\": {\"renderer\": \"%s\", "
+                  "\"xres\": %d, \"yres\": %d, \"threads\": %d, \"sources\": %d, \"options\": ",
+                  r->prefix, r->mini ? "raycost trace --mini" : "rpict", q->xres, q->yres,
+                  q->threads, q->nsources);
     rc_json_quote(b, r->render_args);
     rc_buf_printf(b, ", \"default_view\": %s}", r->default_view ? "true" : "false");
-    rc_buf_printf(b, ",\n  \"calibration\": {\"calibrated\": %s, \"file\": ",
+    rc_buf_printf(b, ",\n   \"calibration\": {\"calibrated\": %s, \"file\": ",
                   q->timed ? "true" : "false");
     rc_json_quote(b, r->render.fitpath);
     rc_buf_puts(b, ", \"machine\": ");
@@ -73,7 +75,7 @@ static void check(RcBuf *b, const Report *r)
 
 static void pass(RcBuf *b, const Report *r)
 {
-    rc_buf_printf(b, ",\n  \"pass\": {\"xres\": %d, \"yres\": %d, \"seed\": 1, \"by_kind\": {",
+    rc_buf_printf(b, ",\n   \"pass\": {\"xres\": %d, \"yres\": %d, \"seed\": 1, \"by_kind\": {",
                   r->pass_x, r->pass_y);
     for (int k = 0; k < TRC_NKINDS; k++) {
         const TrcKindCount *c = &r->pass_cnt.k[k];
@@ -83,7 +85,7 @@ static void pass(RcBuf *b, const Report *r)
     }
     rc_buf_puts(b, "},\n    \"cost_image\": ");
     trc_cost_scale_json(b, &r->cost_scale);
-    rc_buf_puts(b, "}");
+    rc_buf_puts(b, "}}");
 }
 
 static void regions(RcBuf *b, const Report *r)
@@ -108,7 +110,7 @@ static void regions(RcBuf *b, const Report *r)
     rc_buf_puts(b, "]}");
 }
 
-void rpt_json(RcBuf *b, const Report *r)
+void rpt_json(RcBuf *b, Report *r)
 {
     rc_buf_puts(b, "{\n");
     figures(b, r);
@@ -118,9 +120,24 @@ void rpt_json(RcBuf *b, const Report *r)
         rc_json_quote(b, r->inputs[i]);
     }
     rc_buf_puts(b, "]");
-    render(b, r);
+    if (r->rif) {
+        rc_buf_puts(b, ",\n  \"rif\": ");
+        rc_json_quote(b, r->rif);
+        rc_buf_puts(b, ", \"octree\": ");
+        rc_json_quote(b, r->rifoct);
+    }
+    rc_buf_puts(b, ",\n  \"views\": [");
+    for (int i = 0; i < r->nview; i++) {
+        rpt_view_load(r, i);
+        rc_buf_puts(b, i ? ",\n  " : "\n  ");
+        render(b, r);
+        pass(b, r);
+    }
+    rc_buf_puts(b, "]");
+    memset(&r->png_cost, 0, sizeof r->png_cost);       /* lent by the last view */
+    memset(&r->png_picture, 0, sizeof r->png_picture);
+    r->prefix[0] = '\0';
     check(b, r);
-    pass(b, r);
     regions(b, r);
     rc_buf_puts(b, ",\n  \"commands\": [");
     for (int i = 0; i < r->ncmd; i++) {

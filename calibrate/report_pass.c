@@ -232,17 +232,80 @@ int rpt_regions(Report *r, RcErr *err)
     qsort(m.cell, (size_t)m.ncell, sizeof *m.cell, by_load);
     for (long i = 0; i < m.ncell && r->nregion < RPT_MAXREGIONS; i++) {
         RptRegion *g = &r->region[r->nregion];
-        double c[3];
         if (!(m.cell[i].load > 0))
             break;
         g->cell = m.cell[i];
         g->share = m.load > 0 ? m.cell[i].load / m.load : 0;
-        for (int k = 0; k < 3; k++)
-            c[k] = g->cell.org[k] + 0.5 * g->cell.size;
-        g->seen = trc_view_locate(r->mini ? &r->render.view : &r->render.ro.view, c, &g->x, &g->y)
-                  && g->x >= 0 && g->x <= 1 && g->y >= 0 && g->y <= 1;
         r->nregion++;
     }
     est_costmap_free(&m);
     return 0;
+}
+
+void rpt_locate(Report *r)
+{
+    const TrcView *v = r->mini ? &r->render.view : &r->render.ro.view;
+    for (int i = 0; i < r->nregion; i++) {
+        RptRegion *g = &r->region[i];
+        double c[3];
+        for (int k = 0; k < 3; k++)
+            c[k] = g->cell.org[k] + 0.5 * g->cell.size;
+        g->seen = trc_view_locate(v, c, &g->x, &g->y)
+                  && g->x >= 0 && g->x <= 1 && g->y >= 0 && g->y <= 1;
+    }
+}
+
+/* ---- views: the current one and the others -------------------------------- */
+
+void rpt_view_save(Report *r, int i)
+{
+    RptView *v = &r->views[i];
+    snprintf(v->name, sizeof v->name, "%s", r->view_name);
+    v->render = r->render;
+    memcpy(v->render_args, r->render_args, sizeof v->render_args);
+    v->q = r->q;
+    v->pass_side = r->pass_side;
+    v->pass_x = r->pass_x;
+    v->pass_y = r->pass_y;
+    v->pass_cnt = r->pass_cnt;
+    v->pass_startup = r->pass_startup;
+    v->pass_cpu = r->pass_cpu;
+    v->cost_scale = r->cost_scale;
+    v->png_cost = r->png_cost;          /* the view owns the pictures now */
+    v->png_picture = r->png_picture;
+    memset(&r->png_cost, 0, sizeof r->png_cost);
+    memset(&r->png_picture, 0, sizeof r->png_picture);
+    for (int k = 0; k < r->nregion; k++) {
+        v->seen[k] = r->region[k].seen;
+        v->rx[k] = r->region[k].x;
+        v->ry[k] = r->region[k].y;
+    }
+}
+
+/* Back into the current fields; the pictures are lent, not given back. */
+void rpt_view_load(Report *r, int i)
+{
+    const RptView *v = &r->views[i];
+    snprintf(r->view_name, sizeof r->view_name, "%s", v->name);
+    r->render = v->render;
+    memcpy(r->render_args, v->render_args, sizeof r->render_args);
+    r->q = v->q;
+    r->pass_side = v->pass_side;
+    r->pass_x = v->pass_x;
+    r->pass_y = v->pass_y;
+    r->pass_cnt = v->pass_cnt;
+    r->pass_startup = v->pass_startup;
+    r->pass_cpu = v->pass_cpu;
+    r->cost_scale = v->cost_scale;
+    r->png_cost = v->png_cost;
+    r->png_picture = v->png_picture;
+    for (int k = 0; k < r->nregion; k++) {
+        r->region[k].seen = v->seen[k];
+        r->region[k].x = v->rx[k];
+        r->region[k].y = v->ry[k];
+    }
+    if (r->nview > 1)
+        snprintf(r->prefix, sizeof r->prefix, "view%d_", i + 1);
+    else
+        r->prefix[0] = '\0';
 }
