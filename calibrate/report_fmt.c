@@ -19,8 +19,10 @@ static void sig(char *buf, size_t n, double x, const char *unit)
         snprintf(buf, n, "%.0f%s", x, unit);
     else if (fabs(x) >= 0.995 || x == 0)
         snprintf(buf, n, "%.1f%s", x, unit);
-    else
-        snprintf(buf, n, "%.2g%s", x, unit);
+    else {              /* fixed point, two significant figures: 0.42, 0.000015 */
+        int dec = 1 - (int)floor(log10(fabs(x)));
+        snprintf(buf, n, "%.*f%s", dec > 12 ? 12 : dec, x, unit);
+    }
 }
 
 static void count(char *buf, size_t n, double v)

@@ -33,8 +33,8 @@ static void num(RcBuf *b, const Report *r, const char *key)
         rc_buf_puts(b, "<span class=\"na\">n/a</span>");
         return;
     }
-    rc_buf_printf(b, "<span class=\"n\" data-key=\"%s\" data-value=\"%.17g\">%s</span>", key,
-                  f->v, rpt_human(f->v, f->kind, t, sizeof t));
+    rc_buf_printf(b, "<span class=\"n\" data-key=\"%s\" data-value=\"%.17g\">%s</span>",
+                  f->key, f->v, rpt_human(f->v, f->kind, t, sizeof t));
 }
 
 static const char css[] =
@@ -62,6 +62,7 @@ static const char css[] =
 "pre{background:var(--card);padding:10px;border-radius:6px;white-space:pre-wrap;"
 "word-break:break-all;font-size:.85em}"
 "h2.view{font-size:1.35em;border-bottom:3px solid var(--acc);margin-top:2em}"
+"h2.view small{display:block;font-size:.55em;font-weight:400;word-break:break-word}"
 "ul.msgs{padding-left:1.2em;font-size:.9em}.err{color:#b00020}"
 "footer{margin-top:2em;font-size:.8em;color:var(--mut)}"
 "@media (max-width:600px){body{font-size:15px}main{padding:10px}.card .big{font-size:1.4em}"
@@ -410,10 +411,10 @@ void rpt_html(RcBuf *b, Report *r)
         if (r->nview > 1) {
             rc_buf_puts(b, "<h2 class=\"view\">View ");
             esc(b, r->view_name);
-            rc_buf_printf(b, " (%d of %d): rpict at %d &times; %d,", i + 1, r->nview, r->q.xres,
-                          r->q.yres);
+            rc_buf_printf(b, " (%d of %d): rpict at %d &times; %d <small class=\"mut\">", i + 1,
+                          r->nview, r->q.xres, r->q.yres);
             esc(b, r->render_args);
-            rc_buf_puts(b, "</h2>\n");
+            rc_buf_puts(b, "</small></h2>\n");
         }
         time_section(b, r);
         rays_section(b, r);

@@ -649,3 +649,88 @@ TEST(report_usage_and_errors)
     CHECK(tst_run(cmd, NULL, NULL, &err) == 2 && err && strstr(err, "--pass-x"));
     free(err);
 }
+
+/* ---- a control file with two views -------------------------------------- */
+
+static const char room_rif[] =
+    "# two views of the room\n"
+    "scene= room.rad\n"
+    "OCTREE= rifroom.oct\n"
+    "ZONE= I 0 3 0 3 0 2\n"
+    "RESOLUTION= 64 48\n"
+    "QUALITY= low\n"
+    "view= corner -vp 2.8 0.2 1.2 -vd -1 1 -0.25 -vu 0 0 1 -vh 60 -vv 45\n"
+    "view= side -vp 1.5 0.2 1.0 -vd 0 1 0 -vu 0 0 1 -vh 70 -vv 50\n";
+
+/* Each view quoted with rad's rpict options for it; the cards add them
+** up; each view's cost image agrees with its pass; in the browser the
+** page's numbers are the twin's. */
+TEST(report_rif_views_in_browser)
+{
+    const char *br = chromium(), *html = tmp_file("quote-rif.html", NULL);
+    const char *shot = tmp_file("quote-rif.png", NULL);
+    char cmd[4096], *json = NULL, *err = NULL;
+    double rays = 0, cpu = 0;
+    tmp_file("room.rad", room_rad);
+    tmp_file("rifroom.rif", room_rif);
+    tmp_file("quote-calib.json", calib_json);
+    snprintf(cmd, sizeof cmd, "cd '%s' && %s oconv -w room.rad > rifroom.oct && %s report "
+             "-c quote-calib.json rifroom.rif -o '%s' --json", tst_tmpdir(), tst_raycost(),
+             tst_raycost(), html);
+    if (tst_run(cmd, &json, NULL, &err) != 0 || !json) {
+        FAILF("%s: %s", cmd, err ? err : "");
+        goto done;
+    }
+    CHECK(strstr(json, "\"name\": \"corner\"") && strstr(json, "\"name\": \"side\""));
+    CHECK(strstr(json, "\"figure_prefix\": \"view3_\"") == NULL);
+    for (int v = 1; v <= 2; v++) {
+        char k[64];
+        double sum, cost, startup;
+        snprintf(k, sizeof k, "view%d_rays", v);
+        rays += json_num(json, k);
+        snprintf(k, sizeof k, "view%d_cpu_seconds", v);
+        cpu += json_num(json, k);
+        snprintf(k, sizeof k, "view%d_cost_image_sum", v);
+        sum = json_num(json, k);
+        snprintf(k, sizeof k, "view%d_pass_cost", v);
+        cost = json_num(json, k);
+        snprintf(k, sizeof k, "view%d_pass_startup_cost", v);
+        startup = json_num(json, k);
+        if (!(sum > 0 && sum == cost - startup))
+            FAILF("view %d: cost image %.17g, pass %.17g - %.17g", v, sum, cost, startup);
+    }
+    CHECK(rays > 0 && json_num(json, "rays") == rays);
+    CHECK_NEAR(json_num(json, "cpu_seconds"), cpu, 1e-12 * cpu);
+    CHECK(strstr(json, "raycost rif --json rifroom.rif") != NULL);
+    if (!br)
+        tst_skip(t, "chromium not installed (apt-get install chromium)");
+    else {
+        char seen[4096], *dom = NULL, *log = NULL;
+        static const char *const keys[] = { "rays", "cpu_seconds", "view1_cpu_seconds",
+            "view2_cpu_seconds", "view1_cost_image_sum", "view2_cost_image_sum",
+            "view2_rays_primary", "region_1_share" };
+        snprintf(cmd, sizeof cmd, "%s %s'%s/chr' --enable-logging=stderr --v=0 "
+                 "--window-size=1000,1600 --screenshot='%s' --dump-dom 'file://%s'", br,
+                 browser_flags, tst_tmpdir(), shot, html);
+        if (tst_run(cmd, &dom, NULL, &log) != 0 || !dom || !strstr(dom, "</html>"))
+            FAILF("%s: no DOM", cmd);
+        else {
+            int n = check_dom_numbers(t, dom, json, seen, sizeof seen);
+            if (log && strstr(log, ":CONSOLE"))
+                FAILF("console messages: %s", strstr(log, ":CONSOLE"));
+            for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+                char k[80];
+                snprintf(k, sizeof k, ",%s,", keys[i]);
+                if (!strstr(seen, k))
+                    FAILF("no %s in the page", keys[i]);
+            }
+            CHECK(strstr(dom, "View corner") && strstr(dom, "View side"));
+            tst_note(t, "%d numbers checked in the DOM of two views", n);
+        }
+        free(dom);
+        free(log);
+    }
+done:
+    free(json);
+    free(err);
+}
