@@ -4,6 +4,7 @@
 ** those options ask for, at its full resolution, and its CPU time when
 ** this machine has an rpict calibration.
 */
+#include <math.h>
 #include <string.h>
 
 #include "estimate/render.h"
@@ -53,8 +54,10 @@ void est_rpict_text(FILE *fp, const EstRenderOpts *o)
             per(p->tests, p->total));
     fprintf(fp, "  ambient records    %.0f", p->records);
     if (!p->exact && o->ro.ab > 0 && o->ro.aa > 1e-6)
-        fprintf(fp, " (records ~ pixels^%.2f, from passes of %.0f and %.0f pixels)",
-                p->record_growth, p->pass_pixels[0], p->pass_pixels[1]);
+        fprintf(fp, " (a pass of %.0f pixels made %.0f; priced at full size: growth "
+                "pixels^%.2f)", p->pass_pixels[0],
+                p->records / pow(p->pass_pixels[1] / p->pass_pixels[0], p->record_growth),
+                p->record_growth);
     fprintf(fp, "\n");
     if (o->rfit.ok)
         fprintf(fp, "  time               %.4g s CPU (range %.3g..%.3g s) = %.4g core-hours, "
@@ -69,12 +72,19 @@ void est_rpict_text(FILE *fp, const EstRenderOpts *o)
 
 void est_rpict_json(RcBuf *b, const EstRenderOpts *o)
 {
-    const CalRpictPred *p = &o->rpred;
     while (b->len > 0 && (b->s[b->len - 1] == '\n' || b->s[b->len - 1] == ' '))
         b->len--;
     if (b->len > 0 && b->s[b->len - 1] == '}')
         b->len--;
-    rc_buf_printf(b, ",\n  \"render\": {\"renderer\": \"rpict\", \"xres\": %d, \"yres\": %d, "
+    rc_buf_puts(b, ",\n  \"render\": ");
+    est_rpict_render_object(b, o);
+    rc_buf_puts(b, "\n}\n");
+}
+
+void est_rpict_render_object(RcBuf *b, const EstRenderOpts *o)
+{
+    const CalRpictPred *p = &o->rpred;
+    rc_buf_printf(b, "{\"renderer\": \"rpict\", \"xres\": %d, \"yres\": %d, "
                   "\"sources\": %d, \"rays\": %.6g, \"rays_by_kind\": {", o->ro.xres, o->ro.yres,
                   p->nsources, p->total);
     for (int k = 0; k < TRC_NKINDS; k++)
@@ -94,5 +104,5 @@ void est_rpict_json(RcBuf *b, const EstRenderOpts *o)
         rc_json_quote(b, o->rfit.machine);
         rc_buf_printf(b, ", \"loo_mape\": %.4g}", o->rfit.loo_mape);
     }
-    rc_buf_puts(b, "}\n}\n");
+    rc_buf_puts(b, "}");
 }

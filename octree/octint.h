@@ -45,10 +45,35 @@ void    oct_combine(OctTree *t, OctPool *p, uint32_t ni);
 
 /* ---- cube tests (cell.c, spec §2.6) -------------------------------------- */
 
+/* The cube tests call fma() where the stock build fuses (spec §9).  On x86
+** with GCC they get a second copy for FMA hardware, chosen at load time,
+** where fma() is one instruction instead of a library call; the results
+** are the same bits either way (fma rounds once by definition), and
+** -ffp-contract=off still keeps every other expression unfused. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define OCT_FMA_CLONES __attribute__((target_clones("fma", "default")))
+#else
+#define OCT_FMA_CLONES
+#endif
+
+/* What the cube test of a polygon or sphere reads, per object in one
+** array (object records, face records and arguments lie far apart in
+** memory).  A polygon's entry holds its vertices' bounding box: a cube
+** beyond one side of it misses, exactly as the vertex codes of §2.6 step 3
+** would say, after 6 comparisons. */
+enum { OCT_REF_RECORD, OCT_REF_FACE, OCT_REF_SPHERE };
+typedef struct OctObjRef {
+    int32_t kind;               /* OCT_REF_RECORD: test from the object record */
+    int32_t box;                /* OCT_REF_FACE: its bounding box, OctCtx.boxes[box] */
+    const void *p;              /* the RadFace, or the sphere's centre and radius */
+} OctObjRef;
+
 typedef struct OctCtx {
     OctTree  *t;                /* the tree being built (scene, instances) */
     double    mincusize;        /* size/resolu - FTINY */
     RcErr    *err;
+    OctObjRef *refs;            /* per object of t->scene, or NULL */
+    double  (*boxes)[6];        /* lo[3], hi[3] per polygon of refs */
 } OctCtx;
 
 /* loc(), clip(), dist2lseg() of §2.6.  loc is the innermost test of all
@@ -69,6 +94,7 @@ double oct_dist2lseg(const double p[3], const double a[3], const double b[3]);
 
 /* The polygon test on a face record (shared with the mesh octree). */
 int oct_cube_face(const RadFace *f, const double org[3], double size);
+int oct_cube_faceref(const RadFace *f, const double box[6], const double org[3], double size);
 int oct_cube_sphere(const double c[3], double r, const double org[3], double size);
 int oct_cube_cone(const RadCone *c, const double org[3], double size, double mincusize);
 int oct_cube_instance(const OctInstance *in, const double org[3], double size);
