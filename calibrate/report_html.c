@@ -271,7 +271,7 @@ static void pass_section(RcBuf *b, const Report *r)
     num(b, r, "cost_lo");
     rc_buf_puts(b, " to ");
     num(b, r, "cost_hi");
-    rc_buf_puts(b, "; black costs nothing. The image sums to ");
+    rc_buf_puts(b, "; black: nothing traced there (the ray missed the octree, or rpict interpolated the pixel). The image sums to ");
     num(b, r, "cost_image_sum");
     rc_buf_puts(b, " (the pass's cells + tests: ");
     num(b, r, "pass_cost");
