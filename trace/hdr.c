@@ -144,89 +144,24 @@ int trc_ppm_write(const TrcImage *img, FILE *fp)
     return ferror(fp) ? -1 : 0;
 }
 
-/* ---- PNG: tone-mapped like the PPM, deflate "stored" blocks (no zlib) -- */
-
-static uint32_t crc_update(uint32_t crc, const unsigned char *b, size_t n)
-{
-    for (size_t i = 0; i < n; i++) {
-        crc ^= b[i];
-        for (int k = 0; k < 8; k++)
-            crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1)));
-    }
-    return crc;
-}
-
-static void put32(unsigned char *b, uint32_t v)
-{
-    b[0] = (unsigned char)(v >> 24); b[1] = (unsigned char)(v >> 16);
-    b[2] = (unsigned char)(v >> 8);  b[3] = (unsigned char)v;
-}
-
-static void png_chunk(FILE *fp, const char *type, const unsigned char *d, size_t n)
-{
-    unsigned char b[4];
-    uint32_t crc = crc_update(0xffffffffu, (const unsigned char *)type, 4);
-    put32(b, (uint32_t)n);
-    fwrite(b, 1, 4, fp);
-    fwrite(type, 1, 4, fp);
-    if (n)
-        fwrite(d, 1, n, fp);
-    put32(b, crc_update(crc, d, n) ^ 0xffffffffu);
-    fwrite(b, 1, 4, fp);
-}
+/* ---- PNG: tone-mapped like the PPM, written by trc_png_write_rgb8 ---- */
 
 int trc_png_write(const TrcImage *img, FILE *fp)
 {
-    size_t row = 1 + (size_t)3 * img->xres, raw = row * img->yres;
-    size_t nblk = raw / 65535 + 1, z = 2 + raw + 5 * nblk + 4, o = 0;
-    unsigned char *r = rc_alloc(raw), *d = rc_alloc(z), ihdr[13];
-    uint32_t a = 1, b = 0;
+    size_t n = (size_t)3 * img->xres * img->yres;
+    unsigned char *rgb = rc_alloc(n ? n : 1);
     double s = ppm_scale(img);
-    if (!r || !d) {
-        rc_free(r);
-        rc_free(d);
+    int rc;
+    if (!rgb)
         return -1;
+    for (size_t i = 0; i < n; i++) {
+        double v = img->pix[i] * s;
+        v = v <= 0 ? 0 : v >= 1 ? 1 : pow(v, 1 / 2.2);
+        rgb[i] = (unsigned char)(v * 255 + 0.5);
     }
-    for (int y = 0; y < img->yres; y++) {
-        unsigned char *p = r + row * y;
-        *p++ = 0;                               /* filter: none */
-        for (int i = 0; i < 3 * img->xres; i++) {
-            double v = img->pix[(size_t)3 * img->xres * y + i] * s;
-            v = v <= 0 ? 0 : v >= 1 ? 1 : pow(v, 1 / 2.2);
-            *p++ = (unsigned char)(v * 255 + 0.5);
-        }
-    }
-    d[o++] = 0x78;                              /* zlib header, no compression */
-    d[o++] = 0x01;
-    for (size_t i = 0; i < raw || i == 0; ) {
-        size_t k = raw - i > 65535 ? 65535 : raw - i;
-        d[o++] = i + k == raw;                  /* final block? */
-        d[o++] = (unsigned char)k;
-        d[o++] = (unsigned char)(k >> 8);
-        d[o++] = (unsigned char)~k;
-        d[o++] = (unsigned char)(~k >> 8);
-        memcpy(d + o, r + i, k);
-        o += k;
-        i += k;
-        if (k == 0)
-            break;
-    }
-    for (size_t i = 0; i < raw; i++) {          /* Adler-32 */
-        a = (a + r[i]) % 65521;
-        b = (b + a) % 65521;
-    }
-    put32(d + o, b << 16 | a);
-    o += 4;
-    fwrite("\x89PNG\r\n\x1a\n", 1, 8, fp);
-    put32(ihdr, (uint32_t)img->xres);
-    put32(ihdr + 4, (uint32_t)img->yres);
-    ihdr[8] = 8; ihdr[9] = 2; ihdr[10] = ihdr[11] = ihdr[12] = 0;
-    png_chunk(fp, "IHDR", ihdr, 13);
-    png_chunk(fp, "IDAT", d, o);
-    png_chunk(fp, "IEND", NULL, 0);
-    rc_free(r);
-    rc_free(d);
-    return ferror(fp) ? -1 : 0;
+    rc = trc_png_write_rgb8(rgb, img->xres, img->yres, fp);
+    rc_free(rgb);
+    return rc;
 }
 
 static int has_ext(const char *path, const char *ext)
