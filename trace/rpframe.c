@@ -134,7 +134,8 @@ static int frame(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *co
     }
     if (cost)
         memset(cost, 0, sizeof(float) * (size_t)o->xres * (size_t)o->yres);
-    Frame f = { rp, o->xres, o->yres, cost, img->pix, rp_draw_new(rp, o->xres, o->yres) };
+    Frame f = { rp, o->xres, o->yres, cost, img->pix,
+                rp->price ? NULL : rp_draw_new(rp, o->xres, o->yres) };   /* pricing: no touch-up */
     TrcPixParams pp = { o->xres, o->yres, o->ps, o->pt, o->zbuf };
     long n = trc_pixsamp_frame(&pp, img->pix, pixel, f.draw ? bar : NULL, &f);
     rp_draw_free(f.draw);
