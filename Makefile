@@ -64,6 +64,11 @@ bench: $(BUILD)/raycost
 study: raycost
 	./raycost study -o docs/study
 
+# raycost's rpict prediction against the committed reference renders:
+# docs/rpict-study.md (about 10 minutes on 2 cores; needs ../shared)
+rpict-study: raycost
+	python3 test/rpict_study.py docs/rpict-study.md
+
 # every row of rpict's reference tables against ours: docs/rpict-table.md
 rpict-table: raycost
 	test/rpict_table.sh ./raycost > docs/rpict-table.md.tmp && mv -f docs/rpict-table.md.tmp docs/rpict-table.md
@@ -75,7 +80,7 @@ install: raycost
 clean:
 	rm -rf build build-check build-fuzz raycost
 
-.PHONY: all test check bench study rpict-table install clean
+.PHONY: all test check bench study rpict-study rpict-table install clean
 
 # == fuzzing (clang's libFuzzer): make fuzz FUZZ_TIME=60 =====================
 FUZZ_TIME ?= 60

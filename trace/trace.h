@@ -334,6 +334,9 @@ int  trc_ropts_finish(TrcROpts *o, RcErr *err);
 /* The octree of a scene file: a .oct read, or scene text built in memory
 ** as oconv would (default -n 6 -r 16384).  NULL with err. */
 OctTree *trc_load_octree(const char *path, RcErr *err);
+/* "raycost ARGV..." with each word quoted as a shell would need it, for
+** the headers of the files a command writes (cli_trace.c). */
+void trc_command_line(RcBuf *b, int argc, char **argv);
 /* `raycost trace --mini ...`: the mini tracer's command (cli_trace.c). */
 int trc_mini_main(int argc, char **argv);
 
@@ -359,6 +362,19 @@ typedef struct TrcRPResult {
 ** started.  Deterministic for a given o->seed.  0, or -1 with err. */
 int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
                      TrcRPResult *res, RcErr *err);
+
+/* The same, handing out the frame's ambient cache (free it with
+** trc_rpict_cache_free) as the model of a pricing pass. */
+typedef struct TrcAmb TrcAmb;
+int  trc_rpict_render_keep(const TrcScene *ts, const TrcROpts *o, TrcImage *img,
+                           TrcRPResult *res, TrcAmb **cache, RcErr *err);
+/* A pricing pass at o's resolution: primary rays and the ambient cache's
+** decisions only (no direct, specular or ambient rays, no start-up); new
+** records copy the shape of model's nearest one.  res counts the primary
+** walks, the pixel samples and the records such a render would make. */
+int  trc_rpict_price(const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
+                     TrcRPResult *res, RcErr *err);
+void trc_rpict_cache_free(TrcAmb *cache);
 
 /* ==== the cost image (costimg.c) ======================================== */
 
