@@ -143,18 +143,23 @@ typedef struct CalRpictPred {
 
 int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err);
 
-/* This machine's constants for rpict: CPU seconds = c0 + c_ray*rays +
-** c_cell*cells + c_test*tests + c_record*records, fitted on the user's
+/* This machine's constants for rpict: CPU seconds = c0 + the rays of each
+** kind times its c_kind (primary, shadow, diffuse, specular and
+** transmitted together) + c_cell*cells + c_test*tests + c_record*records,
+** fitted on the user's
 ** own rpict (rpcalib.c), kept under "rpict_" keys of the calibration file. */
 typedef struct CalRpictFit {
     int    ok;
     char   renderer[256];               /* what `rpict -version` said */
     char   machine[256];
-    double c0, c_ray, c_cell, c_test, c_record;
+    double c0, c_kind[4], c_cell, c_test, c_record;
     double loo_mape;                    /* leave-one-model-out error */
     int    nruns;
 } CalRpictFit;
 
+/* The kinds of c_kind, and a prediction's rays split that way. */
+extern const char *const cal_rpict_kind[4];
+void cal_rpict_kind_rays(const CalRpictPred *p, double rays[4]);
 /* 1 loaded, 0 none in the file (or no file), -1 damaged. */
 int  cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err);
 /* Writes f's keys, keeping the file's other keys. */

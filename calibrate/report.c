@@ -291,7 +291,7 @@ static void quote_rpict(Report *r)
                                                                          : "rpict");
     snprintf(q->machine, sizeof q->machine, "%s", o->rfit.machine[0] ? o->rfit.machine
                                                                      : "unknown");
-    snprintf(q->form, sizeof q->form, "c0 + c_ray rays + c_cell cells + c_test tests + "
+    snprintf(q->form, sizeof q->form, "c0 + rays by kind + c_cell cells + c_test tests + "
              "c_record records, fitted on this machine's rpict");
 }
 

@@ -24,14 +24,15 @@
 #include <math.h>
 
 #define MAXRUNS  128
-#define NPARAM   5              /* c0, rays, cells, tests, records */
+#define NPARAM   8              /* c0, rays of 4 kinds, cells, tests, records */
 
 typedef struct RpRun {
     char   model[64];
     char   opts[256];           /* the option set */
     int    xres, yres;
     double seconds;             /* measured CPU seconds */
-    double x[NPARAM];           /* 1, rays, cells, tests, records */
+    double x[NPARAM];           /* 1, rays by kind (4), cells, tests, records */
+    double rays;
     double pred;                /* the fit's seconds (leave-one-out) */
 } RpRun;
 
@@ -153,10 +154,11 @@ static int count_run(const TrcScene *ts, const TrcROpts *o, RpRun *r, RcErr *err
     if (cal_rpict_predict(ts, o, &p, err) < 0)
         return -1;
     r->x[0] = 1;
-    r->x[1] = p.total;
-    r->x[2] = p.cells;
-    r->x[3] = p.tests;
-    r->x[4] = p.records;
+    cal_rpict_kind_rays(&p, r->x + 1);
+    r->x[5] = p.cells;
+    r->x[6] = p.tests;
+    r->x[7] = p.records;
+    r->rays = p.total;
     return 0;
 }
 
@@ -358,10 +360,11 @@ static int fit(RpRun *runs, int n, CalRpictFit *f)
     if (fit_without(runs, n, NULL, c) < 0)
         return -1;
     f->c0 = c[0];
-    f->c_ray = c[1];
-    f->c_cell = c[2];
-    f->c_test = c[3];
-    f->c_record = c[4];
+    for (int k = 0; k < 4; k++)
+        f->c_kind[k] = c[1 + k];
+    f->c_cell = c[5];
+    f->c_test = c[6];
+    f->c_record = c[7];
     f->nruns = n;
     for (int i = 0; i < n; i++) {
         double cl[NPARAM];
@@ -385,9 +388,11 @@ static void print(const RpArgs *a, const RpRun *r, int n, const CalRpictFit *f, 
         rc_json_fquote(stdout, f->renderer);
         printf(", \"machine\": ");
         rc_json_fquote(stdout, f->machine);
-        printf(", \"c0\": %.6g, \"c_ray\": %.6g, \"c_cell\": %.6g, \"c_test\": %.6g, "
-               "\"c_record\": %.6g, \"loo_mape\": %.4f, \"saved\": ", f->c0, f->c_ray,
-               f->c_cell, f->c_test, f->c_record, f->loo_mape);
+        printf(", \"c0\": %.6g, ", f->c0);
+        for (int k = 0; k < 4; k++)
+            printf("\"c_%s\": %.6g, ", cal_rpict_kind[k], f->c_kind[k]);
+        printf("\"c_cell\": %.6g, \"c_test\": %.6g, \"c_record\": %.6g, \"loo_mape\": %.4f, "
+               "\"saved\": ", f->c_cell, f->c_test, f->c_record, f->loo_mape);
         if (saved)
             rc_json_fquote(stdout, saved);
         else
@@ -400,19 +405,20 @@ static void print(const RpArgs *a, const RpRun *r, int n, const CalRpictFit *f, 
             rc_json_fquote(stdout, r[i].opts);
             printf(", \"xres\": %d, \"yres\": %d, \"rays\": %.6g, \"records\": %.6g, "
                    "\"cpu_seconds\": %.6g, \"predicted_seconds\": %.6g}", r[i].xres, r[i].yres,
-                   r[i].x[1], r[i].x[4], r[i].seconds, r[i].pred);
+                   r[i].rays, r[i].x[7], r[i].seconds, r[i].pred);
         }
         printf("]}\n");
         return;
     }
     printf("rpict calibration: %s on %s, %d runs\n", f->renderer, f->machine, n);
-    printf("  CPU s = %.4g + %.4g/ray + %.4g/cell + %.4g/test + %.4g/record\n", f->c0,
-           f->c_ray, f->c_cell, f->c_test, f->c_record);
+    printf("  CPU s = %.4g + %.4g/primary + %.4g/shadow + %.4g/diffuse + %.4g/other ray\n"
+           "          + %.4g/cell + %.4g/test + %.4g/record\n", f->c0, f->c_kind[0], f->c_kind[1],
+           f->c_kind[2], f->c_kind[3], f->c_cell, f->c_test, f->c_record);
     printf("  %-10s %-34s %9s %12s %9s %9s %7s\n", "model", "options", "size", "rays",
            "cpu s", "loo s", "error");
     for (int i = 0; i < n; i++)
         printf("  %-10s %-34s %4dx%-4d %12.0f %9.3f %9.3f %+6.1f%%\n", r[i].model, r[i].opts,
-               r[i].xres, r[i].yres, r[i].x[1], r[i].seconds, r[i].pred,
+               r[i].xres, r[i].yres, r[i].rays, r[i].seconds, r[i].pred,
                100 * (r[i].pred - r[i].seconds) / r[i].seconds);
     printf("  leave-one-model-out mean error %.1f %%\n", 100 * f->loo_mape);
     if (saved)

@@ -34,6 +34,16 @@ static int json_string(const char *text, const char *key, char *out, size_t n)
     return 1;
 }
 
+const char *const cal_rpict_kind[4] = { "primary", "shadow", "diffuse", "other" };
+
+void cal_rpict_kind_rays(const CalRpictPred *p, double rays[4])
+{
+    rays[0] = p->rays[TRC_K_PRIMARY];
+    rays[1] = p->rays[TRC_K_SHADOW];
+    rays[2] = p->rays[TRC_K_DIFFUSE];
+    rays[3] = p->rays[TRC_K_SPECULAR] + p->rays[TRC_K_TRANSMITTED];
+}
+
 int cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err)
 {
     RcBuf b = { 0 };
@@ -43,11 +53,17 @@ int cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err)
         return 0;
     if (rc_buf_read_file(&b, path, err) < 0)
         return -1;
-    if (!rc_json_number(b.s, "rpict_c_ray", &f->c_ray)) {
+    if (!rc_json_number(b.s, "rpict_c0", &f->c0)) {
         rc_buf_free(&b);
         return 0;                           /* a file without rpict's keys */
     }
-    int ok = rc_json_number(b.s, "rpict_c0", &f->c0) &&
+    int ok = 1;
+    for (int k = 0; k < 4; k++) {
+        char key[32];
+        snprintf(key, sizeof key, "rpict_c_%s", cal_rpict_kind[k]);
+        ok &= rc_json_number(b.s, key, &f->c_kind[k]) && f->c_kind[k] >= 0;
+    }
+    ok = ok &&
              rc_json_number(b.s, "rpict_c_cell", &f->c_cell) &&
              rc_json_number(b.s, "rpict_c_test", &f->c_test) &&
              rc_json_number(b.s, "rpict_c_record", &f->c_record);
@@ -56,9 +72,10 @@ int cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err)
     json_string(b.s, "rpict_renderer", f->renderer, sizeof f->renderer);
     json_string(b.s, "rpict_machine", f->machine, sizeof f->machine);
     rc_buf_free(&b);
-    if (!ok || f->c0 < 0 || f->c_ray < 0 || f->c_cell < 0 || f->c_test < 0 || f->c_record < 0)
-        return rc_fail(err, path, 0, "damaged calibration file (rpict_c0, rpict_c_ray, "
-                       "rpict_c_cell, rpict_c_test, rpict_c_record: numbers >= 0)");
+    if (!ok || f->c0 < 0 || f->c_cell < 0 || f->c_test < 0 || f->c_record < 0)
+        return rc_fail(err, path, 0, "damaged calibration file (rpict_c0, rpict_c_primary, "
+                       "_shadow, _diffuse, _other, rpict_c_cell, rpict_c_test, rpict_c_record: "
+                       "numbers >= 0)");
     f->ok = 1;
     return 1;
 }
@@ -97,11 +114,13 @@ int cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err)
     rc_json_quote(&out, f->renderer);
     rc_buf_puts(&out, ",\n  \"rpict_machine\": ");
     rc_json_quote(&out, f->machine);
-    rc_buf_printf(&out, ",\n  \"rpict_c0\": %.9g,\n  \"rpict_c_ray\": %.9g,\n"
-                  "  \"rpict_c_cell\": %.9g,\n  \"rpict_c_test\": %.9g,\n"
+    rc_buf_printf(&out, ",\n  \"rpict_c0\": %.9g,\n", f->c0);
+    for (int k = 0; k < 4; k++)
+        rc_buf_printf(&out, "  \"rpict_c_%s\": %.9g,\n", cal_rpict_kind[k], f->c_kind[k]);
+    rc_buf_printf(&out, "  \"rpict_c_cell\": %.9g,\n  \"rpict_c_test\": %.9g,\n"
                   "  \"rpict_c_record\": %.9g,\n  \"rpict_loo_mape\": %.4f,\n"
-                  "  \"rpict_runs\": %d\n}\n", f->c0, f->c_ray, f->c_cell, f->c_test,
-                  f->c_record, f->loo_mape, f->nruns);
+                  "  \"rpict_runs\": %d\n}\n", f->c_cell, f->c_test, f->c_record,
+                  f->loo_mape, f->nruns);
     if (out.oom) {
         rc_buf_free(&out);
         return rc_fail(err, path, 0, "memory limit reached");
@@ -120,8 +139,11 @@ int cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err)
 void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu, double range[2])
 {
     double e = f->loo_mape > 0.05 ? f->loo_mape : 0.05;
-    *cpu = f->c0 + f->c_ray * p->total + f->c_cell * p->cells + f->c_test * p->tests +
-           f->c_record * p->records;
+    double rays[4];
+    cal_rpict_kind_rays(p, rays);
+    *cpu = f->c0 + f->c_cell * p->cells + f->c_test * p->tests + f->c_record * p->records;
+    for (int k = 0; k < 4; k++)
+        *cpu += f->c_kind[k] * rays[k];
     range[0] = *cpu * (1 - e);
     range[1] = *cpu * (1 + e);
 }

@@ -39,11 +39,12 @@ def model_octrees(tmp):
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(ROOT, "docs", "rpict-study.md")
     counts = {}
-    for t in ("rpict-counts-fixtures.tsv", "rpict-counts-models.tsv"):
+    for src, t in (("fixture", "rpict-counts-fixtures.tsv"), ("model", "rpict-counts-models.tsv")):
         for r in table(t):
-            counts[(r["scene"], r["set"], r["res"])] = float(r["calls"])
+            counts[(src, r["scene"], r["set"], r["res"])] = float(r["calls"])
+    key = lambda r: (r["source"], r["scene"], r["set"], r["res"])
     runs = [r for r in table("rpict-runs.tsv") if r["build"] == "stock" and r["status"] == "done"
-            and r["res"] in ("128", "256") and (r["scene"], r["set"], r["res"]) in counts]
+            and r["res"] in ("128", "256") and key(r) in counts]
     tmp = tempfile.mkdtemp(prefix="raycost-study-")
     model_octrees(tmp)
     lines = []
@@ -64,7 +65,7 @@ def main():
     fit = json.loads(res.stdout)
     rows, nr, nt, errs = [], 0, 0, []
     for r, p in zip(runs, fit["runs"]):
-        meas = counts[(r["scene"], r["set"], r["res"])]
+        meas = counts[key(r)]
         dr = p["rays"] / meas - 1
         dt = p["predicted_seconds"] / float(r["cpu_s"]) - 1
         nr += abs(dr) <= 0.15
@@ -87,9 +88,11 @@ def main():
                 "other scenes' runs (leave-one-scene-out), applied to the predicted counts.\n\n")
         f.write("Option sets: " + "; ".join("%s `%s`" % (k, v) for k, v in SETS.items()) + ".\n\n")
         f.write("Rays within 15 %%: %d of %d; CPU seconds within 25 %%: %d of %d; median CPU "
-                "error %.1f %%. Fit: CPU s = %.3g + %.3g/ray + %.3g/cell + %.3g/test + "
-                "%.3g/record.\n\n" % (nr, len(rows), nt, len(rows), 100 * med, fit["c0"],
-                                      fit["c_ray"], fit["c_cell"], fit["c_test"], fit["c_record"]))
+                "error %.1f %%. Fit on all runs: CPU s = %.3g + %.3g/primary + %.3g/shadow + "
+                "%.3g/diffuse + %.3g/other ray + %.3g/cell + %.3g/test + %.3g/record.\n\n"
+                % (nr, len(rows), nt, len(rows), 100 * med, fit["c0"], fit["c_primary"],
+                   fit["c_shadow"], fit["c_diffuse"], fit["c_other"], fit["c_cell"], fit["c_test"],
+                   fit["c_record"]))
         f.write("| source | scene | set | size | rpict rays | predicted | error | rpict CPU s "
                 "| predicted | error |\n|---|---|---|---|---|---|---|---|---|---|\n")
         f.write("\n".join(rows) + "\n")

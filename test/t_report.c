@@ -47,7 +47,8 @@ static const char calib_json[] =
     "  \"b_tests\": 2e-07,\n  \"c_ray\": 1e-06,\n  \"loo_mape_counts\": 8.25,\n"
     "  \"r2_counts\": 0.97,\n  \"runs\": 10,\n"
     "  \"rpict_renderer\": \"RADIANCE 5.4a (test)\",\n  \"rpict_machine\": \"test-box\",\n"
-    "  \"rpict_c0\": 0.01,\n  \"rpict_c_ray\": 1e-06,\n  \"rpict_c_cell\": 1e-07,\n"
+    "  \"rpict_c0\": 0.01,\n  \"rpict_c_primary\": 1e-06,\n  \"rpict_c_shadow\": 1e-06,\n"
+    "  \"rpict_c_diffuse\": 1e-06,\n  \"rpict_c_other\": 1e-06,\n  \"rpict_c_cell\": 1e-07,\n"
     "  \"rpict_c_test\": 2e-07,\n  \"rpict_c_record\": 1e-05,\n  \"rpict_loo_mape\": 0.07,\n"
     "  \"rpict_runs\": 9\n}\n";
 
