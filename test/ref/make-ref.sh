@@ -15,6 +15,7 @@
 # PHASES, SCENES  optional: a subset of the runs (see their defaults below)
 # NORUN    if set, run nothing: log the runs not yet made as "notrun" with
 #          their estimates (for a session out of time; a later run makes them)
+# RETRY    if set, try the runs skipped on a lower bound only (see retryable)
 # RADGIT   optional: Radiance git dir, to record its commit
 #
 # The runs go one at a time under nice -n 19, cheapest option sets and
@@ -163,6 +164,15 @@ cheap_run() {  # runone row: done and under 2 CPU seconds
     printf '%s\n' "$1" | awk -F'\t' '{ exit !($1 == "done" && $4 + $5 < 2) }'
 }
 
+# With RETRY set, a run at 128 that was skipped on a lower bound
+# only (">N", from a probe killed at its ceiling) is tried, killed past
+# LIMIT: set c's cost grows far less than four times per doubling.
+retryable() {
+    [ -n "${RETRY:-}" ] && [ "$4" -eq 128 ] || return 1
+    case $(logged "$@" 8) in ">"*) ;; *) [ "$5" = stock ] || return 1 ;; esac
+    [ "$5" = count ] || [ "$(logged "$1" "$2" "$3" "$4" count 6)" = done ]
+}
+
 log_run() {  # source scene set res build status cpu est wall command
     printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$@" >>"$RUNS"
 }
@@ -170,15 +180,19 @@ log_run() {  # source scene set res build status cpu est wall command
 # One build's run of one scene, set and resolution, logged and tabled.
 run() {  # source scene set res build est
     src=$1 sc=$2 opt=$3 res=$4 build=$5 est=$6
+    retry=
     case $(logged "$src" "$sc" "$opt" "$res" "$build" 6) in
     ""|notrun) ;;
+    skipped) retryable "$src" "$sc" "$opt" "$res" "$build" || return 0
+             retry=1 ;;
     *) return 0 ;;
     esac
     if [ "$build" = count ]; then bin=$RADCBIN/rpict; else bin=$RADBIN/rpict; fi
     view=$(scene_view "$src" "$sc") opts=$(options "$opt")
     oct=$(scene_oct "$src" "$sc")
     cmd="rpict $view -x $res -y $res $opts $oct"
-    if over_limit "$est" || { [ "$res" -lt 128 ] && over_limit "$(times4 "$est")"; }; then
+    if [ -z "$retry" ] && { over_limit "$est" ||
+                            { [ "$res" -lt 128 ] && over_limit "$(times4 "$est")"; }; }; then
         log_run "$src" "$sc" "$opt" "$res" "$build" skipped - "$est" - "$cmd"
         return 0
     fi
@@ -193,6 +207,7 @@ run() {  # source scene set res build est
               c = (e == "-") ? 1.5 * l : 1.2 * e + 10
               m = (r < 128) ? l * (r / 128) * (r / 128) : 1.5 * l
               printf "%d", (c > m) ? m + 1 : c }')
+    [ -n "$retry" ] && cap=$LIMIT
     row=$(sh "$here/runone.sh" "$bin" "$(scene_dir "$src")" "$oct" "$res" "$view" "$opts" "$cap")
     # A stock run under 2 s is mostly start-up and noise on a shared
     # machine: it is run three times and the least CPU kept.
