@@ -23,8 +23,8 @@
 # same scene and set at half the resolution (set c is probed at 32 and 64 for
 # that); a run estimated above LIMIT is skipped and logged with its
 # estimate.  A probe (under 128) is skipped when the run it is for would
-# be, and killed past LIMIT * (RES/128)^2.  Another run with no estimate
-# gets a CPU ceiling of 1.5 LIMIT.
+# be, and killed past LIMIT * (RES/128)^2.  Other runs are killed past
+# 1.5 LIMIT.
 # Re-running the script resumes: runs already in rpict-runs.tsv are kept.
 
 set -u
@@ -166,7 +166,8 @@ cheap_run() {  # runone row: done and under 2 CPU seconds
 
 # With RETRY set, a run at 128 that was skipped on a lower bound
 # only (">N", from a probe killed at its ceiling) is tried, killed past
-# LIMIT: set c's cost grows far less than four times per doubling.
+# LIMIT: set c's cost grows far less than four times per doubling.  So is
+# a run at 128 or more killed at a ceiling under LIMIT.
 retryable() {
     [ -n "${RETRY:-}" ] && [ "$4" -eq 128 ] || return 1
     case $(logged "$@" 8) in ">"*) ;; *) [ "$5" = stock ] || return 1 ;; esac
@@ -184,6 +185,9 @@ run() {  # source scene set res build est
     case $(logged "$src" "$sc" "$opt" "$res" "$build" 6) in
     ""|notrun) ;;
     skipped) retryable "$src" "$sc" "$opt" "$res" "$build" || return 0
+             retry=1 ;;
+    killed)  [ -n "${RETRY:-}" ] && [ "$res" -ge 128 ] && ! over_limit \
+                 "$(logged "$src" "$sc" "$opt" "$res" "$build" 7)" || return 0
              retry=1 ;;
     *) return 0 ;;
     esac
@@ -203,8 +207,10 @@ run() {  # source scene set res build est
     fi
     # A probe may cost no more than the 128 run it is for would allow:
     # ambient sampling makes set c cost far more than its pixels suggest.
+    # Other runs get 1.5 LIMIT: estimates may be low, and skipping already
+    # keeps the expected cost under LIMIT.
     cap=$(awk -v l="$LIMIT" -v e="$est" -v r="$res" 'BEGIN {
-              c = (e == "-") ? 1.5 * l : 1.2 * e + 10
+              c = (r < 128 && e != "-") ? 1.2 * e + 10 : 1.5 * l
               m = (r < 128) ? l * (r / 128) * (r / 128) : 1.5 * l
               printf "%d", (c > m) ? m + 1 : c }')
     [ -n "$retry" ] && cap=$LIMIT
