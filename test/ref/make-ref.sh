@@ -83,7 +83,7 @@ print(hashlib.sha256(d[d.index(b"\n\n") + 2:]).hexdigest())' "$1"
 # The five models: scene text from raycost, octree from real oconv, and
 # the check that raycost's own oconv writes the same octree.
 make_models() {
-    t=$OUT/models.tsv
+    t=$OUT/models.tsv.new  # renamed when complete: a reader never sees half
     printf 'model\trad_sha256\toct_sha256_after_header\toct_bytes\traycost_oconv_same\tview\n' >"$t"
     for m in $MODELS; do
         "$RAYCOST" model "$m" -o "$WORK/$m.rad" || exit 1
@@ -97,6 +97,7 @@ make_models() {
         n=$(wc -c <"$WORK/$m.oct" | tr -d ' ')
         printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$m" "$r" "$a" "$n" "$same" "$(cat "$WORK/$m.vf")" >>"$t"
     done
+    mv -f "$t" "$OUT/models.tsv"
 }
 
 describe_machine() {
