@@ -169,10 +169,17 @@ cheap_run() {  # runone row: done and under 2 CPU seconds
 # only (">N", from a probe killed at its ceiling) is tried, killed past
 # LIMIT: set c's cost grows far less than four times per doubling.  So is
 # a run at 128 or more killed at a ceiling under LIMIT.
+# A skipped stock run is tried once its counting run is made, under LIMIT.
 retryable() {
-    [ -n "${RETRY:-}" ] && [ "$4" -eq 128 ] || return 1
-    case $(logged "$@" 8) in ">"*) ;; *) [ "$5" = stock ] || return 1 ;; esac
-    [ "$5" = count ] || [ "$(logged "$1" "$2" "$3" "$4" count 6)" = done ]
+    [ -n "${RETRY:-}" ] || return 1
+    if [ "$5" = stock ]; then
+        [ "$(logged "$1" "$2" "$3" "$4" count 6)" = done ] &&
+            ! over_limit "$(logged "$1" "$2" "$3" "$4" count 7)"
+        return
+    fi
+    [ "$4" -eq 128 ] || return 1
+    case $(logged "$@" 8) in ">"*) return 0 ;; esac
+    return 1
 }
 
 log_run() {  # source scene set res build status cpu est wall command
