@@ -83,7 +83,7 @@ print(hashlib.sha256(d[d.index(b"\n\n") + 2:]).hexdigest())' "$1"
 # The five models: scene text from raycost, octree from real oconv, and
 # the check that raycost's own oconv writes the same octree.
 make_models() {
-    t=$OUT/models.tsv
+    t=$OUT/models.tsv.new  # renamed when complete: a reader never sees half
     printf 'model\trad_sha256\toct_sha256_after_header\toct_bytes\traycost_oconv_same\tview\n' >"$t"
     for m in $MODELS; do
         "$RAYCOST" model "$m" -o "$WORK/$m.rad" || exit 1
@@ -97,6 +97,7 @@ make_models() {
         n=$(wc -c <"$WORK/$m.oct" | tr -d ' ')
         printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$m" "$r" "$a" "$n" "$same" "$(cat "$WORK/$m.vf")" >>"$t"
     done
+    mv -f "$t" "$OUT/models.tsv"
 }
 
 describe_machine() {
@@ -168,10 +169,17 @@ cheap_run() {  # runone row: done and under 2 CPU seconds
 # only (">N", from a probe killed at its ceiling) is tried, killed past
 # LIMIT: set c's cost grows far less than four times per doubling.  So is
 # a run at 128 or more killed at a ceiling under LIMIT.
+# A skipped stock run is tried once its counting run is made, under LIMIT.
 retryable() {
-    [ -n "${RETRY:-}" ] && [ "$4" -eq 128 ] || return 1
-    case $(logged "$@" 8) in ">"*) ;; *) [ "$5" = stock ] || return 1 ;; esac
-    [ "$5" = count ] || [ "$(logged "$1" "$2" "$3" "$4" count 6)" = done ]
+    [ -n "${RETRY:-}" ] || return 1
+    if [ "$5" = stock ]; then
+        [ "$(logged "$1" "$2" "$3" "$4" count 6)" = done ] &&
+            ! over_limit "$(logged "$1" "$2" "$3" "$4" count 7)"
+        return
+    fi
+    [ "$4" -eq 128 ] || return 1
+    case $(logged "$@" 8) in ">"*) return 0 ;; esac
+    return 1
 }
 
 log_run() {  # source scene set res build status cpu est wall command
