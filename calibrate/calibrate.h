@@ -134,6 +134,7 @@ typedef struct CalRpictPred {
     double startup;                     /* start-up walks (any resolution) */
     double samples;                     /* pixel samples traced */
     double records;                     /* ambient records made */
+    double potentials;                  /* source samples direct() evaluates */
     double record_growth;               /* b of records ~ pixels^b */
     double pass_pixels[2];              /* the passes' sizes */
     int    exact;                       /* small render: traced, not predicted */
@@ -145,14 +146,15 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
 
 /* This machine's constants for rpict: CPU seconds = c0 + the rays of each
 ** kind times its c_kind (primary, shadow, diffuse, specular and
-** transmitted together) + c_cell*cells + c_test*tests + c_record*records,
+** transmitted together) + c_cell*cells + c_test*tests + c_record*records
+** + c_potential*potentials (source samples direct() evaluates),
 ** fitted on the user's
 ** own rpict (rpcalib.c), kept under "rpict_" keys of the calibration file. */
 typedef struct CalRpictFit {
     int    ok;
     char   renderer[256];               /* what `rpict -version` said */
     char   machine[256];
-    double c0, c_kind[4], c_cell, c_test, c_record;
+    double c0, c_kind[4], c_cell, c_test, c_record, c_potential;
     double loo_mape;                    /* leave-one-model-out error */
     int    nruns;
 } CalRpictFit;
@@ -168,7 +170,7 @@ int  cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err);
 ** others, appended to keep as "  \"key\": value,\n" lines. */
 void cal_keep_keys(const char *path, int rpict, RcBuf *keep);
 /* Weighted non-negative least squares: min sum w_i (A_i.x - y_i)^2, x >= 0;
-** A is n rows of p (p <= 8).  0, or -1 on bad sizes. */
+** A is n rows of p (p <= 10).  0, or -1 on bad sizes. */
 int  cal_nnls(const double *A, const double *y, const double *w, int n, int p, double *x);
 /* `raycost calibrate --rpict PROGRAM ...` (rpcalib.c). */
 int  cal_rpict_main(int argc, char **argv);

@@ -24,14 +24,14 @@
 #include <math.h>
 
 #define MAXRUNS  128
-#define NPARAM   8              /* c0, rays of 4 kinds, cells, tests, records */
+#define NPARAM   9              /* c0, rays of 4 kinds, cells, tests, records, potentials */
 
 typedef struct RpRun {
     char   model[64];
     char   opts[256];           /* the option set */
     int    xres, yres;
     double seconds;             /* measured CPU seconds */
-    double x[NPARAM];           /* 1, rays by kind (4), cells, tests, records */
+    double x[NPARAM];           /* 1, rays by kind (4), cells, tests, records, potentials */
     double rays;
     double pred;                /* the fit's seconds (leave-one-out) */
 } RpRun;
@@ -158,6 +158,7 @@ static int count_run(const TrcScene *ts, const TrcROpts *o, RpRun *r, RcErr *err
     r->x[5] = p.cells;
     r->x[6] = p.tests;
     r->x[7] = p.records;
+    r->x[8] = p.potentials;
     r->rays = p.total;
     return 0;
 }
@@ -365,6 +366,7 @@ static int fit(RpRun *runs, int n, CalRpictFit *f)
     f->c_cell = c[5];
     f->c_test = c[6];
     f->c_record = c[7];
+    f->c_potential = c[8];
     f->nruns = n;
     for (int i = 0; i < n; i++) {
         double cl[NPARAM];
@@ -391,8 +393,9 @@ static void print(const RpArgs *a, const RpRun *r, int n, const CalRpictFit *f, 
         printf(", \"c0\": %.6g, ", f->c0);
         for (int k = 0; k < 4; k++)
             printf("\"c_%s\": %.6g, ", cal_rpict_kind[k], f->c_kind[k]);
-        printf("\"c_cell\": %.6g, \"c_test\": %.6g, \"c_record\": %.6g, \"loo_mape\": %.4f, "
-               "\"saved\": ", f->c_cell, f->c_test, f->c_record, f->loo_mape);
+        printf("\"c_cell\": %.6g, \"c_test\": %.6g, \"c_record\": %.6g, \"c_potential\": %.6g, "
+               "\"loo_mape\": %.4f, \"saved\": ", f->c_cell, f->c_test, f->c_record,
+               f->c_potential, f->loo_mape);
         if (saved)
             rc_json_fquote(stdout, saved);
         else
@@ -412,8 +415,9 @@ static void print(const RpArgs *a, const RpRun *r, int n, const CalRpictFit *f, 
     }
     printf("rpict calibration: %s on %s, %d runs\n", f->renderer, f->machine, n);
     printf("  CPU s = %.4g + %.4g/primary + %.4g/shadow + %.4g/diffuse + %.4g/other ray\n"
-           "          + %.4g/cell + %.4g/test + %.4g/record\n", f->c0, f->c_kind[0], f->c_kind[1],
-           f->c_kind[2], f->c_kind[3], f->c_cell, f->c_test, f->c_record);
+           "          + %.4g/cell + %.4g/test + %.4g/record + %.4g/potential\n", f->c0,
+           f->c_kind[0], f->c_kind[1], f->c_kind[2], f->c_kind[3], f->c_cell, f->c_test,
+           f->c_record, f->c_potential);
     printf("  %-10s %-34s %9s %12s %9s %9s %7s\n", "model", "options", "size", "rays",
            "cpu s", "loo s", "error");
     for (int i = 0; i < n; i++)

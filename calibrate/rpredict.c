@@ -93,6 +93,7 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
         if (pass(ts, o, 1.0, &o2, &r2, err) < 0)
             return -1;
         add_scaled(p, &r2.cnt, 1.0);
+        p->potentials = (double)r2.potentials;
         p->records = (double)r2.amb_records;
         p->samples = (double)r2.samples;
         p->exact = 1;
@@ -124,6 +125,10 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
         add_scaled(p, &r2.cached, r2.amb_records > 0 ? rf / (double)r2.amb_records : 0.0);
         p->records = rf;
         p->samples = sf;
+        p->potentials = (double)(r2.potentials - r2.potentials_cached) *
+                        (r2.samples > 0 ? sf / (double)r2.samples : 0.0) +
+                        (double)r2.potentials_cached *
+                        (r2.amb_records > 0 ? rf / (double)r2.amb_records : 0.0);
         p->record_growth = r2.amb_records > 0 && rf > 0 ?
             log(rf / r2.amb_records) / log(pixels / ((double)o2.xres * o2.yres)) : 0;
         p->pass_pixels[0] = (double)o2.xres * o2.yres;

@@ -67,6 +67,7 @@ int cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err)
              rc_json_number(b.s, "rpict_c_cell", &f->c_cell) &&
              rc_json_number(b.s, "rpict_c_test", &f->c_test) &&
              rc_json_number(b.s, "rpict_c_record", &f->c_record);
+    if (rc_json_number(b.s, "rpict_c_potential", &v) && v >= 0) f->c_potential = v;
     if (rc_json_number(b.s, "rpict_loo_mape", &v)) f->loo_mape = v;
     if (rc_json_number(b.s, "rpict_runs", &v)) f->nruns = (int)v;
     json_string(b.s, "rpict_renderer", f->renderer, sizeof f->renderer);
@@ -118,9 +119,9 @@ int cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err)
     for (int k = 0; k < 4; k++)
         rc_buf_printf(&out, "  \"rpict_c_%s\": %.9g,\n", cal_rpict_kind[k], f->c_kind[k]);
     rc_buf_printf(&out, "  \"rpict_c_cell\": %.9g,\n  \"rpict_c_test\": %.9g,\n"
-                  "  \"rpict_c_record\": %.9g,\n  \"rpict_loo_mape\": %.4f,\n"
-                  "  \"rpict_runs\": %d\n}\n", f->c_cell, f->c_test, f->c_record,
-                  f->loo_mape, f->nruns);
+                  "  \"rpict_c_record\": %.9g,\n  \"rpict_c_potential\": %.9g,\n"
+                  "  \"rpict_loo_mape\": %.4f,\n  \"rpict_runs\": %d\n}\n", f->c_cell,
+                  f->c_test, f->c_record, f->c_potential, f->loo_mape, f->nruns);
     if (out.oom) {
         rc_buf_free(&out);
         return rc_fail(err, path, 0, "memory limit reached");
@@ -141,7 +142,8 @@ void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu,
     double e = f->loo_mape > 0.05 ? f->loo_mape : 0.05;
     double rays[4];
     cal_rpict_kind_rays(p, rays);
-    *cpu = f->c0 + f->c_cell * p->cells + f->c_test * p->tests + f->c_record * p->records;
+    *cpu = f->c0 + f->c_cell * p->cells + f->c_test * p->tests + f->c_record * p->records +
+           f->c_potential * p->potentials;
     for (int k = 0; k < 4; k++)
         *cpu += f->c_kind[k] * rays[k];
     range[0] = *cpu * (1 - e);

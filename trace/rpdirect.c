@@ -98,6 +98,9 @@ static int gather(TrcRP *rp, DirState *ds, RpRay *r, RpCoefFn coef, void *ctx)
     int n = 0;
     for (int si = 0; si < ds->nsrc; si++) {
         int k = trc_rsrc_samples(rp->src, si, r->w.rop, r->rweight, &rp->rng, tmp, MAXPART);
+        rp->npot += k;
+        if (rp->amb && rp->o.aa > 1e-6 && trc_amb_depth(rp->amb) > 0)
+            rp->npot_amb += k;
         if (grow(ds, n + k) < 0)
             return n;
         for (int j = 0; j < k; j++) {

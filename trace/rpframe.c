@@ -154,6 +154,8 @@ static int frame(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *co
     }
     res->cnt = rp->cnt;
     res->cached = rp->cnt_amb;
+    res->potentials = rp->npot;
+    res->potentials_cached = rp->npot_amb;
     if (keep) {
         *keep = rp->amb;
         rp->amb = NULL;

@@ -48,6 +48,9 @@ typedef struct TrcRP {
     TrcAmb         *amb;
     TrcRng          rng;
     TrcCounts       cnt;        /* every walk, by kind */
+    int64_t         npot, npot_amb; /* source samples whose potential direct()
+                                ** computed (no walk, but CPU), and of those
+                                ** the ones for cached hemispheres */
     TrcCounts       cnt_amb;    /* of those, the walks made for a cached
                                 ** hemisphere (they follow the records) */
     double          cube_org[3], cube_size;

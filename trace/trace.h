@@ -350,6 +350,8 @@ typedef struct TrcRPResult {
     int64_t   samples;          /* pixel samples traced */
     int64_t   amb_records;      /* ambient records made */
     int64_t   amb_lookups;      /* ambient cache lookups */
+    int64_t   potentials;       /* source samples evaluated by direct() (CPU, no walk) */
+    int64_t   potentials_cached;    /* of those, for new ambient records */
     int       nsources;         /* light sources, virtual ones included */
     double    wall, cpu;        /* seconds */
 } TrcRPResult;
