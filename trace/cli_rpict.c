@@ -15,6 +15,7 @@ static const char usage_text[] =
 "usage: raycost trace [rpict options] [-s seed] [-q] [--json] [-o out.hdr]\n"
 "                     [--cost-image cost.png] scene.oct|scene.rad\n"
 "       raycost trace --mini ...   (the mini tracer: raycost trace --mini -h)\n"
+"       raycost trace --rtrace ... (rays as rtrace traces them: --rtrace -h)\n"
 "\n"
 "Traces the rays Radiance's rpict would trace for the same command line and\n"
 "counts them by kind (primary, shadow, diffuse = ambient, specular,\n"
@@ -228,6 +229,8 @@ int cmd_trace_main(int argc, char **argv)
     for (int i = 1; i < argc; i++)
         if (!strcmp(argv[i], "--mini"))
             return trc_mini_main(argc, argv);
+        else if (!strcmp(argv[i], "--rtrace"))
+            return trc_rtrace_main(argc, argv);     /* cli_rtrace.c */
     for (int i = 1; i < argc; i++)
         if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
             fputs(usage_text, stdout);

@@ -67,7 +67,7 @@ static void pixel(void *ctx, int x, int y, float col[3], float *z)
         f->cost[(size_t)(f->yres - 1 - y) * f->xres + x] += (float)rp->pixcost_acc;
 }
 
-static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
+int rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
 {
     const OctTree *t;
     memset(rp, 0, sizeof *rp);
@@ -90,7 +90,7 @@ static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
     return 0;
 }
 
-static void teardown(TrcRP *rp)
+void rp_teardown(TrcRP *rp)
 {
     rp_direct_free(rp);
     trc_amb_free(rp->amb);
@@ -107,7 +107,7 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
     memset(img, 0, sizeof *img);
     if (!rp)
         return rc_fail(err, NULL, 0, "out of memory");
-    if (setup(rp, ts, o, err) < 0)
+    if (rp_setup(rp, ts, o, err) < 0)
         goto done;
     res->startup = rp->cnt;
     res->nsources = trc_rsrc_count(rp->src);
@@ -140,7 +140,7 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
     res->cached = rp->cnt_amb;
     rc = 0;
 done:
-    teardown(rp);
+    rp_teardown(rp);
     rc_free(rp);
     res->wall = now(CLOCK_MONOTONIC) - w0;
     res->cpu = now(CLOCK_PROCESS_CPUTIME_ID) - c0;

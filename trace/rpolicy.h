@@ -97,6 +97,12 @@ void rp_direct_free(TrcRP *rp);
 ** back != 0 for the far side (diffuse transmission), n then pointing there. */
 void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3], int back);
 
+/* rpframe.c: a render's state made (start-up rays traced: shadow-cache
+** seeds, virtual-source pretest; the ambient cache opened) and freed;
+** shared by rpict's frame and rtrace's ray list (rtframe.c). */
+int  rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err);
+void rp_teardown(TrcRP *rp);
+
 static inline double rp_smax(const double c[3])
 { return c[0] > c[1] ? (c[0] > c[2] ? c[0] : c[2]) : (c[1] > c[2] ? c[1] : c[2]); }
 static inline double rp_lum(const double c[3])

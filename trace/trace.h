@@ -398,4 +398,45 @@ void trc_cost_scale_json(RcBuf *b, const TrcCostScale *s);
 /* An uncompressed PNG of w x h RGB bytes. */
 int  trc_png_write_rgb8(const unsigned char *rgb, int w, int h, FILE *fp);
 
+/* ==== rays as rtrace traces them (rtframe.c, rtinput.c) ================== */
+
+/* rtrace's own options, beside TrcROpts (spec rpict.md §11.1). */
+typedef struct TrcRTOpts {
+    char    inform;                 /* -f?: input 'a' (text), 'f' float, 'd' double */
+    int     castonly;               /* no output needs a value (-o of o d c L p N s
+                                    ** w m M ~ only): one walk a ray, no start-up */
+    int     lim_dist;               /* -ld: the direction's length limits the ray */
+    int     xres, yres;             /* -x -y: stop after x*y rays (y if x <= 1) */
+} TrcRTOpts;
+
+void trc_rtopts_default(TrcRTOpts *r);
+/* An rtrace-only option at argv[0] (-o -f -x -y -ld -h): words consumed, 0
+** if not one, -1 on a bad value.  Try it before trc_ropts_option. */
+int  trc_rtopts_option(TrcRTOpts *r, int argc, char **argv, RcErr *err);
+/* Any rtrace option at argv[0], into rt or o: words consumed, 0 if none,
+** -1 on a bad value. */
+int  trc_rtrace_option(TrcROpts *o, TrcRTOpts *rt, int argc, char **argv, RcErr *err);
+/* After parsing: -I and -i need a value output, as rtrace says. */
+int  trc_rtopts_finish(const TrcRTOpts *r, const TrcROpts *o, RcErr *err);
+/* The next input ray in format fmt: 1 with org and dir (as read, not
+** normalised), 0 at the end, -1 on bad input (*line counts text lines
+** or, for binary input, rays). */
+int  trc_rt_read(FILE *fp, char fmt, double org[3], double dir[3], long *line,
+                 const char *name, RcErr *err);
+
+/* One rtrace process: its start-up rays, then one ambient cache and one
+** set of shadow caches shared by every input ray, in input order. */
+typedef struct TrcRT TrcRT;
+
+TrcRT *trc_rt_new(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt, RcErr *err);
+/* One input ray (dir as read; a zero dir is a flush: no ray).  Returns
+** the cells plus tests of the walks it caused. */
+double trc_rt_ray(TrcRT *rt, const double org[3], const double dir[3]);
+/* The counts so far (samples = input rays traced, start-up included in cnt). */
+void   trc_rt_result(const TrcRT *rt, TrcRPResult *res);
+/* Closes the ambient file (-af); frees.  0, or -1 with err. */
+int    trc_rt_free(TrcRT *rt, RcErr *err);
+/* `raycost trace --rtrace ...` (cli_rtrace.c). */
+int    trc_rtrace_main(int argc, char **argv);
+
 #endif

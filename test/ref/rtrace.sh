@@ -1,0 +1,83 @@
+#!/bin/sh
+# rtrace.sh — reference counts for `raycost trace --rtrace`: sensor grids
+# on fixture scenes traced by a counting build of Radiance's rtrace.
+#
+#   RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin test/ref/rtrace.sh [grids|counts|all]
+#
+# grids:  writes test/data/rtrace/<scene>.pts (ox oy oz dx dy dz, one line a
+#         point) from fixed rules (awk only, except terrain: its ground
+#         height comes from the stock rtrace -op straight down) and
+#         test/data/rtrace/<scene>.view.pts (vwrays of views.txt's view);
+# counts: runs every case of CASES below with the counting rtrace and writes
+#         test/data/ref/rtrace-counts.tsv: case, scene, options, input, then
+#         RCOUNT's calls cells fullcells tests and calls by kind.
+# Run from the top of the worktree; FIXTURES defaults to ../shared/fixtures.
+set -eu
+FIX=${FIXTURES:-../shared/fixtures}
+: "${RADBIN:?set RADBIN to the stock Radiance bin folder}"
+: "${RADCBIN:?set RADCBIN to the counting Radiance bin folder}"
+export RAYPATH=".:${RADBIN%/bin}/lib"
+OUT=test/data/rtrace
+TSV=test/data/ref/rtrace-counts.tsv
+what=${1:-all}
+
+# grid X0 X1 NX Y0 Y1 NY Z: an NX x NY grid of points at height Z facing up
+grid() {
+    awk -v x0="$1" -v x1="$2" -v nx="$3" -v y0="$4" -v y1="$5" -v ny="$6" -v z="$7" 'BEGIN {
+        for (j = 0; j < ny; j++) for (i = 0; i < nx; i++)
+            printf "%.4f %.4f %.4f 0 0 1\n", x0 + (x1 - x0) * (i + .5) / nx,
+                   y0 + (y1 - y0) * (j + .5) / ny, z }'
+}
+
+make_grids() {
+    mkdir -p $OUT
+    grid 0 24 48 0 18.29 36 0.8 > $OUT/office.pts          # desk height, 1 728 points
+    grid -4 8 40 -4 5 30 0.8 > $OUT/cmds.pts                # table height, 1 200 points
+    grid -11.5 11.5 46 -11.5 11.5 46 -0.4 > $OUT/balls.pts  # 0.1 above the ground, 2 116
+    # terrain: 0.1 above the height field, found by a ray straight down
+    grid -9.9 9.9 45 -9.9 9.9 45 10 | awk '{print $1, $2, $3, 0, 0, -1}' |
+        "$RADBIN/rtrace" -h -op "$FIX/octrees/terrain.oct" |
+        awk '{printf "%.4f %.4f %.4f 0 0 1\n", $1, $2, $3 + 0.1}' > $OUT/terrain.pts   # 2 025
+    for s in office cmds balls terrain; do
+        v=$(awk -v s=$s '$1 == s { $1 = ""; print }' "$FIX/views.txt")
+        "$RADBIN/vwrays" $v -x 48 -y 48 | awk '{ printf "%.6g %.6g %.6g %.6g %.6g %.6g\n", $1, $2, $3, $4, $5, $6 }' > $OUT/$s.view.pts
+    done
+}
+
+HB="-ab 2 -ad 1000 -as 128 -ar 300 -aa 0.1 -lr 4 -lw 0.05 -dt 0.5 -dc 0.25 -ds 0.5 -dp 64 -dr 0 -st 0.85"
+# case name | rtrace options | input (grid or view)
+CASES="I0|-I -ab 0|pts
+I1|-I -ab 1|pts
+I2|-I -ab 2 -ad 512 -as 128|pts
+hb|-I $HB|pts
+v0|-ab 0|view.pts
+v1|-ab 1 -ad 256 -as 64|view.pts"
+
+# the numbers of the RCOUNT line matching $1 ("name= N name= N ..."), tab-separated
+counts() {
+    awk -v re="$1" '$0 ~ re { s = ""; for (i = 2; i <= NF; i += 2) s = s (s == "" ? "" : "\t") $(i + 1); print s }' "$2"
+}
+
+run_counts() {
+    printf 'case\tscene\toptions\tinput\tcalls\tcells\tfullcells\ttests\tprimary\tshadow\tambient\tspecular\ttrans\tother\tseconds\n' > $TSV
+    for s in ${SCENES:-office cmds balls terrain}; do
+        echo "$CASES" | while IFS='|' read -r name opts input; do
+            t0=$(date +%s.%N)
+            # -n 1 and one ambient cache per run (no -af): what raycost traces
+            "$RADCBIN/rtrace" -h $opts "$FIX/octrees/$s.oct" < $OUT/$s.$input > /dev/null 2> /tmp/rtrace-ref.$$
+            t1=$(date +%s.%N)
+            c=$(counts '^RCOUNT calls' /tmp/rtrace-ref.$$)
+            k=$(counts '^RCOUNT_KIND' /tmp/rtrace-ref.$$)
+            printf '%s\t%s\t%s\t%s\t%s\t%s\t%.1f\n' "$name" "$s" "$opts" "$input" "$c" "$k" \
+                "$(echo "$t1 - $t0" | bc)" | tee -a $TSV
+        done
+    done
+    rm -f /tmp/rtrace-ref.$$
+}
+
+case $what in
+grids) make_grids ;;
+counts) run_counts ;;
+all) make_grids; run_counts ;;
+*) echo "usage: rtrace.sh [grids|counts|all]" >&2; exit 2 ;;
+esac

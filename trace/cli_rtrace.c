@@ -1,0 +1,233 @@
+/*
+** cli_rtrace.c — `raycost trace --rtrace [rtrace options] scene.oct < rays`:
+** traces the rays Radiance's rtrace would trace for the same input, in
+** order, with one ambient cache for the whole run, and reports them by kind
+** as `raycost trace` does for rpict.
+*/
+#include "trace/trace.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char usage_text[] =
+"usage: raycost trace --rtrace [rtrace options] [-s seed] [-q] [--json]\n"
+"                     [--points FILE] scene.oct|scene.rad [< rays]\n"
+"\n"
+"Traces the rays Radiance's rtrace would trace for the input rays (one\n"
+"'ox oy oz dx dy dz' a line, or binary with -ff/-fd; from --points FILE or\n"
+"the standard input) and counts them by kind (primary, shadow, diffuse =\n"
+"ambient, specular, transmitted) with the cells and tests each walk costs.\n"
+"One ambient cache and one set of shadow caches serve the whole run, as in\n"
+"one rtrace process.  rtrace's options and defaults:\n"
+"  direct -dt .03 -dc .75 -dj 0 -ds .2 -dr 2 -dp 512 -dv+\n"
+"  ambient -ab 0 -aa .1 -ar 256 -ad 1024 -as 512 -av 0 0 0 -aw 0 -af file\n"
+"  rays   -lr -10 -lw 1e-4 -st .15 -ss 1 -i- -I- -u+ -bv+ -ld- -me/-ma/-mg/-ms\n"
+"  input  -fa -ff -fd   -x N -y N (stop after N x N rays)\n"
+"  -I  irradiance at each point (no walk for the input ray: one direct and\n"
+"      one ambient computation for a Lambertian surface facing it)\n"
+"  -o  only o d c L p N s w m M ~ outputs: rtrace only casts (one walk a ray)\n"
+"Options that change no ray (-h -n -e -w -P ...) are accepted and ignored.\n"
+"raycost's own:\n"
+"  -s N   random seed (default 1)     -q  no warnings     --json  one JSON object\n"
+"  --points FILE  read the rays from FILE instead of the standard input\n";
+
+typedef struct Cli {
+    TrcROpts    o;
+    TrcRTOpts   rt;
+    const char *scene, *points;
+    int         json;
+} Cli;
+
+static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
+{
+    const char *a = argv[*i];
+    if (!strcmp(a, "--json")) {
+        c->json = 1;
+    } else if (!strcmp(a, "--rtrace")) {
+        /* the mode: already chosen */
+    } else if (!strcmp(a, "-q")) {
+        rc_set_warnings(0);
+    } else if (!strcmp(a, "-s")) {
+        int v;
+        if (rc_int_option("-s", *i + 1 < argc ? argv[*i + 1] : NULL, 0, 2147483647, &v, err) < 0)
+            return -1;
+        c->o.seed = (uint64_t)v;
+        ++*i;
+    } else if (!strcmp(a, "--points")) {
+        if (*i + 1 >= argc)
+            return rc_fail(err, NULL, 0, "--points needs a file name");
+        c->points = argv[++*i];
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+static int parse(Cli *c, int argc, char **argv, RcErr *err)
+{
+    memset(c, 0, sizeof *c);
+    trc_ropts_default(&c->o, TRC_RTRACE);
+    trc_rtopts_default(&c->rt);
+    for (int i = 1; i < argc; i++) {
+        int k;
+        if (argv[i][0] != '-' || !argv[i][1]) {
+            if (c->scene)
+                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", c->scene, argv[i]);
+            c->scene = argv[i];
+            continue;
+        }
+        if ((k = own_option(c, argc, argv, &i, err)) < 0)
+            return -1;
+        if (k > 0)
+            continue;
+        if ((k = trc_rtrace_option(&c->o, &c->rt, argc - i, argv + i, err)) < 0)
+            return -1;
+        if (k == 0)
+            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
+        i += k - 1;
+    }
+    if (!c->scene)
+        return rc_fail(err, NULL, 0, "no scene given (try -h)");
+    if (trc_rtopts_finish(&c->rt, &c->o, err) < 0)
+        return -1;
+    return trc_ropts_finish(&c->o, err);
+}
+
+static double per(int64_t a, int64_t n) { return n ? (double)a / (double)n : 0.0; }
+
+static void sum(const TrcCounts *c, TrcKindCount *all)
+{
+    memset(all, 0, sizeof *all);
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        all->rays += c->k[k].rays;
+        all->cells += c->k[k].cells;
+        all->fullcells += c->k[k].fullcells;
+        all->tests += c->k[k].tests;
+    }
+}
+
+static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r)
+{
+    TrcKindCount all, st;
+    sum(&r->cnt, &all);
+    sum(&r->startup, &st);
+    fprintf(fp, "{\"scene\": ");
+    rc_json_fquote(fp, c->scene);
+    fprintf(fp, ", \"renderer\": \"rtrace\", \"mode\": \"%s\", \"seed\": %llu, \"sources\": %d,\n"
+            " \"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, \"tests\": %lld, "
+            "\"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f,\n"
+            " \"startup_rays\": %lld, \"input_rays\": %lld, \"ambient_records\": %lld, "
+            "\"ambient_lookups\": %lld, \"seconds\": %.6f, \"cpu_seconds\": %.6f,\n \"by_kind\": {",
+            c->rt.castonly ? "cast" : c->o.irrad_point ? "irradiance" : "radiance",
+            (unsigned long long)c->o.seed, r->nsources,
+            (long long)all.rays, (long long)all.cells, (long long)all.fullcells,
+            (long long)all.tests, per(all.cells, all.rays), per(all.tests, all.rays),
+            (long long)st.rays, (long long)r->samples, (long long)r->amb_records,
+            (long long)r->amb_lookups, r->wall, r->cpu);
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        const TrcKindCount *q = &r->cnt.k[k];
+        fprintf(fp, "%s\n  \"%s\": {\"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, "
+                "\"tests\": %lld, \"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f}",
+                k ? "," : "", trc_kind_name[k], (long long)q->rays, (long long)q->cells,
+                (long long)q->fullcells, (long long)q->tests, per(q->cells, q->rays),
+                per(q->tests, q->rays));
+    }
+    fprintf(fp, "}}\n");
+}
+
+static void report_text(FILE *fp, const Cli *c, const TrcRPResult *r)
+{
+    TrcKindCount all, st;
+    sum(&r->cnt, &all);
+    sum(&r->startup, &st);
+    fprintf(fp, "raycost trace: %s as rtrace traces %lld input ray%s (%s), %d light source%s\n",
+            c->scene, (long long)r->samples, r->samples == 1 ? "" : "s",
+            c->rt.castonly ? "cast only" : c->o.irrad_point ? "irradiance, -I" : "radiance",
+            r->nsources, r->nsources == 1 ? "" : "s");
+    fprintf(fp, "  %-12s %12s %10s %10s\n", "rays", "count", "cells/ray", "tests/ray");
+    for (int k = 0; k < TRC_NKINDS; k++)
+        fprintf(fp, "  %-12s %12lld %10.3f %10.3f\n", trc_kind_name[k],
+                (long long)r->cnt.k[k].rays, per(r->cnt.k[k].cells, r->cnt.k[k].rays),
+                per(r->cnt.k[k].tests, r->cnt.k[k].rays));
+    fprintf(fp, "  %-12s %12lld %10.3f %10.3f\n", "all", (long long)all.rays,
+            per(all.cells, all.rays), per(all.tests, all.rays));
+    fprintf(fp, "  %lld start-up rays (shadow caches, virtual-source pretest)\n",
+            (long long)st.rays);
+    fprintf(fp, "  ambient cache: %lld records made, %lld lookups\n",
+            (long long)r->amb_records, (long long)r->amb_lookups);
+    fprintf(fp, "  %.3f s wall, %.3f s cpu\n", r->wall, r->cpu);
+}
+
+/* rtrace's ray count limit: -x X -y Y rays, or Y when X <= 1 (0: none). */
+static long ray_limit(const TrcRTOpts *rt)
+{
+    return rt->xres > 1 ? (long)rt->xres * rt->yres : rt->yres;
+}
+
+static int trace_input(TrcRT *rt, const Cli *c, FILE *fp, const char *name, RcErr *err)
+{
+    double org[3], dir[3];
+    long line = 1, left = ray_limit(&c->rt);
+    int k;
+    while ((k = trc_rt_read(fp, c->rt.inform, org, dir, &line, name, err)) > 0) {
+        trc_rt_ray(rt, org, dir);
+        if (left > 0 && !--left)
+            break;
+    }
+    return k < 0 ? -1 : 0;
+}
+
+static int run(const Cli *c, RcErr *err)
+{
+    TrcScene *ts = NULL;
+    TrcRT *rt = NULL;
+    TrcRPResult res;
+    FILE *fp = stdin;
+    int rc = -1;
+    OctTree *t = NULL;
+    if (c->points && !(fp = fopen(c->points, c->rt.inform == 'a' ? "r" : "rb")))
+        return rc_fail(err, c->points, 0, "cannot open the points");
+    if (!(t = trc_load_octree(c->scene, err)))
+        goto done;
+    if (!(ts = trc_scene_new(t, err)) || !(rt = trc_rt_new(ts, &c->o, &c->rt, err)))
+        goto done;
+    if (trace_input(rt, c, fp, c->points ? c->points : "<stdin>", err) < 0)
+        goto done;
+    trc_rt_result(rt, &res);
+    rc = trc_rt_free(rt, err);
+    rt = NULL;
+    if (rc < 0)
+        goto done;
+    if (c->json)
+        report_json(stdout, c, &res);
+    else
+        report_text(stdout, c, &res);
+done:
+    if (rt) {
+        RcErr e2 = { 0 };
+        trc_rt_free(rt, &e2);
+    }
+    if (fp != stdin)
+        fclose(fp);
+    trc_scene_free(ts);
+    oct_free(t);
+    return rc;
+}
+
+int trc_rtrace_main(int argc, char **argv)
+{
+    Cli c;
+    RcErr err = { 0 };
+    char buf[2048];
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
+            fputs(usage_text, stdout);
+            return 0;
+        }
+    if (parse(&c, argc, argv, &err) < 0 || run(&c, &err) < 0) {
+        fprintf(stderr, "raycost trace: %s\n", rc_err_text(&err, buf, sizeof buf));
+        return 1;
+    }
+    return 0;
+}
