@@ -170,4 +170,13 @@ int  cal_rpict_main(int argc, char **argv);
 /* The predicted CPU seconds and a range from the fit's error. */
 void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu, double range[2]);
 
+/* ---- predicting an rtrace job (rtpredict.c) ------------------------------ */
+
+/* An rtrace run over n input rays (6 numbers each: origin, direction;
+** flushes removed) predicted from two evenly spread samples of them, in
+** CalRpictPred's terms (samples = input rays, pass_pixels = the samples'
+** sizes, record_growth = b of records ~ rays^b); traced whole when small. */
+int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
+                       const double *rays, long n, CalRpictPred *p, RcErr *err);
+
 #endif

@@ -272,6 +272,11 @@ int cmd_estimate_main(int argc, char **argv)
         fprintf(stderr, "raycost estimate: memory limit reached\n");
         return 1;
     }
+    for (int i = 1; i < argc; i++)         /* an rtrace job: its own command */
+        if (!strcmp(argv[i], "--rtrace")) {
+            rc_free(a.inputs);
+            return est_rtrace_main(argc, argv);
+        }
     for (int i = 1; i < argc; i++)         /* before parsing: it changes the options */
         if (!strcmp(argv[i], "--mini"))
             a.render.mini = 1;

@@ -45,4 +45,7 @@ int  est_rpict_predict(EstRenderOpts *o, OctTree *t, const char *calib, RcErr *e
 void est_rpict_text(FILE *fp, const EstRenderOpts *o);
 void est_rpict_json(RcBuf *b, const EstRenderOpts *o);
 
+/* `raycost estimate --rtrace ...`: an rtrace job predicted (cli_rtrace.c). */
+int  est_rtrace_main(int argc, char **argv);
+
 #endif

@@ -1,0 +1,247 @@
+/*
+** cli_rtrace.c — `raycost estimate --rtrace [rtrace options] scene.oct
+** [--points FILE | < rays]`: the rays by kind, ambient records, cells and
+** tests per ray of the rtrace job those options and rays make, predicted
+** from two samples of the rays (calibrate/rtpredict.c), and its CPU time
+** from this machine's rpict calibration: rtrace and rpict share the ray
+** code, so a walk, a cell, a test and a record cost the same in both.
+*/
+#include "estimate/render.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define MAXRAYS 50000000L       /* input rays held in memory at most */
+
+static const char usage_text[] =
+"usage: raycost estimate --rtrace [rtrace options] [-c calib.json] [--json] [-q]\n"
+"                        [-s seed] [--points FILE] scene.oct|scene.rad [< rays]\n"
+"\n"
+"Predicts the rays (by kind), ambient records, cells and tests per ray of\n"
+"`rtrace [options] scene.oct < rays` (one process: one ambient cache for all\n"
+"the rays), from two evenly spread samples of the rays traced with\n"
+"rtrace's ray policy; and its CPU seconds when the calibration file has\n"
+"rpict constants (raycost calibrate --rpict rpict).  rtrace's options as\n"
+"for `raycost trace --rtrace -h`; -I for sensor grids.\n";
+
+static const char *const kind_name[TRC_NKINDS] = {
+    "primary", "shadow", "diffuse", "specular", "transmitted"
+};
+
+typedef struct Args {
+    TrcROpts    o;
+    TrcRTOpts   rt;
+    const char *scene, *points, *calib;
+    int         json;
+} Args;
+
+static int own_option(Args *a, int argc, char **argv, int *i, RcErr *err)
+{
+    const char *s = argv[*i];
+    if (!strcmp(s, "--json")) {
+        a->json = 1;
+    } else if (!strcmp(s, "--rtrace")) {
+        /* the mode */
+    } else if (!strcmp(s, "-q")) {
+        rc_set_warnings(0);
+    } else if (!strcmp(s, "-s")) {
+        int v;
+        if (rc_int_option("-s", *i + 1 < argc ? argv[*i + 1] : NULL, 0, 2147483647, &v, err) < 0)
+            return -1;
+        a->o.seed = (uint64_t)v;
+        ++*i;
+    } else if (!strcmp(s, "--points") || !strcmp(s, "-c")) {
+        if (*i + 1 >= argc)
+            return rc_fail(err, NULL, 0, "%s needs a file name", s);
+        *(!strcmp(s, "-c") ? &a->calib : &a->points) = argv[++*i];
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+static int parse(Args *a, int argc, char **argv, RcErr *err)
+{
+    memset(a, 0, sizeof *a);
+    trc_ropts_default(&a->o, TRC_RTRACE);
+    trc_rtopts_default(&a->rt);
+    for (int i = 1; i < argc; i++) {
+        int k;
+        if (argv[i][0] != '-' || !argv[i][1]) {
+            if (a->scene)
+                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", a->scene, argv[i]);
+            a->scene = argv[i];
+            continue;
+        }
+        if ((k = own_option(a, argc, argv, &i, err)) < 0)
+            return -1;
+        if (k > 0)
+            continue;
+        if ((k = trc_rtrace_option(&a->o, &a->rt, argc - i, argv + i, err)) < 0)
+            return -1;
+        if (k == 0)
+            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
+        i += k - 1;
+    }
+    if (!a->scene)
+        return rc_fail(err, NULL, 0, "no scene given (try -h)");
+    if (trc_rtopts_finish(&a->rt, &a->o, err) < 0)
+        return -1;
+    return trc_ropts_finish(&a->o, err);
+}
+
+/* All input rays (flushes dropped, -x/-y's limit kept) into *out. */
+static long read_rays(const Args *a, FILE *fp, const char *name, double **out, RcErr *err)
+{
+    double *v = NULL, org[3], dir[3];
+    long n = 0, cap = 0, line = 1, left;
+    int k;
+    left = a->rt.xres > 1 ? (long)a->rt.xres * a->rt.yres : a->rt.yres;
+    while ((k = trc_rt_read(fp, a->rt.inform, org, dir, &line, name, err)) > 0) {
+        if (rc_dot(dir, dir) > 0.0) {
+            if (n >= MAXRAYS) {
+                rc_free(v);
+                return rc_fail(err, name, 0, "more than %ld input rays", MAXRAYS);
+            }
+            if (n == cap) {
+                cap = cap ? 2 * cap : 4096;
+                double *g = rc_alloc((size_t)cap * 6 * sizeof *g);
+                if (!g) {
+                    rc_free(v);
+                    return rc_fail(err, name, 0, "out of memory for %ld rays", cap);
+                }
+                if (v)
+                    memcpy(g, v, (size_t)n * 6 * sizeof *g);
+                rc_free(v);
+                v = g;
+            }
+            memcpy(v + 6 * n, org, sizeof org);
+            memcpy(v + 6 * n + 3, dir, sizeof dir);
+            n++;
+        }
+        if (left > 0 && !--left)
+            break;
+    }
+    if (k < 0) {
+        rc_free(v);
+        return -1;
+    }
+    *out = v;
+    return n;
+}
+
+static double per(double a, double n) { return n > 0 ? a / n : 0.0; }
+
+static void report_json(FILE *fp, const Args *a, const CalRpictPred *p, const CalRpictFit *f,
+                        double cpu, const double range[2])
+{
+    fprintf(fp, "{\"scene\": ");
+    rc_json_fquote(fp, a->scene);
+    fprintf(fp, ",\n  \"render\": {\"renderer\": \"rtrace\", \"mode\": \"%s\", \"input_rays\": %.0f, "
+            "\"sources\": %d, \"rays\": %.6g, \"rays_by_kind\": {",
+            a->rt.castonly ? "cast" : a->o.irrad_point ? "irradiance" : "radiance",
+            p->samples, p->nsources, p->total);
+    for (int k = 0; k < TRC_NKINDS; k++)
+        fprintf(fp, "%s\"%s\": %.6g", k ? ", " : "", kind_name[k], p->rays[k]);
+    fprintf(fp, "}, \"startup_rays\": %.6g, \"ambient_records\": %.6g, \"record_growth\": %.4g, "
+            "\"samples\": [%.0f, %.0f], \"cells_per_ray\": %.6g, \"tests_per_ray\": %.6g, "
+            "\"exact\": %s, \"estimate_seconds\": %.6g, \"calibrated\": %s",
+            p->startup, p->records, p->record_growth, p->pass_pixels[0], p->pass_pixels[1],
+            per(p->cells, p->total), per(p->tests, p->total), p->exact ? "true" : "false",
+            p->estimate_seconds, f->ok ? "true" : "false");
+    if (f->ok) {
+        fprintf(fp, ", \"cpu_seconds\": %.6g, \"cpu_seconds_range\": [%.6g, %.6g], "
+                "\"core_hours\": %.6g, \"calibration\": {\"renderer\": ", cpu, range[0], range[1],
+                cpu / 3600);
+        rc_json_fquote(fp, f->renderer);
+        fprintf(fp, ", \"machine\": ");
+        rc_json_fquote(fp, f->machine);
+        fprintf(fp, ", \"from\": \"rpict\", \"loo_mape\": %.4g}", f->loo_mape);
+    }
+    fprintf(fp, "}\n}\n");
+}
+
+static void report_text(FILE *fp, const Args *a, const CalRpictPred *p, const CalRpictFit *f,
+                        double cpu, const double range[2], const char *fitpath)
+{
+    fprintf(fp, "render prediction: rtrace over %.0f input rays of %s (%s; -ab %d -aa %g "
+            "-ad %d -as %d -dt %g -ds %g)\n", p->samples, a->scene,
+            a->rt.castonly ? "cast only" : a->o.irrad_point ? "irradiance, -I" : "radiance",
+            a->o.ab, a->o.aa, a->o.ad, a->o.as, a->o.dt, a->o.ds);
+    fprintf(fp, "  light sources      %d (virtual ones included)\n", p->nsources);
+    for (int k = 0; k < TRC_NKINDS; k++)
+        fprintf(fp, "  %-18s %14.0f\n", kind_name[k], p->rays[k]);
+    fprintf(fp, "  %-18s %14.0f  (%.0f start-up)\n", "all rays", p->total, p->startup);
+    fprintf(fp, "  per ray            %.3f cells, %.3f tests\n", per(p->cells, p->total),
+            per(p->tests, p->total));
+    fprintf(fp, "  ambient records    %.0f", p->records);
+    if (!p->exact && a->o.ab > 0 && a->o.aa > 1e-6)
+        fprintf(fp, " (records ~ rays^%.2f, from samples of %.0f and %.0f rays)",
+                p->record_growth, p->pass_pixels[0], p->pass_pixels[1]);
+    fprintf(fp, "%s\n", p->exact ? " (all rays traced: exact for raycost)" : "");
+    if (f->ok)
+        fprintf(fp, "  time               %.4g s CPU (range %.3g..%.3g s), from the rpict "
+                "calibration of %s (%s)\n", cpu, range[0], range[1], f->renderer, f->machine);
+    else
+        fprintf(fp, "  time               unknown: no rpict calibration in %s (run "
+                "'raycost calibrate --rpict rpict')\n", fitpath);
+    fprintf(fp, "  this estimate took %.3g s\n", p->estimate_seconds);
+}
+
+static int run(const Args *a, RcErr *err)
+{
+    FILE *fp = stdin;
+    double *rays = NULL, cpu = 0, range[2] = { 0, 0 };
+    long n;
+    OctTree *t = NULL;
+    TrcScene *ts = NULL;
+    CalRpictPred p;
+    CalRpictFit f;
+    char fitpath[1024];
+    int rc = -1;
+    if (a->calib)
+        snprintf(fitpath, sizeof fitpath, "%s", a->calib);
+    else
+        cal_default_path(fitpath, sizeof fitpath);
+    memset(&f, 0, sizeof f);
+    if (cal_rpict_load(fitpath, &f, err) < 0)
+        return -1;
+    if (a->points && !(fp = fopen(a->points, a->rt.inform == 'a' ? "r" : "rb")))
+        return rc_fail(err, a->points, 0, "cannot open the points");
+    n = read_rays(a, fp, a->points ? a->points : "<stdin>", &rays, err);
+    if (fp != stdin)
+        fclose(fp);
+    if (n < 0)
+        return -1;
+    if ((t = trc_load_octree(a->scene, err)) && (ts = trc_scene_new(t, err)) &&
+        cal_rtrace_predict(ts, &a->o, &a->rt, rays, n, &p, err) == 0) {
+        if (f.ok)
+            cal_rpict_seconds(&f, &p, &cpu, range);
+        if (a->json)
+            report_json(stdout, a, &p, &f, cpu, range);
+        else
+            report_text(stdout, a, &p, &f, cpu, range, fitpath);
+        rc = 0;
+    }
+    rc_free(rays);
+    trc_scene_free(ts);
+    oct_free(t);
+    return rc;
+}
+
+int est_rtrace_main(int argc, char **argv)
+{
+    Args a;
+    RcErr err = { 0 };
+    char buf[2048];
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
+            fputs(usage_text, stdout);
+            return 0;
+        }
+    if (parse(&a, argc, argv, &err) < 0 || run(&a, &err) < 0) {
+        fprintf(stderr, "raycost estimate: %s\n", rc_err_text(&err, buf, sizeof buf));
+        return 1;
+    }
+    return 0;
+}

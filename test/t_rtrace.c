@@ -1,0 +1,291 @@
+/*
+** t_rtrace.c — rtrace's rays against a counting build of Radiance's rtrace:
+** test/data/ref/rtrace-counts.tsv (made by test/ref/rtrace.sh) holds, per
+** fixture scene and option set, the walks rtrace traced for a sensor grid
+** (-I) or a view's rays (test/data/rtrace/), their cells and tests, and
+** the walks by ray type.  `raycost trace --rtrace` must trace within
+** +-10 % as many rays, with cells and tests per ray within +-5 %.  Rows
+** above BUDGET rtrace rays are left to `RTRACE_ALL=1 build/runtests rtrace`.
+*/
+#include "test/tst.h"
+#include "trace/trace.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define MAXROWS 64
+#define BUDGET  1500000
+
+typedef struct Row {
+    char   name[16], scene[32], opts[256], input[32];
+    double calls, cells, fullcells, tests;
+    double kind[6];             /* primary shadow ambient specular trans other */
+} Row;
+
+static int read_rows(const char *path, Row *rows, int max)
+{
+    char *text = tst_slurp(path, NULL), *save = NULL, *line;
+    int n = 0;
+    if (!text)
+        return -1;
+    for (line = strtok_r(text, "\n", &save); line && n < max; line = strtok_r(NULL, "\n", &save)) {
+        Row *r = &rows[n];
+        if (sscanf(line, "%15[^\t]\t%31[^\t]\t%255[^\t]\t%31[^\t]\t%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf",
+                   r->name, r->scene, r->opts, r->input, &r->calls, &r->cells, &r->fullcells,
+                   &r->tests, &r->kind[0], &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4],
+                   &r->kind[5]) == 14)
+            n++;
+    }
+    free(text);
+    return n;
+}
+
+static int parse_opts(Tst *t, const Row *r, TrcROpts *o, TrcRTOpts *rt)
+{
+    char buf[256], *w[64], *s2 = NULL;
+    int nw = 0;
+    RcErr err = { 0 };
+    snprintf(buf, sizeof buf, "%s", r->opts);
+    for (char *tk = strtok_r(buf, " ", &s2); tk && nw < 64; tk = strtok_r(NULL, " ", &s2))
+        w[nw++] = tk;
+    trc_ropts_default(o, TRC_RTRACE);
+    trc_rtopts_default(rt);
+    for (int i = 0; i < nw; ) {
+        int k = trc_rtrace_option(o, rt, nw - i, w + i, &err);
+        if (k <= 0) {
+            FAILF("%s %s: option %s refused", r->scene, r->name, w[i]);
+            return -1;
+        }
+        i += k;
+    }
+    if (trc_rtopts_finish(rt, o, &err) < 0 || trc_ropts_finish(o, &err) < 0) {
+        FAILF("%s %s: %s", r->scene, r->name, err.msg);
+        return -1;
+    }
+    return 0;
+}
+
+/* Trace one row's input; 0 with *res filled. */
+static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
+{
+    char oct[64], pts[96];
+    TrcROpts o;
+    TrcRTOpts rt;
+    RcErr err = { 0 };
+    OctTree *tree = NULL;
+    TrcScene *ts = NULL;
+    TrcRT *run = NULL;
+    FILE *fp;
+    int rc = -1, k;
+    long line = 1;
+    double org[3], dir[3];
+    snprintf(oct, sizeof oct, "octrees/%s.oct", r->scene);
+    snprintf(pts, sizeof pts, "rtrace/%s.%s", r->scene, r->input);
+    const char *fo = tst_fixture(oct), *fp_path = tst_fixture(pts);
+    if (!fo || !fp_path || parse_opts(t, r, &o, &rt) < 0)
+        return -1;
+    if (!(fp = fopen(fp_path, "r")))
+        return -1;
+    if (oct_read(&tree, fo, 2, NULL, &err) == 0 && (ts = trc_scene_new(tree, &err)) &&
+        (run = trc_rt_new(ts, &o, &rt, &err))) {
+        while ((k = trc_rt_read(fp, rt.inform, org, dir, &line, fp_path, &err)) > 0)
+            trc_rt_ray(run, org, dir);
+        trc_rt_result(run, res);
+        if (k == 0 && trc_rt_free(run, &err) == 0)
+            rc = 0;
+        else if (k != 0)
+            trc_rt_free(run, &err);
+        run = NULL;
+    }
+    if (rc < 0)
+        FAILF("%s %s: %s", r->scene, r->name, err.msg);
+    fclose(fp);
+    trc_scene_free(ts);
+    oct_free(tree);
+    return rc;
+}
+
+static void totals(const TrcCounts *c, double *rays, double *cells, double *tests)
+{
+    *rays = *cells = *tests = 0;
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        *rays += (double)c->k[k].rays;
+        *cells += (double)c->k[k].cells;
+        *tests += (double)c->k[k].tests;
+    }
+}
+
+/* Rows that miss today, with why. */
+static const char *known_miss(const Row *r)
+{
+    (void)r;
+    return NULL;
+}
+
+TEST(rtrace_fixture_counts)
+{
+    static Row rows[MAXROWS];
+    const char *tsv = tst_fixture("ref/rtrace-counts.tsv");
+    int n, ran = 0, all = getenv("RTRACE_ALL") != NULL;
+    if (!tsv || !tst_fixture("octrees/office.oct")) {
+        tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
+        return;
+    }
+    n = read_rows(tsv, rows, MAXROWS);
+    CHECK(n >= 12);
+    for (int i = 0; i < n; i++) {
+        const Row *r = &rows[i];
+        TrcRPResult res;
+        double rays, cells, tests;
+        if (r->calls > BUDGET && !all)
+            continue;
+        if (trace_row(t, r, &res) < 0)
+            continue;
+        ran++;
+        totals(&res.cnt, &rays, &cells, &tests);
+        double dr = rays / r->calls - 1, dc = (cells / rays) / (r->cells / r->calls) - 1;
+        double dt = (tests / rays) / (r->tests / r->calls) - 1;
+        int ok = fabs(dr) <= 0.10 && fabs(dc) <= 0.05 && fabs(dt) <= 0.05;
+        const char *why = known_miss(r);
+        tst_note(t, "%-8s %-3s %9.0f rays: %+6.1f %%, cells/ray %+6.1f %%, tests/ray %+6.1f %%%s%s%s",
+                 r->scene, r->name, r->calls, 100 * dr, 100 * dc, 100 * dt,
+                 ok ? "" : why ? " (known: " : " MISS", ok ? "" : why ? why : "",
+                 ok || !why ? "" : ")");
+        if (!ok && !why)
+            FAILF("%s %s (%s): rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
+                  r->scene, r->name, r->opts, 100 * dr, 100 * dc, 100 * dt);
+    }
+    CHECK(ran >= 8);
+}
+
+/* A run of raycost trace --rtrace on chair (small, no light sources) with
+** the rays in file `in`; the JSON output in *out.  Exit status. */
+static int run_cli(const char *opts, const char *in, char **out, char **err)
+{
+    const char *oct = tst_fixture("octrees/chair.oct");
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "'%s' trace --rtrace %s '%s' --json -q < '%s'", tst_raycost(), opts,
+             oct, in);
+    return tst_run(cmd, out, NULL, err);
+}
+
+static long json_int(const char *s, const char *key)
+{
+    const char *p = s ? strstr(s, key) : NULL;
+    return p ? atol(p + strlen(key)) : -1;
+}
+
+static const char *write_rays(const char *name, const char *text)
+{
+    static char path[4][1024];
+    static int k;
+    FILE *fp;
+    char *p = path[k++ & 3];
+    snprintf(p, 1024, "%s/%s", tst_tmpdir(), name);
+    if (!(fp = fopen(p, "w")))
+        return NULL;
+    fputs(text, fp);
+    fclose(fp);
+    return p;
+}
+
+/* The interface the checks rely on, and rtrace's input rules: a zero
+** direction is a flush (no ray), -x/-y stop the input, casting outputs
+** make one walk a ray and no start-up rays. */
+TEST(rtrace_cli_input_rules)
+{
+    static const char *const keys[] = { "\"rays\":", "\"cells_per_ray\":", "\"tests_per_ray\":",
+        "\"ambient_records\":", "\"primary\": {\"rays\":", "\"shadow\": {\"rays\":",
+        "\"diffuse\": {\"rays\":", "\"specular\": {\"rays\":", "\"transmitted\": {\"rays\":" };
+    const char *in, *in0;
+    char *out = NULL;
+    if (!tst_fixture("octrees/chair.oct")) {
+        tst_skip(t, "octrees/chair.oct not found");
+        return;
+    }
+    in = write_rays("r4.txt", "1.5 -1.2 1.2 -1 0.8 -0.5\n1.5 -1.2 1.2 -1 0.8 -0.6\n"
+                    "1.5 -1.2 1.2 -1 0.7 -0.5\n1.5 -1.2 1.2 -1 0.9 -0.5\n");
+    in0 = write_rays("r4z.txt", "1.5 -1.2 1.2 -1 0.8 -0.5\n0 0 0 0 0 0\n1.5 -1.2 1.2 -1 0.8 -0.6\n"
+                     "0 0 0 0 0 0\n1.5 -1.2 1.2 -1 0.7 -0.5\n1.5 -1.2 1.2 -1 0.9 -0.5\n");
+    CHECK(run_cli("-ab 1 -ad 16 -as 0", in, &out, NULL) == 0);
+    for (size_t k = 0; out && k < sizeof keys / sizeof *keys; k++)
+        if (!strstr(out, keys[k]))
+            FAILF("no %s in the JSON", keys[k]);
+    CHECK(json_int(out, "\"primary\": {\"rays\": ") == 4);
+    free(out);
+    CHECK(run_cli("-ov -ab 0", in0, &out, NULL) == 0);          /* flushes: no ray */
+    CHECK(json_int(out, "\"input_rays\": ") == 4);
+    free(out);
+    CHECK(run_cli("-y 3", in0, &out, NULL) == 0);               /* 3 input lines read */
+    CHECK(json_int(out, "\"input_rays\": ") == 2);
+    free(out);
+    CHECK(run_cli("-oLd -ab 2", in, &out, NULL) == 0);          /* cast only */
+    CHECK(json_int(out, "\"rays\": ") == 4);
+    CHECK(json_int(out, "\"startup_rays\": ") == 0);
+    free(out);
+    out = NULL;
+}
+
+/* -I: no walk for the input ray; with -ab 0 and no light source nothing
+** at all is traced.  Binary input gives the same rays as text. */
+TEST(rtrace_cli_irradiance_and_formats)
+{
+    const char *in;
+    char *a = NULL, *b = NULL, path[1024];
+    float f[12] = { 0, 0, 0.5f, 0, 0, 1, 0.2f, 0.1f, 0.5f, 0, 0, 1 };
+    FILE *fp;
+    if (!tst_fixture("octrees/chair.oct")) {
+        tst_skip(t, "octrees/chair.oct not found");
+        return;
+    }
+    in = write_rays("p2.txt", "0 0 0.5 0 0 1\n0.2 0.1 0.5 0 0 1\n");
+    CHECK(run_cli("-I -ab 0", in, &a, NULL) == 0);
+    CHECK(json_int(a, "\"rays\": ") == 0);
+    free(a);
+    a = NULL;
+    CHECK(run_cli("-I -ab 1 -ad 64 -as 0 -aa 0", in, &a, NULL) == 0);
+    CHECK(json_int(a, "\"primary\": {\"rays\": ") == 0);
+    CHECK(json_int(a, "\"diffuse\": {\"rays\": ") > 0);
+    snprintf(path, sizeof path, "%s/p2.f", tst_tmpdir());
+    if ((fp = fopen(path, "wb"))) {
+        fwrite(f, sizeof f, 1, fp);
+        fclose(fp);
+    }
+    CHECK(run_cli("-ff -I -ab 1 -ad 64 -as 0 -aa 0", path, &b, NULL) == 0);
+    CHECK(a && b && json_int(a, "\"diffuse\": {\"rays\": ") == json_int(b, "\"diffuse\": {\"rays\": "));
+    free(a);
+    free(b);
+}
+
+/* Bad input and options are refused with a message naming the problem. */
+TEST(rtrace_cli_errors)
+{
+    static const char *const bad_opts[] = { "-I -oL", "-fq", "-ok", "-ab x", "-x" };
+    const char *in, *bad_in;
+    char *err = NULL;
+    if (!tst_fixture("octrees/chair.oct")) {
+        tst_skip(t, "octrees/chair.oct not found");
+        return;
+    }
+    in = write_rays("ok.txt", "0 0 0.5 0 0 1\n");
+    for (size_t k = 0; k < sizeof bad_opts / sizeof *bad_opts; k++) {
+        if (run_cli(bad_opts[k], in, NULL, &err) == 0)
+            FAILF("'%s' was accepted", bad_opts[k]);
+        else if (!err || !strstr(err, "raycost trace: "))
+            FAILF("'%s': no message (%s)", bad_opts[k], err ? err : "");
+        free(err);
+        err = NULL;
+    }
+    bad_in = write_rays("bad.txt", "0 0 0.5 0 0 1\n0 0 zero 0 0 1\n");
+    CHECK(run_cli("", bad_in, NULL, &err) != 0);
+    CHECK(err && strstr(err, ":2: 'zero' is not a number"));
+    free(err);
+    err = NULL;
+    bad_in = write_rays("short.txt", "0 0 0.5 0 0 1\n0 0 0.5\n");
+    CHECK(run_cli("", bad_in, NULL, &err) != 0);
+    CHECK(err && strstr(err, "end of input inside a ray"));
+    free(err);
+}
