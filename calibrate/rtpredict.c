@@ -12,12 +12,16 @@
 **                 subtrees.  One process shares one cache over all its
 **                 points, so records grow slower than points once the
 **                 cache covers the grid (-aa, -ar): R ~ points^b, b fitted
-**                 from two samples of n/2 and n points spread evenly
-**                 through the input (every k-th ray, in input order).
+**                 from two samples of m/2 and m rays.
 **
-** A sample of evenly spaced points sees the same surfaces as the whole
-** grid, only sparser; the law R ~ points^b is what moving from the sparse
-** to the dense grid does to the cache.
+** A sample is NBLOCKS runs of consecutive input rays, the runs spread
+** evenly through the input, traced in input order with one cache.  Sensor
+** grids list neighbours next to each other, so a run keeps the grid's
+** density and its cache fills as the job's does, while the runs together
+** visit the whole grid.  (Every k-th point instead, a sparser grid over
+** the same area, makes a record nearly every point and overestimates a
+** saturating cache by up to 2x: measured on the fixture cmds grid.)  The
+** law is exact in the limit: runs of n/NBLOCKS rays are the whole job.
 */
 #include "calibrate/calibrate.h"
 
@@ -26,6 +30,7 @@
 
 #define MINPASS   256           /* the larger sample: at least this many rays */
 #define PASSFRAC  64            /* ... or 1/64 of the rays */
+#define NBLOCKS   16            /* runs of consecutive rays a sample is made of */
 
 static void sub(TrcCounts *a, const TrcCounts *b)
 {
@@ -63,9 +68,11 @@ static int sample(const TrcScene *ts, const TrcROpts *full, const TrcRTOpts *rt,
     o.af[0] = '\0';                     /* never write the user's ambient file */
     if (!(run = trc_rt_new(ts, &o, rt, err)))
         return -1;
-    for (long j = 0; j < m; j++) {
-        long i = (long)((double)j * (double)n / (double)m);
-        trc_rt_ray(run, rays + 6 * i, rays + 6 * i + 3);
+    long nb = m < NBLOCKS ? 1 : NBLOCKS, len = m / nb;
+    for (long b = 0; b < nb; b++) {
+        long start = (long)((double)b * (double)n / (double)nb);
+        for (long j = 0; j < len && start + j < n; j++)
+            trc_rt_ray(run, rays + 6 * (start + j), rays + 6 * (start + j) + 3);
     }
     trc_rt_result(run, res);
     return trc_rt_free(run, err);

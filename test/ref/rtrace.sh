@@ -8,7 +8,7 @@
 #         point) from fixed rules (awk only, except terrain: its ground
 #         height comes from the stock rtrace -op straight down) and
 #         test/data/rtrace/<scene>.view.pts (vwrays of views.txt's view);
-# counts: runs every case of CASES below with the counting rtrace and writes
+# counts: runs every case of cases() below with the counting rtrace and writes
 #         test/data/ref/rtrace-counts.tsv: case, scene, options, input, then
 #         RCOUNT's calls cells fullcells tests and calls by kind.
 # Run from the top of the worktree; FIXTURES defaults to ../shared/fixtures.
@@ -45,34 +45,48 @@ make_grids() {
 }
 
 HB="-ab 2 -ad 1000 -as 128 -ar 300 -aa 0.1 -lr 4 -lw 0.05 -dt 0.5 -dc 0.25 -ds 0.5 -dp 64 -dr 0 -st 0.85"
-# case name | rtrace options | input (grid or view)
-CASES="I0|-I -ab 0|pts
-I1|-I -ab 1|pts
-I2|-I -ab 2 -ad 512 -as 128|pts
-hb|-I $HB|pts
-v0|-ab 0|view.pts
-v1|-ab 1 -ad 256 -as 64|view.pts"
+# The Honeybee-like set with a lighter hemisphere, for office's 48 lamps.
+HBL="-ab 2 -ad 250 -as 32 -ar 300 -aa 0.1 -lr 4 -lw 0.05 -dt 0.5 -dc 0.25 -ds 0.5 -dp 64 -dr 0 -st 0.85"
+# case name | rtrace options | input (grid or view); each run well under
+# two CPU minutes of the counting rtrace
+cases() {
+    echo "I0|-I -ab 0|pts"
+    echo "I1|-I -ab 1|pts"
+    if [ "$1" = office ]; then
+        echo "I2|-I -ab 2 -ad 128 -as 32|pts"
+        echo "hbl|-I $HBL|pts"
+    else
+        echo "I2|-I -ab 2 -ad 512 -as 128|pts"
+        echo "hb|-I $HB|pts"
+    fi
+    echo "v0|-ab 0|view.pts"
+    echo "v1|-ab 1 -ad 256 -as 64|view.pts"
+}
 
 # the numbers of the RCOUNT line matching $1 ("name= N name= N ..."), tab-separated
 counts() {
     awk -v re="$1" '$0 ~ re { s = ""; for (i = 2; i <= NF; i += 2) s = s (s == "" ? "" : "\t") $(i + 1); print s }' "$2"
 }
 
+# Rows already in the table are kept (the script may be run in parts:
+# SCENES="cmds terrain" test/ref/rtrace.sh counts).
 run_counts() {
-    printf 'case\tscene\toptions\tinput\tcalls\tcells\tfullcells\ttests\tprimary\tshadow\tambient\tspecular\ttrans\tother\tseconds\n' > $TSV
-    for s in ${SCENES:-office cmds balls terrain}; do
-        echo "$CASES" | while IFS='|' read -r name opts input; do
-            t0=$(date +%s.%N)
-            # -n 1 and one ambient cache per run (no -af): what raycost traces
-            "$RADCBIN/rtrace" -h $opts "$FIX/octrees/$s.oct" < $OUT/$s.$input > /dev/null 2> /tmp/rtrace-ref.$$
-            t1=$(date +%s.%N)
-            c=$(counts '^RCOUNT calls' /tmp/rtrace-ref.$$)
-            k=$(counts '^RCOUNT_KIND' /tmp/rtrace-ref.$$)
-            printf '%s\t%s\t%s\t%s\t%s\t%s\t%.1f\n' "$name" "$s" "$opts" "$input" "$c" "$k" \
-                "$(echo "$t1 - $t0" | bc)" | tee -a $TSV
+    [ -s $TSV ] || printf 'case\tscene\toptions\tinput\tcalls\tcells\tfullcells\ttests\tprimary\tshadow\tambient\tspecular\ttrans\tother\tcpu_seconds\n' > $TSV
+    err=${TMPDIR:-/tmp}/rtrace-ref.$$
+    for s in ${SCENES:-cmds terrain balls office}; do
+        cases $s | while IFS='|' read -r name opts input; do
+            if awk -F'\t' -v n="$name" -v s="$s" '$1 == n && $2 == s { f = 1 } END { exit !f }' $TSV; then
+                continue
+            fi
+            # one process (no -n), one ambient cache (no -af): what raycost traces;
+            # the CPU time is the counting build's, a rough guide only
+            /usr/bin/time -f '%U' -o $err.t "$RADCBIN/rtrace" -h $opts "$FIX/octrees/$s.oct" \
+                < $OUT/$s.$input > /dev/null 2> $err
+            printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$s" "$opts" "$input" \
+                "$(counts '^RCOUNT calls' $err)" "$(counts '^RCOUNT_KIND' $err)" "$(cat $err.t)" | tee -a $TSV
         done
     done
-    rm -f /tmp/rtrace-ref.$$
+    rm -f $err $err.t
 }
 
 case $what in
