@@ -27,6 +27,7 @@
 
 #include <math.h>
 #include <string.h>
+#include <stdio.h>
 
 #define MINPASS   256           /* the larger sample: at least this many rays */
 #define PASSFRAC  64            /* ... or 1/64 of the rays */
@@ -59,67 +60,152 @@ static double growth(double x1, double y1, double x2, double y2, double lo, doub
     return b < lo ? lo : b > hi ? hi : b;
 }
 
-/* Trace m of the n rays (6 numbers each), evenly spread, in order. */
+/* What a sample shows of the cache: records made at the input rays'
+** own hits (first level) and below (deeper bounces), and the walks a
+** record of each costs, fitted per input ray: the cached walks of ray i
+** = w1 [it made a first-level record] + w2 (its deeper records). */
+typedef struct Levels {
+    double r1, r2;                      /* records: first level, deeper */
+    double s11, s12, s22, c1, c2;       /* the fit's sums */
+} Levels;
+
+static double walks(const TrcCounts *c)
+{
+    double w = 0;
+    for (int k = 0; k < TRC_NKINDS; k++)
+        w += (double)c->k[k].rays;
+    return w;
+}
+
+static void observe(Levels *lv, const TrcRPResult *before, const TrcRPResult *after)
+{
+    double drec = (double)(after->amb_records - before->amb_records);
+    double dw = walks(&after->cached) - walks(&before->cached);
+    if (drec < 1)
+        return;                         /* looked up, or no ambient at all */
+    double x2 = drec - 1;
+    lv->r1 += 1;
+    lv->r2 += x2;
+    lv->s11 += 1;
+    lv->s12 += x2;
+    lv->s22 += x2 * x2;
+    lv->c1 += dw;
+    lv->c2 += x2 * dw;
+}
+
+/* Trace m of the n rays (6 numbers each): NBLOCKS runs of consecutive
+** rays spread evenly through the input.  The runs are traced a quarter
+** at a time (the first quarter of every run, then the second...), so
+** that after quarter q the rays traced are a sample of (q+1)m/4 rays of
+** the same layout: res[q] and lv[q] are the counts then. */
 static int sample(const TrcScene *ts, const TrcROpts *full, const TrcRTOpts *rt,
-                  const double *rays, long n, long m, TrcRPResult *res, RcErr *err)
+                  const double *rays, long n, long m, TrcRPResult res[4], Levels lv[4],
+                  RcErr *err)
 {
     TrcROpts o = *full;
     TrcRT *run;
+    TrcRPResult before, after;
+    Levels acc;
+    long nb = m < NBLOCKS ? 1 : NBLOCKS, len = m / nb;
+    memset(&acc, 0, sizeof acc);
     o.af[0] = '\0';                     /* never write the user's ambient file */
     if (!(run = trc_rt_new(ts, &o, rt, err)))
         return -1;
-    long nb = m < NBLOCKS ? 1 : NBLOCKS, len = m / nb;
-    for (long b = 0; b < nb; b++) {
-        long start = (long)((double)b * (double)n / (double)nb);
-        for (long j = 0; j < len && start + j < n; j++)
-            trc_rt_ray(run, rays + 6 * (start + j), rays + 6 * (start + j) + 3);
+    trc_rt_result(run, &before);
+    for (int q = 0; q < 4; q++) {
+        for (long b = 0; b < nb; b++) {
+            long start = (long)((double)b * (double)n / (double)nb);
+            long j1 = q == 3 ? len : (q + 1) * len / 4;
+            for (long j = q * len / 4; j < j1 && start + j < n; j++) {
+                trc_rt_ray(run, rays + 6 * (start + j), rays + 6 * (start + j) + 3);
+                trc_rt_result(run, &after);
+                observe(&acc, &before, &after);
+                before = after;
+            }
+        }
+        res[q] = before;
+        lv[q] = acc;
     }
-    trc_rt_result(run, res);
     return trc_rt_free(run, err);
+}
+
+/* R at `octaves` doublings beyond m rays, from R at m/4, m/2 and m: the
+** growth exponent of the last octave, falling each further octave by as
+** much as it fell from the first octave to the last (a cache that
+** saturates), never below 0 nor above 1. */
+static double extrapolate(double rq, double rh, double rm, double octaves, double *b)
+{
+    double s1 = growth(1.0, rq, 2.0, rh, 0.0, 1.0), s2 = growth(1.0, rh, 2.0, rm, 0.0, 1.0);
+    double d = s2 - s1 < 0 ? s2 - s1 : 0.0, lg = 0.0;
+    *b = s2;
+    if (rm <= 0)
+        return 0.0;
+    for (double x = 0.0; x < octaves; x += 0.25) {      /* the slope, integrated */
+        double step = octaves - x < 0.25 ? octaves - x : 0.25;
+        double sl = s2 + d * (x + 0.5 * step);
+        lg += step * (sl > 0 ? sl : 0);
+    }
+    return rm * pow(2.0, lg);
+}
+
+/* The cached walks of the whole job over those of the sample: each
+** level's records extrapolated, each record costing the walks the fit
+** gives its level. */
+static double cache_factor(const Levels lv[4], double scale, CalRpictPred *p)
+{
+    const Levels *l = &lv[3];
+    double det = l->s11 * l->s22 - l->s12 * l->s12, w1, w2, b1, b2, oct = log2(scale);
+    double r1 = extrapolate(lv[0].r1, lv[1].r1, l->r1, oct, &b1);
+    double r2 = extrapolate(lv[0].r2, lv[1].r2, l->r2, oct, &b2);
+    if (l->r2 > 0 && det > 1e-9 * l->s11 * l->s22) {
+        w1 = (l->c1 * l->s22 - l->c2 * l->s12) / det;
+        w2 = (l->s11 * l->c2 - l->s12 * l->c1) / det;
+    } else {
+        w1 = l->s11 > 0 ? l->c1 / l->s11 : 0;
+        w2 = 0;
+    }
+    if (w1 < 0 || w2 < 0)               /* no sense in the split: one cost */
+        w1 = w2 = 1;
+    p->records = r1 + r2;
+    p->record_growth = l->r1 + l->r2 > 0 ? (b1 * l->r1 + b2 * l->r2) / (l->r1 + l->r2) : 0;
+    double den = w1 * l->r1 + w2 * l->r2;
+    return den > 0 ? (w1 * r1 + w2 * r2) / den : 0.0;
 }
 
 int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
                        const double *rays, long n, CalRpictPred *p, RcErr *err)
 {
     double t0 = rc_now();
-    long m2 = n / PASSFRAC > MINPASS ? n / PASSFRAC : MINPASS, m1 = m2 / 2;
-    TrcRPResult r1, r2;
+    long m = n / PASSFRAC > MINPASS ? n / PASSFRAC : MINPASS;
+    TrcRPResult r[4];
+    Levels lv[4];
     memset(p, 0, sizeof *p);
-    if (3 * m2 >= 2 * n) {              /* small enough: trace it all */
-        if (sample(ts, o, rt, rays, n, n, &r2, err) < 0)
+    if (3 * m >= 2 * n) {               /* small enough: trace it all */
+        if (sample(ts, o, rt, rays, n, n, r, lv, err) < 0)
             return -1;
-        add_scaled(p, &r2.cnt, 1.0);
-        p->records = (double)r2.amb_records;
+        add_scaled(p, &r[3].cnt, 1.0);
+        p->records = (double)r[3].amb_records;
         p->exact = 1;
     } else {
-        TrcCounts per1, per2;
-        if (sample(ts, o, rt, rays, n, m1, &r1, err) < 0 ||
-            sample(ts, o, rt, rays, n, m2, &r2, err) < 0)
+        TrcCounts per;
+        if (sample(ts, o, rt, rays, n, m, r, lv, err) < 0)
             return -1;
-        per1 = r1.cnt;
-        sub(&per1, &r1.startup);
-        sub(&per1, &r1.cached);
-        per2 = r2.cnt;
-        sub(&per2, &r2.startup);
-        sub(&per2, &r2.cached);
-        (void)per1;
-        double b = growth((double)m1, (double)r1.amb_records, (double)m2,
-                          (double)r2.amb_records, 0.0, 1.0);
-        double rf = (double)r2.amb_records * pow((double)n / (double)m2, b);
-        add_scaled(p, &r2.startup, 1.0);
-        add_scaled(p, &per2, (double)n / (double)m2);
-        add_scaled(p, &r2.cached, r2.amb_records > 0 ? rf / (double)r2.amb_records : 0.0);
-        p->records = rf;
-        p->record_growth = b;
-        p->pass_pixels[0] = (double)m1;
-        p->pass_pixels[1] = (double)m2;
+        per = r[3].cnt;
+        sub(&per, &r[3].startup);
+        sub(&per, &r[3].cached);
+        double scale = (double)n / (double)r[3].samples;
+        add_scaled(p, &r[3].startup, 1.0);
+        add_scaled(p, &per, scale);
+        add_scaled(p, &r[3].cached, cache_factor(lv, scale, p));
+        p->pass_pixels[0] = (double)r[1].samples;
+        p->pass_pixels[1] = (double)r[3].samples;
     }
     p->samples = (double)n;
     for (int k = 0; k < TRC_NKINDS; k++) {
         p->total += p->rays[k];
-        p->startup += (double)r2.startup.k[k].rays;
+        p->startup += (double)r[3].startup.k[k].rays;
     }
-    p->nsources = r2.nsources;
+    p->nsources = r[3].nsources;
     p->estimate_seconds = rc_now() - t0;
     return 0;
 }

@@ -84,9 +84,11 @@ static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
     double org[3], dir[3];
     snprintf(oct, sizeof oct, "octrees/%s.oct", r->scene);
     snprintf(pts, sizeof pts, "rtrace/%s.%s", r->scene, r->input);
-    const char *fo = tst_fixture(oct), *fp_path = tst_fixture(pts);
-    if (!fo || !fp_path || parse_opts(t, r, &o, &rt) < 0)
+    char fo[2048], fp_path[2048];           /* tst_fixture's buffer is reused */
+    if (!tst_fixture(oct) || !tst_fixture(pts) || parse_opts(t, r, &o, &rt) < 0)
         return -1;
+    snprintf(fo, sizeof fo, "%s", tst_fixture(oct));
+    snprintf(fp_path, sizeof fp_path, "%s", tst_fixture(pts));
     if (!(fp = fopen(fp_path, "r")))
         return -1;
     if (oct_read(&tree, fo, 2, NULL, &err) == 0 && (ts = trc_scene_new(tree, &err)) &&
@@ -128,12 +130,13 @@ static const char *known_miss(const Row *r)
 TEST(rtrace_fixture_counts)
 {
     static Row rows[MAXROWS];
-    const char *tsv = tst_fixture("ref/rtrace-counts.tsv");
+    char tsv[2048];
     int n, ran = 0, all = getenv("RTRACE_ALL") != NULL;
-    if (!tsv || !tst_fixture("octrees/office.oct")) {
+    if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture("octrees/office.oct")) {
         tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
         return;
     }
+    snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
     n = read_rows(tsv, rows, MAXROWS);
     CHECK(n >= 12);
     for (int i = 0; i < n; i++) {
@@ -288,4 +291,61 @@ TEST(rtrace_cli_errors)
     CHECK(run_cli("", bad_in, NULL, &err) != 0);
     CHECK(err && strstr(err, "end of input inside a ray"));
     free(err);
+}
+
+/* The prediction from samples of the rays against the counting rtrace:
+** within +-15 % on the cheap rows where it samples (not traces all). */
+static const char *const estimate_rows[] = { "cmds I1", "cmds I2", "cmds hb", "terrain I1",
+                                             "balls I1" };
+
+static const char *estimate_known_miss(const Row *r)
+{
+    (void)r;
+    return NULL;
+}
+
+TEST(rtrace_estimate_counts)
+{
+    static Row rows[MAXROWS];
+    char tsv[2048];
+    int n, ran = 0;
+    if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture("octrees/cmds.oct")) {
+        tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
+        return;
+    }
+    snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
+    n = read_rows(tsv, rows, MAXROWS);
+    for (int i = 0; i < n; i++) {
+        const Row *r = &rows[i];
+        char key[64], oct[64], pts[96], cmd[8192], fo[2048], *out = NULL, *p;
+        int want = 0;
+        snprintf(key, sizeof key, "%s %s", r->scene, r->name);
+        for (size_t k = 0; k < sizeof estimate_rows / sizeof *estimate_rows; k++)
+            want |= !strcmp(key, estimate_rows[k]);
+        snprintf(oct, sizeof oct, "octrees/%s.oct", r->scene);
+        snprintf(pts, sizeof pts, "rtrace/%s.%s", r->scene, r->input);
+        if (!want || !tst_fixture(oct) || !tst_fixture(pts))
+            continue;
+        snprintf(fo, sizeof fo, "%s", tst_fixture(oct));
+        snprintf(cmd, sizeof cmd, "'%s' estimate --rtrace %s -c /dev/null '%s' --points '%s' "
+                 "--json -q", tst_raycost(), r->opts, fo, tst_fixture(pts));
+        if (tst_run(cmd, &out, NULL, NULL) != 0 || !out || !(p = strstr(out, "\"rays\": "))) {
+            FAILF("%s: %s failed", key, cmd);
+            free(out);
+            continue;
+        }
+        double rays = atof(p + 8), d = rays / r->calls - 1;
+        int sampled = strstr(out, "\"exact\": false") != NULL, ok = fabs(d) <= 0.15;
+        const char *why = estimate_known_miss(r);
+        ran++;
+        tst_note(t, "%-8s %-3s predicted %9.0f of %9.0f rays: %+6.1f %%%s%s", r->scene, r->name,
+                 rays, r->calls, 100 * d, sampled ? "" : " (traced whole)",
+                 ok ? "" : why ? " (known miss)" : " MISS");
+        CHECK(sampled);
+        if (!ok && !why)
+            FAILF("%s: predicted %.0f rays, rtrace traced %.0f (%+.1f %%)", key, rays, r->calls,
+                  100 * d);
+        free(out);
+    }
+    CHECK(ran >= 3);
 }
