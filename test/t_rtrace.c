@@ -349,3 +349,39 @@ TEST(rtrace_estimate_counts)
     }
     CHECK(ran >= 3);
 }
+
+/* The interface the checks rely on: render.rays, render.rays_by_kind,
+** render.cpu_seconds (from the calibration's rpict constants) and
+** render.estimate_seconds. */
+TEST(rtrace_estimate_json_keys)
+{
+    static const char calib[] =
+        "{\n  \"rpict_renderer\": \"RADIANCE (test)\",\n  \"rpict_machine\": \"test-box\",\n"
+        "  \"rpict_c0\": 0.01,\n  \"rpict_c_ray\": 1e-06,\n  \"rpict_c_cell\": 0,\n"
+        "  \"rpict_c_test\": 0,\n  \"rpict_c_record\": 0,\n  \"rpict_loo_mape\": 0.07,\n"
+        "  \"rpict_runs\": 9\n}\n";
+    static const char *const keys[] = { "\"render\": {", "\"rays\": ", "\"rays_by_kind\": {",
+        "\"primary\": ", "\"shadow\": ", "\"diffuse\": ", "\"cpu_seconds\": ",
+        "\"cpu_seconds_range\": [", "\"estimate_seconds\": " };
+    const char *oct = tst_fixture("octrees/chair.oct"), *cal, *in;
+    char cmd[4096], fo[2048], *out = NULL, *p;
+    if (!oct) {
+        tst_skip(t, "octrees/chair.oct not found");
+        return;
+    }
+    snprintf(fo, sizeof fo, "%s", oct);
+    cal = write_rays("calib.json", calib);
+    in = write_rays("p3.txt", "0 0 0.5 0 0 1\n0.2 0.1 0.5 0 0 1\n-0.2 0.1 0.5 0 0 1\n");
+    snprintf(cmd, sizeof cmd, "'%s' estimate --rtrace -I -ab 1 -ad 32 -as 0 -c '%s' '%s' --json "
+             "-q < '%s'", tst_raycost(), cal, fo, in);
+    CHECK(tst_run(cmd, &out, NULL, NULL) == 0);
+    for (size_t k = 0; out && k < sizeof keys / sizeof *keys; k++)
+        if (!strstr(out, keys[k]))
+            FAILF("no %s in the JSON", keys[k]);
+    if (out && (p = strstr(out, "\"rays\": "))) {
+        double rays = atof(p + 8), cpu = atof(strstr(out, "\"cpu_seconds\": ") + 15);
+        CHECK(rays > 0);
+        CHECK(fabs(cpu - (0.01 + 1e-6 * rays)) < 1e-9 + 1e-6 * cpu);  /* c0 + c_ray * rays */
+    }
+    free(out);
+}
