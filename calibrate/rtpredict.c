@@ -1,7 +1,7 @@
 /*
 ** rtpredict.c — an rtrace job (a sensor grid, a ray list) predicted from
-** two samples of its input rays traced with the same ray policy.  What
-** the job traces splits three ways, as for rpict (rpredict.c):
+** a sample of its input rays traced with the same ray policy.  What the
+** job traces splits three ways, as for rpict (rpredict.c):
 **
 **   start-up      shadow-cache seeds and the virtual-source pretest: the
 **                 same for any number of rays, taken as measured;
@@ -11,23 +11,22 @@
 **   per record    the hemispheres of new ambient records and their
 **                 subtrees.  One process shares one cache over all its
 **                 points, so records grow slower than points once the
-**                 cache covers the grid (-aa, -ar): R ~ points^b, b fitted
-**                 from two samples of m/2 and m rays.
+**                 cache covers what the points see (-aa, -ar).
 **
-** A sample is NBLOCKS runs of consecutive input rays, the runs spread
+** The sample is NBLOCKS runs of consecutive input rays, the runs spread
 ** evenly through the input, traced in input order with one cache.  Sensor
 ** grids list neighbours next to each other, so a run keeps the grid's
 ** density and its cache fills as the job's does, while the runs together
 ** visit the whole grid.  (Every k-th point instead, a sparser grid over
-** the same area, makes a record nearly every point and overestimates a
-** saturating cache by up to 2x: measured on the fixture cmds grid.)  The
-** law is exact in the limit: runs of n/NBLOCKS rays are the whole job.
+** the same area, makes a record nearly every point: it overestimated the
+** fixture cmds grid's rays 2x.)  Records at the input rays' own hits then
+** grow at the rate the runs' last quarter shows; deeper records, which
+** land anywhere in the scene, saturate over the scene (deeper()).
 */
 #include "calibrate/calibrate.h"
 
 #include <math.h>
 #include <string.h>
-#include <stdio.h>
 
 #define MINPASS   256           /* the larger sample: at least this many rays */
 #define PASSFRAC  64            /* ... or 1/64 of the rays */
@@ -148,15 +147,38 @@ static double extrapolate(double rq, double rh, double rm, double octaves, doubl
     return rm * pow(2.0, lg);
 }
 
+/* Deeper records (made below the input rays' own hits) land anywhere in
+** the scene, so their cache saturates over the scene, not locally.  Two
+** laws bracket it: a power law with the exponent falling as measured
+** (extrapolate; it never saturates) and a single-scale coverage process,
+** R = Rmax (1 - q^k) through R(m/2) and R(m) (it saturates as fast as one
+** record size allows).  Records of many sizes lie between: their
+** geometric mean (fixture terrain -ab 2: rtrace's 5 170 deeper records
+** against 7 900 and 3 300 for the two laws). */
+static double deeper(const Levels lv[4], double octaves, double *b)
+{
+    double up = extrapolate(lv[0].r2, lv[1].r2, lv[3].r2, octaves, b), lo = up;
+    double h = lv[1].r2, f = lv[3].r2;
+    if (h > 0 && f > h && f < 2 * h) {
+        double q = f / h - 1, rmax = h / (1 - q);
+        lo = rmax * (1 - pow(q, 2 * pow(2.0, octaves)));
+    }
+    return lo < up ? sqrt(lo * up) : up;
+}
+
 /* The cached walks of the whole job over those of the sample: each
 ** level's records extrapolated, each record costing the walks the fit
 ** gives its level. */
-static double cache_factor(const Levels lv[4], double scale, CalRpictPred *p)
+static double cache_factor(const Levels lv[4], double m, double scale, CalRpictPred *p)
 {
     const Levels *l = &lv[3];
     double det = l->s11 * l->s22 - l->s12 * l->s12, w1, w2, b1, b2, oct = log2(scale);
-    double r1 = extrapolate(lv[0].r1, lv[1].r1, l->r1, oct, &b1);
-    double r2 = extrapolate(lv[0].r2, lv[1].r2, l->r2, oct, &b2);
+    /* first level: the runs keep the grid's density, so their last
+    ** quarter makes records at the job's steady rate */
+    double rate = (l->r1 - lv[2].r1) / (0.25 * m);
+    double r1 = l->r1 + (scale - 1.0) * m * (rate > 0 ? rate : 0);
+    b1 = l->r1 > 0 ? rate * m / l->r1 : 0;
+    double r2 = deeper(lv, oct, &b2);
     if (l->r2 > 0 && det > 1e-9 * l->s11 * l->s22) {
         w1 = (l->c1 * l->s22 - l->c2 * l->s12) / det;
         w2 = (l->s11 * l->c2 - l->s12 * l->c1) / det;
@@ -196,7 +218,7 @@ int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *r
         double scale = (double)n / (double)r[3].samples;
         add_scaled(p, &r[3].startup, 1.0);
         add_scaled(p, &per, scale);
-        add_scaled(p, &r[3].cached, cache_factor(lv, scale, p));
+        add_scaled(p, &r[3].cached, cache_factor(lv, (double)r[3].samples, scale, p));
         p->pass_pixels[0] = (double)r[1].samples;
         p->pass_pixels[1] = (double)r[3].samples;
     }
