@@ -105,7 +105,7 @@ static int sample(const TrcScene *ts, const TrcROpts *full, const TrcRTOpts *rt,
     TrcRT *run;
     TrcRPResult before, after;
     Levels acc;
-    long nb = m < NBLOCKS ? 1 : NBLOCKS, len = m / nb;
+    long nb = m >= n || m < NBLOCKS ? 1 : NBLOCKS, len = m / nb;   /* all: in order */
     memset(&acc, 0, sizeof acc);
     o.af[0] = '\0';                     /* never write the user's ambient file */
     if (!(run = trc_rt_new(ts, &o, rt, err)))
@@ -191,7 +191,7 @@ static double cache_factor(const Levels lv[4], double m, double scale, CalRpictP
     p->records = r1 + r2;
     p->record_growth = l->r1 + l->r2 > 0 ? (b1 * l->r1 + b2 * l->r2) / (l->r1 + l->r2) : 0;
     double den = w1 * l->r1 + w2 * l->r2;
-    return den > 0 ? (w1 * r1 + w2 * r2) / den : 0.0;
+    return den > 0 ? (w1 * r1 + w2 * r2) / den : scale;     /* walks without records */
 }
 
 int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,

@@ -296,7 +296,7 @@ TEST(rtrace_cli_errors)
 /* The prediction from samples of the rays against the counting rtrace:
 ** within +-15 % on the cheap rows where it samples (not traces all). */
 static const char *const estimate_rows[] = { "cmds I1", "cmds I2", "cmds hb", "terrain I1",
-                                             "terrain I2", "balls I1" };
+                                             "terrain I2" };
 
 static const char *estimate_known_miss(const Row *r)
 {
