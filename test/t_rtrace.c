@@ -138,7 +138,7 @@ TEST(rtrace_fixture_counts)
     }
     snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
     n = read_rows(tsv, rows, MAXROWS);
-    CHECK(n >= 12);
+    CHECK(n >= 20);
     for (int i = 0; i < n; i++) {
         const Row *r = &rows[i];
         TrcRPResult res;
@@ -149,9 +149,17 @@ TEST(rtrace_fixture_counts)
             continue;
         ran++;
         totals(&res.cnt, &rays, &cells, &tests);
-        double dr = rays / r->calls - 1, dc = (cells / rays) / (r->cells / r->calls) - 1;
-        double dt = (tests / rays) / (r->tests / r->calls) - 1;
-        int ok = fabs(dr) <= 0.10 && fabs(dc) <= 0.05 && fabs(dt) <= 0.05;
+        double dr = 0, dc = 0, dt = 0;
+        int ok = rays == 0;                 /* rtrace traced nothing: nor may we */
+        if (r->calls > 0 && rays > 0) {
+            dr = rays / r->calls - 1;
+            dc = (cells / rays) / (r->cells / r->calls) - 1;
+            dt = (tests / rays) / (r->tests / r->calls) - 1;
+            ok = fabs(dr) <= 0.10 && fabs(dc) <= 0.05 && fabs(dt) <= 0.05;
+        } else if (r->calls > 0) {
+            dr = -1;
+            ok = 0;
+        }
         const char *why = known_miss(r);
         tst_note(t, "%-8s %-3s %9.0f rays: %+6.1f %%, cells/ray %+6.1f %%, tests/ray %+6.1f %%%s%s%s",
                  r->scene, r->name, r->calls, 100 * dr, 100 * dc, 100 * dt,
@@ -161,7 +169,7 @@ TEST(rtrace_fixture_counts)
             FAILF("%s %s (%s): rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
                   r->scene, r->name, r->opts, 100 * dr, 100 * dc, 100 * dt);
     }
-    CHECK(ran >= 8);
+    CHECK(ran >= 12);
 }
 
 /* A run of raycost trace --rtrace on chair (small, no light sources) with

@@ -63,9 +63,11 @@ cases() {
     echo "v1|-ab 1 -ad 256 -as 64|view.pts"
 }
 
-# the numbers of the RCOUNT line matching $1 ("name= N name= N ..."), tab-separated
+# the numbers of the RCOUNT line matching $1 ("name= N name= N ..."), tab-separated;
+# $3 zeros when there is none (the counting build reports only after a first walk)
 counts() {
-    awk -v re="$1" '$0 ~ re { s = ""; for (i = 2; i <= NF; i += 2) s = s (s == "" ? "" : "\t") $(i + 1); print s }' "$2"
+    awk -v re="$1" -v n="$3" '$0 ~ re { s = ""; for (i = 2; i <= NF; i += 2) s = s (s == "" ? "" : "\t") $(i + 1); print s; f = 1 }
+        END { if (!f) { s = "0"; for (i = 1; i < n; i++) s = s "\t0"; print s } }' "$2"
 }
 
 # Rows already in the table are kept (the script may be run in parts:
@@ -83,7 +85,7 @@ run_counts() {
             /usr/bin/time -f '%U' -o $err.t "$RADCBIN/rtrace" -h $opts "$FIX/octrees/$s.oct" \
                 < $OUT/$s.$input > /dev/null 2> $err
             printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$s" "$opts" "$input" \
-                "$(counts '^RCOUNT calls' $err)" "$(counts '^RCOUNT_KIND' $err)" "$(cat $err.t)" | tee -a $TSV
+                "$(counts '^RCOUNT calls' $err 4)" "$(counts '^RCOUNT_KIND' $err 6)" "$(cat $err.t)" | tee -a $TSV
         done
     done
     rm -f $err $err.t
