@@ -11,6 +11,7 @@
 #define FTINY RC_FTINY
 #define ROOT3 1.732050808
 
+OCT_FMA_CLONES
 int oct_clip(const double a0[3], const double b0[3], const double lo[3], const double hi[3])
 {
     double pa[3], pb[3], *a = pa, *b = pb, *tp;
@@ -38,7 +39,7 @@ int oct_clip(const double a0[3], const double b0[3], const double lo[3], const d
         a[i] = plane;
         for (int j = 0; j < 3; j++)
             if (j != i)
-                a[j] = a[j] + (b[j] - a[j]) * d;
+                a[j] = fma(b[j] - a[j], d, a[j]);   /* as the stock build fuses it */
         la = oct_loc(a, lo, hi);
         chops++;
     }
@@ -64,6 +65,7 @@ double oct_dist2lseg(const double p[3], const double a[3], const double b[3])
 
 /* ---- polygon -------------------------------------------------------------- */
 
+OCT_FMA_CLONES
 int oct_cube_face(const RadFace *f, const double org[3], double size)
 {
     double lo[3], hi[3], A[3], B[3], P[3], d1, d2;
@@ -96,19 +98,34 @@ int oct_cube_face(const RadFace *f, const double org[3], double size)
             A[j] = hi[j]; B[j] = lo[j];
         }
     }
-    d1 = rc_dot(A, f->norm) - f->offset;
+    /* fma where the stock build fuses (see rad/prim.c): the polygons of
+    ** the SPD gears are in or out of cells by these last bits */
+    d1 = fma(A[2], f->norm[2], fma(A[0], f->norm[0], A[1] * f->norm[1])) - f->offset;
     if (d1 > FTINY)
         return OCT_MISS;
-    d2 = rc_dot(B, f->norm) - f->offset;
+    d2 = fma(B[2], f->norm[2], fma(B[0], f->norm[0], B[1] * f->norm[1])) - f->offset;
     if (d2 < -FTINY)
         return OCT_MISS;
     for (j = 0; j < 3; j++)
-        P[j] = (A[j] * d2 - B[j] * d1) / (d2 - d1);
+        P[j] = fma(A[j], d2, -(B[j] * d1)) / (d2 - d1);
     return rad_inside_face(f, P) ? OCT_HIT : OCT_MISS;
+}
+
+/* The same answer, after the check against the vertices' bounding box
+** (lo, hi in box; see OctObjRef). */
+int oct_cube_faceref(const RadFace *f, const double box[6], const double org[3], double size)
+{
+    for (int j = 0; j < 3; j++) {
+        double lo = org[j] - FTINY, hi = (lo + size) + 2.0 * FTINY;
+        if (box[3 + j] < lo - FTINY || box[j] > hi + FTINY)
+            return OCT_MISS;
+    }
+    return oct_cube_face(f, org, size);
 }
 
 /* ---- sphere ----------------------------------------------------------------- */
 
+OCT_FMA_CLONES
 int oct_cube_sphere(const double c[3], double r, const double org[3], double size)
 {
     double h = (ROOT3 / 2) * size, v[3], w[3], D, x;
@@ -116,7 +133,7 @@ int oct_cube_sphere(const double c[3], double r, const double org[3], double siz
         return OCT_MISS;
     for (int i = 0; i < 3; i++)
         v[i] = (org[i] + size * 0.5) - c[i];
-    D = rc_dot(v, v);
+    D = fma(v[2], v[2], fma(v[0], v[0], v[1] * v[1]));    /* fused as the stock build */
     x = r + h + FTINY;
     if (D > x * x)
         return OCT_MISS;
@@ -137,7 +154,7 @@ int oct_cube_sphere(const double c[3], double r, const double org[3], double siz
             w[i] = 0.0;
     }
     x = r + FTINY;
-    return rc_dot(w, w) <= x * x ? OCT_HIT : OCT_MISS;
+    return fma(w[2], w[2], fma(w[0], w[0], w[1] * w[1])) <= x * x ? OCT_HIT : OCT_MISS;
 }
 
 /* ---- cone family -------------------------------------------------------------- */
@@ -244,6 +261,21 @@ int oct_cube_test(OctCtx *ctx, int32_t i, const double org[3], double size)
     RadObj *o = &sc->obj[i];
     int r;
 
+    if (ctx->refs != NULL) {
+        OctObjRef *ref = &ctx->refs[i];
+        if (ref->kind == OCT_REF_FACE)
+            return oct_cube_faceref(ref->p, ctx->boxes[ref->box], org, size);
+        if (ref->kind == OCT_REF_SPHERE) {
+            const double *c = ref->p;
+            return oct_cube_sphere(c, c[3], org, size);
+        }
+        if ((o->type == RAD_SPHERE || o->type == RAD_BUBBLE)
+            && (r = rad_prepare(sc, i, ctx->err)) > 0) {
+            ref->kind = OCT_REF_SPHERE;     /* prepared here, at its first test,
+                                            ** so its warnings come when oconv's do */
+            ref->p = o->fargs;
+        }
+    }
     switch (o->type) {
     case RAD_POLYGON:
         if ((r = rad_prepare(sc, i, ctx->err)) <= 0)

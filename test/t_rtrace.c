@@ -369,7 +369,8 @@ TEST(rtrace_estimate_json_keys)
 {
     static const char calib[] =
         "{\n  \"rpict_renderer\": \"RADIANCE (test)\",\n  \"rpict_machine\": \"test-box\",\n"
-        "  \"rpict_c0\": 0.01,\n  \"rpict_c_ray\": 1e-06,\n  \"rpict_c_cell\": 0,\n"
+        "  \"rpict_c0\": 0.01,\n  \"rpict_c_primary\": 1e-06,\n  \"rpict_c_shadow\": 1e-06,\n"
+        "  \"rpict_c_diffuse\": 1e-06,\n  \"rpict_c_other\": 1e-06,\n  \"rpict_c_cell\": 0,\n"
         "  \"rpict_c_test\": 0,\n  \"rpict_c_record\": 0,\n  \"rpict_loo_mape\": 0.07,\n"
         "  \"rpict_runs\": 9\n}\n";
     static const char *const keys[] = { "\"render\": {", "\"rays\": ", "\"rays_by_kind\": {",
@@ -393,7 +394,7 @@ TEST(rtrace_estimate_json_keys)
     if (out && (p = strstr(out, "\"rays\": "))) {
         double rays = atof(p + 8), cpu = atof(strstr(out, "\"cpu_seconds\": ") + 15);
         CHECK(rays > 0);
-        CHECK(fabs(cpu - (0.01 + 1e-6 * rays)) < 1e-9 + 1e-6 * cpu);  /* c0 + c_ray * rays */
+        CHECK(fabs(cpu - (0.01 + 1e-6 * rays)) < 1e-9 + 1e-6 * cpu);  /* c0 + c_kind * rays */
     }
     free(out);
 }

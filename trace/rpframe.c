@@ -1,8 +1,9 @@
 /*
 ** rpframe.c — one picture as rpict renders it: the start-up rays (shadow
 ** caches, virtual-source pretest), then rpict's adaptive pixel sampling
-** with one jittered primary ray per traced sample, all through the ray
-** policy; the counts, the ambient statistics and the time.
+** with one jittered primary ray per traced sample and the small-source
+** touch-up after each bar, all through the ray policy; the counts, the
+** ambient statistics and the time.
 **
 ** Single-threaded by design: rpict's pixel order decides what the
 ** ambient cache and the shadow caches hold when each ray is shaded, so
@@ -38,7 +39,15 @@ typedef struct Frame {
     TrcRP       *rp;
     int          xres, yres;
     float       *cost;
+    float       *img;
+    RpDraw      *draw;          /* the small-source touch-up, or NULL */
 } Frame;
+
+static void bar(void *ctx, int ylo, int yhi)
+{
+    Frame *f = ctx;
+    rp_draw_bar(f->draw, f->img, ylo, yhi);
+}
 
 /* One pixel sample of rpict: jittered position (-pj), the primary ray. */
 static void pixel(void *ctx, int x, int y, float col[3], float *z)
@@ -67,7 +76,8 @@ static void pixel(void *ctx, int x, int y, float col[3], float *z)
         f->cost[(size_t)(f->yres - 1 - y) * f->xres + x] += (float)rp->pixcost_acc;
 }
 
-int rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
+static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
+                 RcErr *err)
 {
     const OctTree *t;
     memset(rp, 0, sizeof *rp);
@@ -79,26 +89,30 @@ int rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
     memcpy(rp->cube_org, t->org, sizeof rp->cube_org);
     rp->cube_size = t->size;
     trc_rng_seed(&rp->rng, o->seed, 0);
+    rp->price = model != NULL;
     rp->src = trc_rsrc_make(ts, o, err);      /* the pretest's rays need the list */
-    if (!rp->src || trc_rsrc_start(rp->src, o, &rp->cnt, pretest_ray, rp, err) < 0)
+    if (!rp->src || (!rp->price && trc_rsrc_start(rp->src, o, &rp->cnt, pretest_ray, rp, err) < 0))
         return -1;
     if (rp_direct_init(rp) < 0)
         return rc_fail(err, NULL, 0, "out of memory");
     rp->amb = trc_amb_new(o, rp->cube_org, rp->cube_size, err);     /* -av even at -ab 0 */
     if (!rp->amb)
         return -1;
+    if (model)
+        trc_amb_price_from(rp->amb, model);
     return 0;
 }
 
-void rp_teardown(TrcRP *rp)
+static void teardown(TrcRP *rp)
 {
     rp_direct_free(rp);
     trc_amb_free(rp->amb);
     trc_rsrc_free(rp->src);
 }
 
-int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
-                     TrcRPResult *res, RcErr *err)
+/* One frame; model != NULL prices it; keep != NULL hands out the cache. */
+static int frame(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
+                 TrcRPResult *res, const TrcAmb *model, TrcAmb **keep, RcErr *err)
 {
     TrcRP *rp = rc_alloc(sizeof *rp);
     double w0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID);
@@ -107,7 +121,7 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
     memset(img, 0, sizeof *img);
     if (!rp)
         return rc_fail(err, NULL, 0, "out of memory");
-    if (rp_setup(rp, ts, o, err) < 0)
+    if (setup(rp, ts, o, model, err) < 0)
         goto done;
     res->startup = rp->cnt;
     res->nsources = trc_rsrc_count(rp->src);
@@ -120,9 +134,11 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
     }
     if (cost)
         memset(cost, 0, sizeof(float) * (size_t)o->xres * (size_t)o->yres);
-    Frame f = { rp, o->xres, o->yres, cost };
+    Frame f = { rp, o->xres, o->yres, cost, img->pix,
+                rp->price ? NULL : rp_draw_new(rp, o->xres, o->yres) };   /* pricing: no touch-up */
     TrcPixParams pp = { o->xres, o->yres, o->ps, o->pt, o->zbuf };
-    long n = trc_pixsamp_frame(&pp, img->pix, pixel, NULL, &f);
+    long n = trc_pixsamp_frame(&pp, img->pix, pixel, f.draw ? bar : NULL, &f);
+    rp_draw_free(f.draw);
     if (n < 0) {
         rc_fail(err, NULL, 0, "out of memory");
         goto done;
@@ -138,13 +154,55 @@ int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float
     }
     res->cnt = rp->cnt;
     res->cached = rp->cnt_amb;
+    if (keep) {
+        *keep = rp->amb;
+        rp->amb = NULL;
+    }
     rc = 0;
 done:
-    rp_teardown(rp);
+    teardown(rp);
     rc_free(rp);
     res->wall = now(CLOCK_MONOTONIC) - w0;
     res->cpu = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
     if (rc < 0)
         trc_image_free(img);
     return rc;
+}
+
+int trc_rpict_render(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *cost,
+                     TrcRPResult *res, RcErr *err)
+{
+    return frame(ts, o, img, cost, res, NULL, NULL, err);
+}
+
+int trc_rpict_render_keep(const TrcScene *ts, const TrcROpts *o, TrcImage *img,
+                          TrcRPResult *res, TrcAmb **cache, RcErr *err)
+{
+    *cache = NULL;
+    return frame(ts, o, img, NULL, res, NULL, cache, err);
+}
+
+int trc_rpict_price(const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
+                    TrcRPResult *res, RcErr *err)
+{
+    TrcImage img;
+    int rc = frame(ts, o, &img, NULL, res, model, NULL, err);
+    trc_image_free(&img);
+    return rc;
+}
+
+void trc_rpict_cache_free(TrcAmb *cache)
+{
+    trc_amb_free(cache);
+}
+
+/* A render's state for a list of rays (rtframe.c): the same start-up. */
+int rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
+{
+    return setup(rp, ts, o, NULL, err);
+}
+
+void rp_teardown(TrcRP *rp)
+{
+    teardown(rp);
 }

@@ -55,6 +55,8 @@ typedef struct TrcRP {
     int64_t         ncall;      /* walks, for the --max-cpu check */
     struct RpDirState *dstate;  /* rpdirect.c's buffers and statistics */
     double          pixcost_acc;    /* cells + tests since the pixel began */
+    int             price;      /* pricing pass: primary rays and cache
+                                ** decisions only (trc_rpict_price) */
 } TrcRP;
 
 /* rpolicy.c */
@@ -96,6 +98,17 @@ void rp_direct_free(TrcRP *rp);
 /* rpamb.c: ambient from one side of r's hit (Radiance's multambient);
 ** back != 0 for the far side (diffuse transmission), n then pointing there. */
 void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3], int back);
+
+/* rpdraw.c: rpict's small-source touch-up (§3.7) for an xres x yres
+** picture.  rp_draw_new lists the sources narrower than -ps pixels (NULL
+** when there are none, -dv- or -pd: nothing to do, or out of memory,
+** which only loses the touch-up); rp_draw_bar traces its shadow rays for
+** the rows ylo..yhi (bottom-up numbering) of img (3 floats a pixel, row
+** 0 = top) and blends what they see into those pixels. */
+typedef struct RpDraw RpDraw;
+RpDraw *rp_draw_new(TrcRP *rp, int xres, int yres);
+void    rp_draw_bar(RpDraw *d, float *img, int ylo, int yhi);
+void    rp_draw_free(RpDraw *d);
 
 /* rpframe.c: a render's state made (start-up rays traced: shadow-cache
 ** seeds, virtual-source pretest; the ambient cache opened) and freed;
