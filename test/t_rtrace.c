@@ -221,9 +221,9 @@ TEST(rtrace_cli_input_rules)
         tst_skip(t, "octrees/chair.oct not found");
         return;
     }
-    in = write_rays("r4.txt", "1.5 -1.2 1.2 -1 0.8 -0.5\n1.5 -1.2 1.2 -1 0.8 -0.6\n"
+    in = write_rays("rtrace-r4.txt", "1.5 -1.2 1.2 -1 0.8 -0.5\n1.5 -1.2 1.2 -1 0.8 -0.6\n"
                     "1.5 -1.2 1.2 -1 0.7 -0.5\n1.5 -1.2 1.2 -1 0.9 -0.5\n");
-    in0 = write_rays("r4z.txt", "1.5 -1.2 1.2 -1 0.8 -0.5\n0 0 0 0 0 0\n1.5 -1.2 1.2 -1 0.8 -0.6\n"
+    in0 = write_rays("rtrace-r4z.txt", "1.5 -1.2 1.2 -1 0.8 -0.5\n0 0 0 0 0 0\n1.5 -1.2 1.2 -1 0.8 -0.6\n"
                      "0 0 0 0 0 0\n1.5 -1.2 1.2 -1 0.7 -0.5\n1.5 -1.2 1.2 -1 0.9 -0.5\n");
     CHECK(run_cli("-ab 1 -ad 16 -as 0", in, &out, NULL) == 0);
     for (size_t k = 0; out && k < sizeof keys / sizeof *keys; k++)
@@ -256,7 +256,7 @@ TEST(rtrace_cli_irradiance_and_formats)
         tst_skip(t, "octrees/chair.oct not found");
         return;
     }
-    in = write_rays("p2.txt", "0 0 0.5 0 0 1\n0.2 0.1 0.5 0 0 1\n");
+    in = write_rays("rtrace-p2.txt", "0 0 0.5 0 0 1\n0.2 0.1 0.5 0 0 1\n");
     CHECK(run_cli("-I -ab 0", in, &a, NULL) == 0);
     CHECK(json_int(a, "\"rays\": ") == 0);
     free(a);
@@ -264,7 +264,7 @@ TEST(rtrace_cli_irradiance_and_formats)
     CHECK(run_cli("-I -ab 1 -ad 64 -as 0 -aa 0", in, &a, NULL) == 0);
     CHECK(json_int(a, "\"primary\": {\"rays\": ") == 0);
     CHECK(json_int(a, "\"diffuse\": {\"rays\": ") > 0);
-    snprintf(path, sizeof path, "%s/p2.f", tst_tmpdir());
+    snprintf(path, sizeof path, "%s/rtrace-p2.f", tst_tmpdir());
     if ((fp = fopen(path, "wb"))) {
         fwrite(f, sizeof f, 1, fp);
         fclose(fp);
@@ -285,7 +285,7 @@ TEST(rtrace_cli_errors)
         tst_skip(t, "octrees/chair.oct not found");
         return;
     }
-    in = write_rays("ok.txt", "0 0 0.5 0 0 1\n");
+    in = write_rays("rtrace-ok.txt", "0 0 0.5 0 0 1\n");
     for (size_t k = 0; k < sizeof bad_opts / sizeof *bad_opts; k++) {
         if (run_cli(bad_opts[k], in, NULL, &err) == 0)
             FAILF("'%s' was accepted", bad_opts[k]);
@@ -294,12 +294,12 @@ TEST(rtrace_cli_errors)
         free(err);
         err = NULL;
     }
-    bad_in = write_rays("bad.txt", "0 0 0.5 0 0 1\n0 0 zero 0 0 1\n");
+    bad_in = write_rays("rtrace-bad.txt", "0 0 0.5 0 0 1\n0 0 zero 0 0 1\n");
     CHECK(run_cli("", bad_in, NULL, &err) != 0);
     CHECK(err && strstr(err, ":2: 'zero' is not a number"));
     free(err);
     err = NULL;
-    bad_in = write_rays("short.txt", "0 0 0.5 0 0 1\n0 0 0.5\n");
+    bad_in = write_rays("rtrace-short.txt", "0 0 0.5 0 0 1\n0 0 0.5\n");
     CHECK(run_cli("", bad_in, NULL, &err) != 0);
     CHECK(err && strstr(err, "end of input inside a ray"));
     free(err);
@@ -383,8 +383,8 @@ TEST(rtrace_estimate_json_keys)
         return;
     }
     snprintf(fo, sizeof fo, "%s", oct);
-    cal = write_rays("calib.json", calib);
-    in = write_rays("p3.txt", "0 0 0.5 0 0 1\n0.2 0.1 0.5 0 0 1\n-0.2 0.1 0.5 0 0 1\n");
+    cal = write_rays("rtrace-calib.json", calib);
+    in = write_rays("rtrace-p3.txt", "0 0 0.5 0 0 1\n0.2 0.1 0.5 0 0 1\n-0.2 0.1 0.5 0 0 1\n");
     snprintf(cmd, sizeof cmd, "'%s' estimate --rtrace -I -ab 1 -ad 32 -as 0 -c '%s' '%s' --json "
              "-q < '%s'", tst_raycost(), cal, fo, in);
     CHECK(tst_run(cmd, &out, NULL, NULL) == 0);
