@@ -49,4 +49,7 @@ void est_rpict_render_object(RcBuf *b, const EstRenderOpts *o);
 /* `raycost estimate file.rif`: every rpict run rad would make (cli_rif.c). */
 int  est_rif_estimate(const char *path, int json, const char *calib, RcErr *err);
 
+/* `raycost estimate --rtrace ...`: an rtrace job predicted (cli_rtrace.c). */
+int  est_rtrace_main(int argc, char **argv);
+
 #endif

@@ -197,3 +197,14 @@ void trc_rpict_cache_free(TrcAmb *cache)
 {
     trc_amb_free(cache);
 }
+
+/* A render's state for a list of rays (rtframe.c): the same start-up. */
+int rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err)
+{
+    return setup(rp, ts, o, NULL, err);
+}
+
+void rp_teardown(TrcRP *rp)
+{
+    teardown(rp);
+}

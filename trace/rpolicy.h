@@ -113,6 +113,12 @@ RpDraw *rp_draw_new(TrcRP *rp, int xres, int yres);
 void    rp_draw_bar(RpDraw *d, float *img, int ylo, int yhi);
 void    rp_draw_free(RpDraw *d);
 
+/* rpframe.c: a render's state made (start-up rays traced: shadow-cache
+** seeds, virtual-source pretest; the ambient cache opened) and freed;
+** shared by rpict's frame and rtrace's ray list (rtframe.c). */
+int  rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err);
+void rp_teardown(TrcRP *rp);
+
 static inline double rp_smax(const double c[3])
 { return c[0] > c[1] ? (c[0] > c[2] ? c[0] : c[2]) : (c[1] > c[2] ? c[1] : c[2]); }
 static inline double rp_lum(const double c[3])
