@@ -130,6 +130,11 @@ about 2.5 standard errors)."
         echo "at 32x23 nearly all of the 102 primary samples miss the scene, and whether one" \
              "meets the thin objects in view decides whether any ambient hemisphere is made:" \
              "our seed 1 meets none (rpict at -pj .55 traces 7547 rays, at .60 1126)." ;;
+    "model teapot c 32")
+        echo "tests per ray +5.2 % follow the mix of kinds: we trace 8 % more shadow rays" \
+             "(847 k against 781 k) with the ambient rays within 0.5 %, so the -dt/-dc" \
+             "selection at the hits of ambient rays takes more samples than rpict's; not" \
+             "investigated further." ;;
     *)
         echo "not yet investigated." ;;
     esac
