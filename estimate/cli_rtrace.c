@@ -60,34 +60,15 @@ static int own_option(Args *a, int argc, char **argv, int *i, RcErr *err)
     return 1;
 }
 
+static int own_cb(void *ctx, int argc, char **argv, int *i, RcErr *err)
+{
+    return own_option(ctx, argc, argv, i, err);
+}
+
 static int parse(Args *a, int argc, char **argv, RcErr *err)
 {
     memset(a, 0, sizeof *a);
-    trc_ropts_default(&a->o, TRC_RTRACE);
-    trc_rtopts_default(&a->rt);
-    for (int i = 1; i < argc; i++) {
-        int k;
-        if (argv[i][0] != '-' || !argv[i][1]) {
-            if (a->scene)
-                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", a->scene, argv[i]);
-            a->scene = argv[i];
-            continue;
-        }
-        if ((k = own_option(a, argc, argv, &i, err)) < 0)
-            return -1;
-        if (k > 0)
-            continue;
-        if ((k = trc_rtrace_option(&a->o, &a->rt, argc - i, argv + i, err)) < 0)
-            return -1;
-        if (k == 0)
-            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
-        i += k - 1;
-    }
-    if (!a->scene)
-        return rc_fail(err, NULL, 0, "no scene given (try -h)");
-    if (trc_rtopts_finish(&a->rt, &a->o, err) < 0)
-        return -1;
-    return trc_ropts_finish(&a->o, err);
+    return trc_rtrace_args(&a->o, &a->rt, &a->scene, argc, argv, own_cb, a, err);
 }
 
 /* All input rays (flushes dropped, -x/-y's limit kept) into *out. */

@@ -64,34 +64,46 @@ static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
     return 1;
 }
 
-static int parse(Cli *c, int argc, char **argv, RcErr *err)
+int trc_rtrace_args(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, char **argv,
+                    TrcOwnOptFn own, void *ctx, RcErr *err)
 {
-    memset(c, 0, sizeof *c);
-    trc_ropts_default(&c->o, TRC_RTRACE);
-    trc_rtopts_default(&c->rt);
+    trc_ropts_default(o, TRC_RTRACE);
+    trc_rtopts_default(rt);
+    *scene = NULL;
     for (int i = 1; i < argc; i++) {
         int k;
         if (argv[i][0] != '-' || !argv[i][1]) {
-            if (c->scene)
-                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", c->scene, argv[i]);
-            c->scene = argv[i];
+            if (*scene)
+                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", *scene, argv[i]);
+            *scene = argv[i];
             continue;
         }
-        if ((k = own_option(c, argc, argv, &i, err)) < 0)
+        if ((k = own(ctx, argc, argv, &i, err)) < 0)
             return -1;
         if (k > 0)
             continue;
-        if ((k = trc_rtrace_option(&c->o, &c->rt, argc - i, argv + i, err)) < 0)
+        if ((k = trc_rtrace_option(o, rt, argc - i, argv + i, err)) < 0)
             return -1;
         if (k == 0)
             return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
         i += k - 1;
     }
-    if (!c->scene)
+    if (!*scene)
         return rc_fail(err, NULL, 0, "no scene given (try -h)");
-    if (trc_rtopts_finish(&c->rt, &c->o, err) < 0)
+    if (trc_rtopts_finish(rt, o, err) < 0)
         return -1;
-    return trc_ropts_finish(&c->o, err);
+    return trc_ropts_finish(o, err);
+}
+
+static int own_cb(void *ctx, int argc, char **argv, int *i, RcErr *err)
+{
+    return own_option(ctx, argc, argv, i, err);
+}
+
+static int parse(Cli *c, int argc, char **argv, RcErr *err)
+{
+    memset(c, 0, sizeof *c);
+    return trc_rtrace_args(&c->o, &c->rt, &c->scene, argc, argv, own_cb, c, err);
 }
 
 static double per(int64_t a, int64_t n) { return n ? (double)a / (double)n : 0.0; }

@@ -454,6 +454,14 @@ double trc_rt_ray(TrcRT *rt, const double org[3], const double dir[3]);
 void   trc_rt_result(const TrcRT *rt, TrcRPResult *res);
 /* Closes the ambient file (-af); frees.  0, or -1 with err. */
 int    trc_rt_free(TrcRT *rt, RcErr *err);
+/* A command's own option at argv[*i] (it may consume more, moving *i):
+** 1 taken, 0 not its own, -1 bad (err). */
+typedef int (*TrcOwnOptFn)(void *ctx, int argc, char **argv, int *i, RcErr *err);
+/* An rtrace command line: rtrace's defaults, the command's own options
+** first (own), then rtrace's, one scene; finished as rtrace would.
+** 0, or -1 with err (cli_rtrace.c). */
+int trc_rtrace_args(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, char **argv,
+                    TrcOwnOptFn own, void *ctx, RcErr *err);
 /* `raycost trace --rtrace ...` (cli_rtrace.c). */
 int    trc_rtrace_main(int argc, char **argv);
 
