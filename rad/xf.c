@@ -92,6 +92,64 @@ static int reps_ok(const char *s, long *total)
 
 /* One walk.  inverse=0: forward (G := G x op, M := M x G);
 ** inverse=1: G := op^-1 x G, M := G x M. */
+/* ret <- ret * grp^reps (grp^reps * ret when inverse), the scale by
+** gsca^reps.  xform's -a copy k applies its group k times, so a long
+** array costs k^2/2 products; the last product is remembered, and a call
+** that starts from the same matrices with more repetitions continues
+** from it: the same multiplications in the same order, the same bits.
+** A product that changes nothing (an empty group) ends the loop: the
+** rest would change nothing either. */
+static void repeat(RadXf *ret, Mat4 grp, double gsca, long reps, int inverse)
+{
+    static _Thread_local struct {
+        int  valid, inverse;
+        Mat4 start, grp, result;
+        double sstart, gsca, sresult;
+        long reps;
+    } memos[2];                         /* the forward and the inverse walk */
+    long done = 0;
+    {                                   /* an empty group changes nothing */
+        Mat4 t;
+        if (inverse)
+            mat_mul(t, grp, ret->m);
+        else
+            mat_mul(t, ret->m, grp);
+        if (ret->sca * gsca == ret->sca && !memcmp(t, ret->m, sizeof(Mat4)))
+            return;
+    }
+#define memo memos[inverse != 0]
+    if (memo.valid && memo.inverse == inverse && memo.reps <= reps &&
+        memo.sstart == ret->sca && memo.gsca == gsca &&
+        !memcmp(memo.start, ret->m, sizeof(Mat4)) && !memcmp(memo.grp, grp, sizeof(Mat4))) {
+        memcpy(ret->m, memo.result, sizeof(Mat4));
+        ret->sca = memo.sresult;
+        done = memo.reps;
+    } else {
+        memcpy(memo.start, ret->m, sizeof(Mat4));
+        memcpy(memo.grp, grp, sizeof(Mat4));
+        memo.sstart = ret->sca;
+        memo.gsca = gsca;
+        memo.inverse = inverse;
+    }
+    for (; done < reps; done++) {
+        Mat4 before;
+        double sbefore = ret->sca;
+        memcpy(before, ret->m, sizeof(Mat4));
+        if (inverse)
+            mat_mul(ret->m, grp, ret->m);
+        else
+            mat_mul(ret->m, ret->m, grp);
+        ret->sca *= gsca;
+        if (ret->sca == sbefore && !memcmp(before, ret->m, sizeof(Mat4)))
+            break;                      /* a fixed point (an empty group): done */
+    }
+    memcpy(memo.result, ret->m, sizeof(Mat4));
+    memo.sresult = ret->sca;
+    memo.reps = reps;
+    memo.valid = 1;
+#undef memo
+}
+
 static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
 {
     Mat4 grp, op;
@@ -139,13 +197,8 @@ static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
             op[a][a] = -1.0;
         } else if (opt_ok(argc, argv, i, "-i", "i")
                    && reps_ok(argv[i + 1], &total)) {
-            while (reps-- > 0) {
-                if (inverse)
-                    mat_mul(ret->m, grp, ret->m);
-                else
-                    mat_mul(ret->m, ret->m, grp);
-                ret->sca *= gsca;
-            }
+            if (reps > 0)
+                repeat(ret, grp, gsca, reps, inverse);
             reps = strtol(argv[++i], NULL, 10);
             mat_ident(grp);
             gsca = 1.0;
@@ -158,13 +211,8 @@ static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
         else
             mat_mul(grp, grp, op);
     }
-    while (reps-- > 0) {
-        if (inverse)
-            mat_mul(ret->m, grp, ret->m);
-        else
-            mat_mul(ret->m, ret->m, grp);
-        ret->sca *= gsca;
-    }
+    if (reps > 0)
+        repeat(ret, grp, gsca, reps, inverse);
     return i;
 }
 
