@@ -99,14 +99,16 @@ static int reps_ok(const char *s, long *total)
 ** from it: the same multiplications in the same order, the same bits.
 ** A product that changes nothing (an empty group) ends the loop: the
 ** rest would change nothing either. */
-static void repeat(RadXf *ret, Mat4 grp, double gsca, long reps, int inverse)
+#define XF_MEMOS 8                  /* groups remembered per walk direction */
+
+static void repeat(RadXf *ret, Mat4 grp, double gsca, long reps, int inverse, int group)
 {
     static _Thread_local struct {
         int  valid, inverse;
         Mat4 start, grp, result;
         double sstart, gsca, sresult;
         long reps;
-    } memos[2];                         /* the forward and the inverse walk */
+    } memos[2][XF_MEMOS];               /* per direction, per group of the walk */
     long done = 0;
     {                                   /* an empty group changes nothing */
         Mat4 t;
@@ -117,7 +119,7 @@ static void repeat(RadXf *ret, Mat4 grp, double gsca, long reps, int inverse)
         if (ret->sca * gsca == ret->sca && !memcmp(t, ret->m, sizeof(Mat4)))
             return;
     }
-#define memo memos[inverse != 0]
+#define memo memos[inverse != 0][group % XF_MEMOS]
     if (memo.valid && memo.inverse == inverse && memo.reps <= reps &&
         memo.sstart == ret->sca && memo.gsca == gsca &&
         !memcmp(memo.start, ret->m, sizeof(Mat4)) && !memcmp(memo.grp, grp, sizeof(Mat4))) {
@@ -155,7 +157,7 @@ static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
     Mat4 grp, op;
     double gsca = 1.0, d;
     long reps = 1, total = 1;
-    int i;
+    int i, group = 0;
 
     mat_ident(ret->m);
     ret->sca = 1.0;
@@ -198,7 +200,7 @@ static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
         } else if (opt_ok(argc, argv, i, "-i", "i")
                    && reps_ok(argv[i + 1], &total)) {
             if (reps > 0)
-                repeat(ret, grp, gsca, reps, inverse);
+                repeat(ret, grp, gsca, reps, inverse, group++);
             reps = strtol(argv[++i], NULL, 10);
             mat_ident(grp);
             gsca = 1.0;
@@ -212,7 +214,7 @@ static int walk(RadXf *ret, int argc, char *const *argv, int inverse)
             mat_mul(grp, grp, op);
     }
     if (reps > 0)
-        repeat(ret, grp, gsca, reps, inverse);
+        repeat(ret, grp, gsca, reps, inverse, group);
     return i;
 }
 
