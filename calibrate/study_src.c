@@ -21,7 +21,7 @@ static const char *const fixture_names[] = {
 
 /* Where fixture scenes may be, in order (relative to the study's start). */
 static const char *const fixture_dirs[] = {
-    "test/data/scenes", "/work/shared/fixtures/scenes", "../shared/fixtures/scenes", NULL
+    "test/data/scenes", "../shared/fixtures/scenes", NULL
 };
 
 void study_log(const char *fmt, ...)

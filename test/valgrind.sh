@@ -2,12 +2,12 @@
 # valgrind.sh RAYCOST — run the CLI under valgrind on a representative set
 # of commands (check, oconv, getinfo, estimate, rays, trace, xform, genbox,
 # obj2mesh, and a few failing inputs).  Fails on any memory error or leak.
-# Fixtures from test/data, else /work/shared/fixtures (as the suite finds them).
+# Fixtures from test/data, else ../shared/fixtures (as the suite finds them).
 set -u
 rc=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 root=$(cd "$(dirname "$0")/.." && pwd)
 F=$root/test/data
-[ -f "$F/scenes/prims.rad" ] || F=/work/shared/fixtures
+[ -f "$F/scenes/prims.rad" ] || F=$root/../shared/fixtures
 [ -f "$F/scenes/prims.rad" ] || { echo "valgrind.sh: no fixtures"; exit 1; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 VG="valgrind -q --error-exitcode=99 --leak-check=full --show-leak-kinds=definite,indirect,possible --errors-for-leak-kinds=definite,indirect,possible"
