@@ -108,62 +108,38 @@ static int parse(Cli *c, int argc, char **argv, RcErr *err)
 
 static double per(int64_t a, int64_t n) { return n ? (double)a / (double)n : 0.0; }
 
-static void sum(const TrcCounts *c, TrcKindCount *all)
-{
-    memset(all, 0, sizeof *all);
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        all->rays += c->k[k].rays;
-        all->cells += c->k[k].cells;
-        all->fullcells += c->k[k].fullcells;
-        all->tests += c->k[k].tests;
-    }
-}
-
 static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r)
 {
     TrcKindCount all, st;
-    sum(&r->cnt, &all);
-    sum(&r->startup, &st);
+    trc_counts_total(&r->cnt, &all);
+    trc_counts_total(&r->startup, &st);
     fprintf(fp, "{\"scene\": ");
     rc_json_fquote(fp, c->scene);
     fprintf(fp, ", \"renderer\": \"rtrace\", \"mode\": \"%s\", \"seed\": %llu, \"sources\": %d,\n"
             " \"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, \"tests\": %lld, "
             "\"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f,\n"
             " \"startup_rays\": %lld, \"input_rays\": %lld, \"ambient_records\": %lld, "
-            "\"ambient_lookups\": %lld, \"seconds\": %.6f, \"cpu_seconds\": %.6f,\n \"by_kind\": {",
+            "\"ambient_lookups\": %lld, \"seconds\": %.6f, \"cpu_seconds\": %.6f,\n ",
             c->rt.castonly ? "cast" : c->o.irrad_point ? "irradiance" : "radiance",
             (unsigned long long)c->o.seed, r->nsources,
             (long long)all.rays, (long long)all.cells, (long long)all.fullcells,
             (long long)all.tests, per(all.cells, all.rays), per(all.tests, all.rays),
             (long long)st.rays, (long long)r->samples, (long long)r->amb_records,
             (long long)r->amb_lookups, r->wall, r->cpu);
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        const TrcKindCount *q = &r->cnt.k[k];
-        fprintf(fp, "%s\n  \"%s\": {\"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, "
-                "\"tests\": %lld, \"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f}",
-                k ? "," : "", trc_kind_name[k], (long long)q->rays, (long long)q->cells,
-                (long long)q->fullcells, (long long)q->tests, per(q->cells, q->rays),
-                per(q->tests, q->rays));
-    }
-    fprintf(fp, "}}\n");
+    trc_counts_json_by_kind(fp, &r->cnt);
+    fprintf(fp, "}\n");
 }
 
 static void report_text(FILE *fp, const Cli *c, const TrcRPResult *r)
 {
     TrcKindCount all, st;
-    sum(&r->cnt, &all);
-    sum(&r->startup, &st);
+    trc_counts_total(&r->cnt, &all);
+    trc_counts_total(&r->startup, &st);
     fprintf(fp, "raycost trace: %s as rtrace traces %lld input ray%s (%s), %d light source%s\n",
             c->scene, (long long)r->samples, r->samples == 1 ? "" : "s",
             c->rt.castonly ? "cast only" : c->o.irrad_point ? "irradiance, -I" : "radiance",
             r->nsources, r->nsources == 1 ? "" : "s");
-    fprintf(fp, "  %-12s %12s %10s %10s\n", "rays", "count", "cells/ray", "tests/ray");
-    for (int k = 0; k < TRC_NKINDS; k++)
-        fprintf(fp, "  %-12s %12lld %10.3f %10.3f\n", trc_kind_name[k],
-                (long long)r->cnt.k[k].rays, per(r->cnt.k[k].cells, r->cnt.k[k].rays),
-                per(r->cnt.k[k].tests, r->cnt.k[k].rays));
-    fprintf(fp, "  %-12s %12lld %10.3f %10.3f\n", "all", (long long)all.rays,
-            per(all.cells, all.rays), per(all.tests, all.rays));
+    trc_counts_text_table(fp, &r->cnt);
     fprintf(fp, "  %lld start-up rays (shadow caches, virtual-source pretest)\n",
             (long long)st.rays);
     fprintf(fp, "  ambient cache: %lld records made, %lld lookups\n",

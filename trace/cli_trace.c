@@ -208,17 +208,6 @@ static void json_kind(FILE *fp, const TrcKindCount *k)
             per(k->tests, k->rays));
 }
 
-static void total(const TrcCounts *c, TrcKindCount *all)
-{
-    memset(all, 0, sizeof *all);
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        all->rays += c->k[k].rays;
-        all->cells += c->k[k].cells;
-        all->fullcells += c->k[k].fullcells;
-        all->tests += c->k[k].tests;
-    }
-}
-
 /* The prediction made before rendering, next to what was measured. */
 static void predicted_text(FILE *fp, const CalTracePrediction *p, const TrcRenderResult *res,
                            const TrcKindCount *all)
@@ -237,7 +226,7 @@ static void report_json(FILE *fp, const Opts *o, const TrcRenderParams *rp,
                         const TrcRenderResult *res, int nsrc)
 {
     TrcKindCount all;
-    total(&res->cnt, &all);
+    trc_counts_total(&res->cnt, &all);
     fprintf(fp, "{\"scene\": ");
     rc_json_fquote(fp, o->scene);
     fprintf(fp, ", \"xres\": %d, \"yres\": %d, \"ab\": %d, \"ad\": %d, \"lr\": %d, "
@@ -280,7 +269,7 @@ static void report_text(FILE *fp, const Opts *o, const TrcRenderParams *rp,
                         const TrcRenderResult *res, int nsrc)
 {
     TrcKindCount all;
-    total(&res->cnt, &all);
+    trc_counts_total(&res->cnt, &all);
     fprintf(fp, "raycost trace: %s, %d x %d pixels, -ab %d -ad %d -lr %d -s %llu, "
             "%d light source%s, %d thread%s\n", o->scene, rp->xres, rp->yres, o->ab, o->ad,
             o->lr, (unsigned long long)o->seed, nsrc, nsrc == 1 ? "" : "s",

@@ -18,6 +18,7 @@
 #define TRACE_H
 
 #include <stdint.h>
+#include <stdio.h>
 #include "octree/octree.h"
 
 #define TRC_MAXCSET   1023      /* checked set limit, 2*(OCT_MAXSET+1)-1 */
@@ -206,6 +207,11 @@ typedef struct TrcCounts {
     TrcKindCount k[TRC_NKINDS];
 } TrcCounts;
 void trc_counts_add(TrcCounts *into, const TrcCounts *c);
+/* All kinds added up; the by_kind JSON object ("by_kind": {...}, no
+** newline after) and the text table the policy's commands print (countsout.c). */
+void trc_counts_total(const TrcCounts *c, TrcKindCount *all);
+void trc_counts_json_by_kind(FILE *fp, const TrcCounts *c);
+void trc_counts_text_table(FILE *fp, const TrcCounts *c);
 
 /* ---- shading (shade.c) ------------------------------------------------- */
 
