@@ -49,7 +49,8 @@ cc -O2 -std=c11 -o "$CPUTIME" "$here/cputime.c" || exit 1
 MODELS="office conference crate balls teapot"
 FIXSCENES="prims office balls cmds chair inst terrain"
 # Cheap first: by option set and resolution, then by scene size.
-PHASES=${PHASES:-"128:a 128:e 128:d 128:b 32:c 256:a 256:e 256:d 256:b 64:c 128:c 256:c"}
+PHASES=${PHASES:-"128:a 128:e 128:d 128:b 32:c 256:a 256:e 256:d 256:b 64:c 128:c 256:c
+        1024x768:a 1024x768:e 1024x768:b 1024x768:d 1024x768:c"}
 SCENES=${SCENES:-"fixture:cmds fixture:chair fixture:inst fixture:prims fixture:terrain
         fixture:balls model:teapot model:balls fixture:office model:office
         model:conference model:crate"}
@@ -135,26 +136,36 @@ logged() {
          END { print v }' "$RUNS"
 }
 
-# Estimated CPU seconds of a run, from the one at half the resolution.
+# The x resolution of RES (N or WxH).
+xres_of() { echo "${1%x*}"; }
+
+# Estimated CPU seconds of a run, from the one at half the resolution
+# (for WxH, from the run at 256 scaled by pixels, halved for the ambient
+# sets b and c whose cache grows slower than the pixels).
 estimate() {  # source scene set res -> seconds or "-"
-    h=$(($4 / 2))
+    case $4 in
+    *x*) h=256 f=$(awk -v r="$4" -v o="$3" 'BEGIN { split(r, a, "x")
+             f = a[1] * a[2] / 65536; if (o == "b" || o == "c") f /= 2; printf "%g", f }') ;;
+    *)   h=$(($4 / 2)) f=4 ;;
+    esac
     st=$(logged "$1" "$2" "$3" "$h" count 6)
     case $st in
-    done)    awk -v c="$(logged "$1" "$2" "$3" "$h" count 7)" 'BEGIN { printf "%.1f", 4 * c }' ;;
-    skipped|killed|notrun) times4 "$(logged "$1" "$2" "$3" "$h" count 8)" ;;
+    done)    awk -v c="$(logged "$1" "$2" "$3" "$h" count 7)" -v f="$f" 'BEGIN { printf "%.1f", f * c }' ;;
+    skipped|killed|notrun) timesf "$(logged "$1" "$2" "$3" "$h" count 8)" "$f" ;;
     *)       echo - ;;
     esac
 }
 
 # ">N" (a run killed at its ceiling) counts as over the limit.
-# Four times an estimate, keeping "-" (none) and ">" (at least).
-times4() {
+# F times an estimate, keeping "-" (none) and ">" (at least).
+timesf() {
     case $1 in
     -)    echo - ;;
-    ">"*) awk -v c="${1#>}" 'BEGIN { printf ">%.1f", 4 * c }' ;;
-    *)    awk -v c="$1" 'BEGIN { printf "%.1f", 4 * c }' ;;
+    ">"*) awk -v c="${1#>}" -v f="$2" 'BEGIN { printf ">%.1f", f * c }' ;;
+    *)    awk -v c="$1" -v f="$2" 'BEGIN { printf "%.1f", f * c }' ;;
     esac
 }
+times4() { timesf "$1" 4; }
 
 over_limit() {
     case $1 in ">"*) return 0 ;; esac
@@ -177,7 +188,7 @@ retryable() {
             ! over_limit "$(logged "$1" "$2" "$3" "$4" count 7)"
         return
     fi
-    [ "$4" -eq 128 ] || return 1
+    [ "$4" = 128 ] || return 1
     case $(logged "$@" 8) in ">"*) return 0 ;; esac
     return 1
 }
@@ -194,7 +205,7 @@ run() {  # source scene set res build est
     ""|notrun) ;;
     skipped) retryable "$src" "$sc" "$opt" "$res" "$build" || return 0
              retry=1 ;;
-    killed)  [ -n "${RETRY:-}" ] && [ "$res" -ge 128 ] && ! over_limit \
+    killed)  [ -n "${RETRY:-}" ] && [ "$(xres_of "$res")" -ge 128 ] && ! over_limit \
                  "$(logged "$src" "$sc" "$opt" "$res" "$build" 7)" || return 0
              retry=1 ;;
     *) return 0 ;;
@@ -202,9 +213,9 @@ run() {  # source scene set res build est
     if [ "$build" = count ]; then bin=$RADCBIN/rpict; else bin=$RADBIN/rpict; fi
     view=$(scene_view "$src" "$sc") opts=$(options "$opt")
     oct=$(scene_oct "$src" "$sc")
-    cmd="rpict $view -x $res -y $res $opts $oct"
+    cmd="rpict $view -x $(xres_of "$res") -y ${res#*x} $opts $oct"
     if [ -z "$retry" ] && { over_limit "$est" ||
-                            { [ "$res" -lt 128 ] && over_limit "$(times4 "$est")"; }; }; then
+                            { [ "$(xres_of "$res")" -lt 128 ] && over_limit "$(times4 "$est")"; }; }; then
         log_run "$src" "$sc" "$opt" "$res" "$build" skipped - "$est" - "$cmd"
         return 0
     fi
@@ -217,7 +228,7 @@ run() {  # source scene set res build est
     # ambient sampling makes set c cost far more than its pixels suggest.
     # Other runs get 1.5 LIMIT: estimates may be low, and skipping already
     # keeps the expected cost under LIMIT.
-    cap=$(awk -v l="$LIMIT" -v e="$est" -v r="$res" 'BEGIN {
+    cap=$(awk -v l="$LIMIT" -v e="$est" -v r="$(xres_of "$res")" 'BEGIN {
               c = (r < 128 && e != "-") ? 1.2 * e + 10 : 1.5 * l
               m = (r < 128) ? l * (r / 128) * (r / 128) : 1.5 * l
               printf "%d", (c > m) ? m + 1 : c }')
@@ -262,7 +273,7 @@ for phase in $PHASES; do
     for s in $SCENES; do
         src=${s%%:*} sc=${s#*:}
         run "$src" "$sc" "$opt" "$res" count "$(estimate "$src" "$sc" "$opt" "$res")"
-        [ "$res" -ge 128 ] || continue
+        [ "$(xres_of "$res")" -ge 128 ] || continue
         # The stock rpict costs at most what the counting one did.
         case $(logged "$src" "$sc" "$opt" "$res" count 6) in
         done) run "$src" "$sc" "$opt" "$res" stock "$(logged "$src" "$sc" "$opt" "$res" count 7)" ;;

@@ -3,7 +3,7 @@
 #
 #   runone.sh RPICT DIR OCTREE RES "VIEW" "OPTIONS" CPU_LIMIT
 #
-# Runs `RPICT VIEW -x RES -y RES OPTIONS OCTREE` in DIR under nice -n 19,
+# Runs `RPICT VIEW -x RES -y RES OPTIONS OCTREE` (RES may be WxH) in DIR under nice -n 19,
 # with a CPU-seconds ceiling (ulimit -t) so that a bad estimate cannot
 # hog the shared machine.  Prints
 #
@@ -16,13 +16,15 @@
 # ($CPUTIME, built from cputime.c by make-ref.sh).
 
 rpict=$1 dir=$2 oct=$3 res=$4 view=$5 opts=$6 limit=$7
+# RES is N (-x N -y N) or WxH (-x W -y H).
+case $res in *x*) xr=${res%x*} yr=${res#*x} ;; *) xr=$res yr=$res ;; esac
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/runone.XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 
 # View and options are word lists on purpose: they are split here.
 # shellcheck disable=SC2086
 (cd "$dir" && ulimit -t "$limit" &&
- exec nice -n 19 "$CPUTIME" "$tmp/time" "$rpict" $view -x "$res" -y "$res" $opts "$oct") \
+ exec nice -n 19 "$CPUTIME" "$tmp/time" "$rpict" $view -x "$xr" -y "$yr" $opts "$oct") \
       >"$tmp/pic" 2>"$tmp/err"
 rc=$?
 
