@@ -22,6 +22,7 @@
 #include <string.h>
 
 #define PASS_PIXELS 16384       /* the larger pass: about 128 x 128 */
+#define MIN_PASS_PIXELS 8192    /* the least pass of a render without a cache */
 
 /* A pass at a fraction of the resolution (same aspect, same options). */
 static int pass(const TrcScene *ts, const TrcROpts *full, double scale, TrcROpts *o,
@@ -79,11 +80,53 @@ static int price(const TrcScene *ts, const TrcROpts *full, double scale, const T
     return trc_rpict_price(ts, &o, model, res, err);
 }
 
+/* Without a cache (-ab 0 or -aa 0) every sample costs alike at any size,
+** and at -ps 1 the samples are known without a ray: one pass of about
+** 1 % of the pixels is the whole prediction. */
+static int fixed_samples(const TrcScene *ts, const TrcROpts *o, double pp, CalRpictPred *p,
+                         RcErr *err)
+{
+    int64_t n = trc_rpict_samples_fixed(o);
+    double pixels = (double)o->xres * o->yres;
+    TrcROpts o2;
+    TrcRPResult r2;
+    TrcCounts ps2;
+    if (n < 0)
+        return rc_fail(err, NULL, 0, "out of memory");
+    if (pass(ts, o, sqrt(pp / pixels), &o2, &r2, err) < 0)
+        return -1;
+    split(&r2, &ps2);
+    double f = r2.samples > 0 ? (double)n / (double)r2.samples : 0;
+    add_scaled(p, &r2.startup, 1.0);
+    add_scaled(p, &ps2, f);
+    add_scaled(p, &r2.cached, f);      /* none: no records */
+    p->samples = (double)n;
+    p->potentials = (double)r2.potentials * f;
+    p->pass_pixels[0] = (double)o2.xres * o2.yres;
+    p->pass_pixels[1] = pixels;
+    p->nsources = r2.nsources;
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        p->total += p->rays[k];
+        p->startup += (double)r2.startup.k[k].rays;
+    }
+    return 0;
+}
+
 int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err)
 {
     double t0 = rc_now(), pixels = (double)o->xres * o->yres;
     const char *env = getenv("RAYCOST_PASS_PIXELS");     /* for experiments */
     double pp = env && atof(env) >= 64 ? atof(env) : PASS_PIXELS;
+    int nocache = o->ab <= 0 || !(o->aa > 1e-6);
+    if (nocache && o->ps <= 1 && pixels > 4 * MIN_PASS_PIXELS) {
+        memset(p, 0, sizeof *p);
+        if (!env)
+            pp = fmin(PASS_PIXELS, fmax(MIN_PASS_PIXELS, 0.01 * pixels));
+        if (fixed_samples(ts, o, pp, p, err) < 0)
+            return -1;
+        p->estimate_seconds = rc_now() - t0;
+        return 0;
+    }
     double s2 = sqrt(pp / pixels);
     TrcROpts o2;
     TrcRPResult r2, q2, qf;

@@ -193,6 +193,21 @@ int trc_rpict_price(const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
     return rc;
 }
 
+int64_t trc_rpict_samples_fixed(const TrcROpts *o)
+{
+    if (o->ps > 1 || o->xres <= 0 || o->yres <= 0)
+        return -1;
+    size_t n = (size_t)o->xres * (size_t)o->yres * 3;
+    float *vals = rc_alloc(sizeof(float) * n);
+    if (!vals)
+        return -1;
+    memset(vals, 0, sizeof(float) * n);
+    TrcPixParams pp = { o->xres, o->yres, o->ps, o->pt, 0 };
+    long count = trc_pixsamp_count(&pp, vals, NULL, 0);
+    rc_free(vals);
+    return count;
+}
+
 void trc_rpict_cache_free(TrcAmb *cache)
 {
     trc_amb_free(cache);

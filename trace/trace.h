@@ -383,6 +383,10 @@ int  trc_rpict_render_keep(const TrcScene *ts, const TrcROpts *o, TrcImage *img,
 int  trc_rpict_price(const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
                      TrcRPResult *res, RcErr *err);
 void trc_rpict_cache_free(TrcAmb *cache);
+/* The pixel samples rpict traces when they do not depend on the picture
+** (-ps 1: every pixel, some twice; -z's depth test aside), without a ray;
+** -1 when they do depend on it, or out of memory. */
+int64_t trc_rpict_samples_fixed(const TrcROpts *o);
 
 /* ==== the cost image (costimg.c) ======================================== */
 
