@@ -23,7 +23,7 @@
 #include <unistd.h>
 #include <math.h>
 
-#define MAXRUNS  128
+#define MAXRUNS  512
 #define NPARAM   9              /* c0, rays of 4 kinds, cells, tests, records, potentials */
 
 typedef struct RpRun {
@@ -34,6 +34,7 @@ typedef struct RpRun {
     double x[NPARAM];           /* 1, rays by kind (4), cells, tests, records, potentials */
     double rays;
     double pred;                /* the fit's seconds (leave-one-out) */
+    double estimate_seconds;    /* what predicting its counts took */
 } RpRun;
 
 typedef struct RpArgs {
@@ -160,6 +161,7 @@ static int count_run(const TrcScene *ts, const TrcROpts *o, RpRun *r, RcErr *err
     r->x[7] = p.records;
     r->x[8] = p.potentials;
     r->rays = p.total;
+    r->estimate_seconds = p.estimate_seconds;
     return 0;
 }
 
@@ -407,8 +409,12 @@ static void print(const RpArgs *a, const RpRun *r, int n, const CalRpictFit *f, 
             printf(", \"options\": ");
             rc_json_fquote(stdout, r[i].opts);
             printf(", \"xres\": %d, \"yres\": %d, \"rays\": %.6g, \"records\": %.6g, "
-                   "\"cpu_seconds\": %.6g, \"predicted_seconds\": %.6g}", r[i].xres, r[i].yres,
-                   r[i].rays, r[i].x[7], r[i].seconds, r[i].pred);
+                   "\"cpu_seconds\": %.6g, \"predicted_seconds\": %.6g, \"estimate_seconds\": %.6g, "
+                   "\"x\": [", r[i].xres, r[i].yres, r[i].rays, r[i].x[7], r[i].seconds, r[i].pred,
+                   r[i].estimate_seconds);
+            for (int j = 0; j < NPARAM; j++)
+                printf("%s%.6g", j ? ", " : "", r[i].x[j]);
+            printf("]}");
         }
         printf("]}\n");
         return;

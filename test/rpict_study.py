@@ -44,7 +44,7 @@ def main():
             counts[(src, r["scene"], r["set"], r["res"])] = float(r["calls"])
     key = lambda r: (r["source"], r["scene"], r["set"], r["res"])
     runs = [r for r in table("rpict-runs.tsv") if r["build"] == "stock" and r["status"] == "done"
-            and r["res"] in ("128", "256") and key(r) in counts]
+            and r["res"] in ("128", "256", "1024x768") and key(r) in counts]
     tmp = tempfile.mkdtemp(prefix="raycost-study-")
     model_octrees(tmp)
     lines = []
@@ -63,6 +63,9 @@ def main():
     if res.returncode != 0:
         sys.exit("raycost calibrate failed: " + res.stderr)
     fit = json.loads(res.stdout)
+    if os.environ.get("STUDY_JSON"):            # the fit and its features, for analysis
+        with open(os.environ["STUDY_JSON"], "w") as f:
+            f.write(res.stdout)
     rows, nr, nt, errs = [], 0, 0, []
     for r, p in zip(runs, fit["runs"]):
         meas = counts[key(r)]
