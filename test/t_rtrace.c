@@ -120,14 +120,11 @@ static void totals(const TrcCounts *c, double *rays, double *cells, double *test
     }
 }
 
-/* Rows that miss today, with why (docs/rtrace.md has the figures). */
+/* Rows that miss today, with why (docs/rtrace.md has the figures): none
+** since ambient samples take the length through glass (office hbl). */
 static const char *known_miss(const Row *r)
 {
-    if (!strcmp(r->scene, "office") && !strcmp(r->name, "hbl"))
-        return "+49 % rays: -lr 4 with -lw .05 (a hard weight cut-off) on the dense grid "
-               "traces 3x rtrace's transmitted and 2x its specular rays; a sparse subset of the "
-               "grid and either option alone match within 1-21 %: a ray weight in the policy, "
-               "under study";
+    (void)r;
     return NULL;
 }
 

@@ -26,7 +26,7 @@ static int ambient_ray(void *ctx, const double org[3], const double dir[3],
     memcpy(c.w.dir, dir, sizeof c.w.dir);
     rp_trace(a->rp, &c);
     memcpy(col, c.col, sizeof c.col);
-    *dist = c.w.rot;
+    *dist = rp_distance(&c);    /* through glass: what lies beyond */
     return 1;
 }
 

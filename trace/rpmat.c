@@ -40,22 +40,37 @@ static void cross(double c[3], const double a[3], const double b[3])
     c[2] = a[0]*b[1] - a[1]*b[0];
 }
 
-/* A child ray of r from its hit point along dir: traced, its value times
-** its coefficient added to r->col.  0 if rayorigin refused it. */
-static int spawn(TrcRP *rp, RpRay *r, int type, const double coef[3], const double dir[3],
-                 int rsrc)
+/* A child ray c of r from its hit point along dir: traced, its value
+** times its coefficient added to r->col.  0 if rayorigin refused it. */
+static int spawn(TrcRP *rp, RpRay *r, RpRay *c, int type, const double coef[3],
+                 const double dir[3], int rsrc)
 {
-    RpRay c;
-    if (rp->price || !rp_origin(rp, &c, type, r, coef))
+    if (rp->price || !rp_origin(rp, c, type, r, coef))
         return 0;
-    memcpy(c.w.dir, dir, sizeof c.w.dir);
-    rc_normalize(c.w.dir);
+    memcpy(c->w.dir, dir, sizeof c->w.dir);
+    rc_normalize(c->w.dir);
     if (rsrc >= 0)
-        c.rsrc = rsrc;
-    rp_trace(rp, &c);
+        c->rsrc = rsrc;
+    rp_trace(rp, c);
     for (int i = 0; i < 3; i++)
-        r->col[i] += c.col[i] * c.coef[i];
+        r->col[i] += c->col[i] * c->coef[i];
     return 1;
+}
+
+/* r's mirror part is the reflected child c (traced): its value, and r's
+** mirrored length, which continues along c when `along` (a flat mirror). */
+static void mirrored(RpRay *r, const RpRay *c, int along)
+{
+    for (int i = 0; i < 3; i++)
+        r->mcol[i] = c->col[i] * c->coef[i];
+    r->rmt = r->w.rot + (along ? rp_distance(c) : 0.0);
+}
+
+/* Polygons and rings: Radiance's flat surfaces. */
+static int hit_flat(const RpRay *r)
+{
+    const RadObj *o = trc_obj(r->w.ro);
+    return o && (o->type == RAD_POLYGON || o->type == RAD_RING);
 }
 
 static void flip(RpRay *r)
@@ -219,6 +234,7 @@ static void norm_setup(TrcRP *rp, Norm *nd, RpRay *r, const RadObj *m)
 static void m_normal(TrcRP *rp, RpRay *r, const RadObj *m)
 {
     Norm nd;
+    RpRay ch;
     double c[3];
     if ((r->crtype & RP_SHADOW) && m->type != RAD_TRANS)
         return;                             /* opaque to shadow rays */
@@ -233,7 +249,16 @@ static void m_normal(TrcRP *rp, RpRay *r, const RadObj *m)
     if ((nd.specfl & (SP_TRAN | SP_PURE | SP_TBLT)) == (SP_TRAN | SP_PURE)) {
         for (int i = 0; i < 3; i++)
             c[i] = nd.mcolor[i] * nd.tspec;
-        spawn(rp, r, RP_TRANS, c, nd.prdir, -1);
+        if (spawn(rp, r, &ch, RP_TRANS, c, nd.prdir, -1)) {
+            if (nd.tspec >= 1.0 - RC_FTINY) {       /* wholly transparent */
+                for (int i = 0; i < 3; i++)
+                    r->mcol[i] = ch.mcol[i] * ch.coef[i];
+                r->rmt = r->w.rot + ch.rmt;
+                r->rxt = r->w.rot + ch.rxt;
+            } else if (nd.tspec > nd.tdiff + nd.rdiff) {
+                r->rxt = r->w.rot + rp_distance(&ch);
+            }
+        }
     }
     if (r->crtype & RP_SHADOW)
         return;
@@ -241,7 +266,8 @@ static void m_normal(TrcRP *rp, RpRay *r, const RadObj *m)
         double d[3];
         for (int i = 0; i < 3; i++)
             d[i] = r->w.dir[i] + 2.0 * nd.pdot * nd.pnorm[i];
-        spawn(rp, r, RP_REFLECTED, nd.scolor, d, -1);
+        if (spawn(rp, r, &ch, RP_REFLECTED, nd.scolor, d, -1))
+            mirrored(r, &ch, (nd.specfl & SP_FLAT) && (r->crtype & RP_AMBIENT));
     }
     if ((nd.specfl & SP_PURE) && nd.rdiff <= RC_FTINY && nd.tdiff <= RC_FTINY)
         return;
@@ -305,6 +331,7 @@ static void m_glass(TrcRP *rp, RpRay *r, const RadObj *m)
 {
     double n = m->nfargs >= 4 ? m->fargs[3] : 1.52, mc[3], c[3], d, r1e, r1m, cos2;
     int hastrans;
+    RpRay ch;
     if (!rp->o.bv && r->w.rod <= 0.0) {
         rp_pass(rp, r);
         return;
@@ -336,7 +363,8 @@ static void m_glass(TrcRP *rp, RpRay *r, const RadObj *m)
             c[i] = 0.5 * (1 - r1e) * (1 - r1e) * d / (1 - r1e * r1e * d * d)
                  + 0.5 * (1 - r1m) * (1 - r1m) * d / (1 - r1m * r1m * d * d);
         }
-        spawn(rp, r, RP_TRANS, c, r->w.dir, -1);
+        if (spawn(rp, r, &ch, RP_TRANS, c, r->w.dir, -1))
+            r->rxt = r->w.rot + rp_distance(&ch);   /* no textures here */
     }
     if (r->crtype & RP_SHADOW)
         return;
@@ -348,7 +376,8 @@ static void m_glass(TrcRP *rp, RpRay *r, const RadObj *m)
     double dir[3];
     for (int i = 0; i < 3; i++)
         dir[i] = r->w.dir[i] + 2.0 * pdot * r->w.ron[i];
-    spawn(rp, r, RP_REFLECTED, c, dir, -1);
+    if (spawn(rp, r, &ch, RP_REFLECTED, c, dir, -1))
+        mirrored(r, &ch, hit_flat(r));
 }
 
 /* dielectric, interface: one refracted ray unless totally reflected, one
@@ -357,6 +386,7 @@ static void m_dielectric(TrcRP *rp, RpRay *r, const RadObj *m)
 {
     double n = arg(m, 3) > 0 ? arg(m, 3) : 1.0, c[3], dir[3];
     double cosi = r->w.rod, eta, cost2, refl;
+    RpRay ch;
     int back = cosi < 0;
     if (m->type == RAD_INTERFACE && m->nfargs >= 8)
         n = back ? arg(m, 7) / (arg(m, 3) > 0 ? arg(m, 3) : 1) : arg(m, 3) / (arg(m, 7) > 0 ? arg(m, 7) : 1);
@@ -373,7 +403,9 @@ static void m_dielectric(TrcRP *rp, RpRay *r, const RadObj *m)
             c[i] = (1.0 - refl) * (back ? 1.0 : arg(m, i));
             dir[i] = eta * r->w.dir[i] + (eta * cosi - ct) * r->w.ron[i];
         }
-        spawn(rp, r, RP_REFRACTED, c, dir, -1);
+        /* a flat surface or no bend: the length goes on through it */
+        if (spawn(rp, r, &ch, RP_REFRACTED, c, dir, -1) && (hit_flat(r) || fabs(eta - 1.0) <= RC_FTINY))
+            r->rxt = r->w.rot + rp_distance(&ch);
     } else {
         refl = 1.0;
     }
@@ -383,7 +415,8 @@ static void m_dielectric(TrcRP *rp, RpRay *r, const RadObj *m)
         c[i] = refl;
         dir[i] = r->w.dir[i] + 2.0 * cosi * r->w.ron[i];
     }
-    spawn(rp, r, RP_REFLECTED, c, dir, -1);
+    if (spawn(rp, r, &ch, RP_REFLECTED, c, dir, -1))
+        mirrored(r, &ch, hit_flat(r));
 }
 
 /* The object a source's rays stop at: the relay of a virtual one. */
@@ -401,6 +434,7 @@ static int hit_is(const TrcRP *rp, const RpRay *r, int32_t obj)
 static void m_mirror(TrcRP *rp, RpRay *r, const RadObj *m, int32_t midx)
 {
     double c[3], dir[3];
+    RpRay ch;
     int relay = r->rsrc >= 0 && hit_is(rp, r, source_object(rp, r->rsrc));
     if (m->nsargs > 0 && !relay) {
         int pass_ok = r->w.rod < 0.0 || !(r->crtype & (RP_AMBIENT | RP_SPECULAR));
@@ -432,7 +466,8 @@ static void m_mirror(TrcRP *rp, RpRay *r, const RadObj *m, int32_t midx)
         c[i] = arg(m, i);
         dir[i] = r->w.dir[i] + 2.0 * r->w.rod * r->w.ron[i];
     }
-    spawn(rp, r, RP_REFLECTED, c, dir, relay ? trc_rsrc_get(rp->src, r->rsrc)->parent : -1);
+    if (spawn(rp, r, &ch, RP_REFLECTED, c, dir, relay ? trc_rsrc_get(rp->src, r->rsrc)->parent : -1))
+        mirrored(r, &ch, hit_flat(r));
 }
 
 /* ---- light sources when hit (§4.7) ----------------------------------------- */
@@ -482,6 +517,7 @@ static int is_light(int t)
 
 void rp_shade(TrcRP *rp, RpRay *r, const RadObj *m, int32_t midx)
 {
+    r->rxt = r->w.rot;          /* the effective length, until a material says more */
     if (rp->o.irrad && !(r->crtype & ~(RP_PRIMARY | RP_TRANS)) && !is_light(m->type) &&
         m->type != RAD_ANTIMATTER) {
         if (rad_is_transparent(rp->sc, midx) || m->type == RAD_MIST) {

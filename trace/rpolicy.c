@@ -49,6 +49,7 @@ int rp_origin(TrcRP *rp, RpRay *r, int type, const RpRay *parent, const double c
     memset(r, 0, sizeof *r);
     r->rsrc = -1;
     r->w.rot = RC_FHUGE;
+    r->rxt = r->rmt = RC_FHUGE;
     if (coef) {
         memcpy(r->coef, coef, sizeof r->coef);
         w = rp_smax(coef) > 1.0 ? 1.0 : rp_smax(coef);
@@ -157,6 +158,11 @@ void rp_trace(TrcRP *rp, RpRay *r)
     }
 }
 
+double rp_distance(const RpRay *r)
+{
+    return rp_lum(r->mcol) > 0.5 * rp_lum(r->col) ? r->rmt : r->rxt;
+}
+
 void rp_pass(TrcRP *rp, RpRay *r)
 {
     RpRay t;
@@ -166,6 +172,9 @@ void rp_pass(TrcRP *rp, RpRay *r)
     memcpy(t.w.dir, r->w.dir, sizeof t.w.dir);
     rp_trace(rp, &t);
     memcpy(r->col, t.col, sizeof r->col);
+    memcpy(r->mcol, t.mcol, sizeof r->mcol);
+    r->rmt = r->w.rot + t.rmt;
+    r->rxt = r->w.rot + t.rxt;
 }
 
 int rp_shadow(TrcRP *rp, const RpRay *parent, const double org[3], int type, int src,

@@ -35,6 +35,9 @@ typedef struct RpRay {
     double  rweight;            /* Radiance's rweight (-lw) */
     double  coef[3];            /* what the parent multiplies this ray by */
     double  col[3];             /* the ray's radiance, as shading adds it */
+    double  mcol[3];            /* of which its mirror (pure reflection) part */
+    double  rxt, rmt;           /* effective lengths: through transparent
+                                ** surfaces, and along the mirror reflection */
     int     rsrc;               /* source aimed at (shadow rays), -1 */
     double  ext;                /* extinction of the medium it travels */
 } RpRay;
@@ -72,6 +75,12 @@ int  rp_origin(TrcRP *rp, RpRay *r, int type, const RpRay *parent, const double 
 void rp_trace(TrcRP *rp, RpRay *r);
 /* One walk, counted by r's kind; 1 on a hit. */
 int  rp_walk(TrcRP *rp, RpRay *r);
+/* Radiance's raydistance: the effective length of a traced ray, the
+** mirrored one if the mirror part is over half its value, else the one
+** through transparent surfaces (the plain hit distance on opaque ones).
+** Ambient samples place their hit points with it (record radii), and
+** rpict's -z depths are it. */
+double rp_distance(const RpRay *r);
 /* Continue r straight through the surface it hit (raytrans): one TRANS
 ** ray, its value added to r->col. */
 void rp_pass(TrcRP *rp, RpRay *r);
