@@ -10,9 +10,10 @@
 **
 ** Some rows hang on a few rare primary samples (chair: a rough-steel
 ** reflection that slips into the open bottom of the post tube bounces
-** there up to -lr times, with an ambient hemisphere at each bounce), so
-** that rpict's own count moves by a factor of two when only its pixel
-** jitter changes.  For those, test/ref/rpict-jitter.tsv holds rpict's
+** there up to -lr times, with an ambient hemisphere at each bounce; cmds:
+** some 20 hemispheres in all, at the few primary samples that meet its
+** thin objects), so that rpict's own count moves by up to a factor of two
+** when only its pixel jitter changes.  For those, test/ref/rpict-jitter.tsv holds rpict's
 ** counts at sixteen -pj values, and the means over the same -pj values
 ** are compared instead of one render each.
 */
@@ -179,10 +180,7 @@ static void totals(const TrcCounts *c, double *rays, double *cells, double *test
 /* Rows that miss today, with why (docs/rpict-table.md has the figures). */
 static const char *known_miss(const Row *r)
 {
-    if (!strcmp(r->scene, "chair") && r->set == 'c')
-        return "over 16 -pj values our mean is ~15 % above rpict's, about 2.5 standard "
-               "errors: the -ab 2 records and hemispheres inside the steel tubes; "
-               "under study)";
+    (void)r;
     return NULL;
 }
 

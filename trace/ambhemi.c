@@ -84,17 +84,17 @@ static int collides(const AmbHemi *h, int i, int j, const double spt[2])
 ** super-samples) takes no care of collisions. */
 static void sample_dir(AmbHemi *h, int i, int j, int n, double dir[3])
 {
-    double ss[2] = { trc_rng_uniform(h->rng), trc_rng_uniform(h->rng) }, spt[2];
+    double ss[2], spt[2];
     int tries = (n == 0 && h->ns >= 4) ? 21 : 0;
+    amb_cell_position(h->a, h->rng, h->key, i*h->ns + j, n, ss);
     square_to_disk(spt, (j + ss[1]) / h->ns, (i + ss[0]) / h->ns);
     while (tries-- && collides(h, i, j, spt)) {
-        double lo = 0, span = 1;
-        if (!tries) {           /* last try: away from the cell's edges */
-            lo = AMB_MINSDIST;
-            span = 1 - 2*AMB_MINSDIST;
+        if (tries) {
+            amb_trade_position(h->a, ss);
+        } else {                /* last try: away from the cell's edges */
+            ss[0] = AMB_MINSDIST + (1 - 2*AMB_MINSDIST)*trc_rng_uniform(h->rng);
+            ss[1] = AMB_MINSDIST + (1 - 2*AMB_MINSDIST)*trc_rng_uniform(h->rng);
         }
-        ss[0] = lo + span*trc_rng_uniform(h->rng);
-        ss[1] = lo + span*trc_rng_uniform(h->rng);
         square_to_disk(spt, (j + ss[1]) / h->ns, (i + ss[0]) / h->ns);
     }
     double zd = 1 - spt[0]*spt[0] - spt[1]*spt[1];
@@ -274,6 +274,7 @@ int amb_hemi_sample(AmbHemi *h, const double c[3], double wt)
     }
     random_perpendicular(h->ux, h->onrm, h->rng);
     amb_cross(h->uy, h->onrm, h->ux);
+    h->key = amb_jitter_key(a, h->rng);
     a->st.hemispheres++;
     for (int i = ns; i--; )     /* Radiance's order: last cell first */
         for (int j = ns; j--; )

@@ -44,7 +44,9 @@ TrcAmb *trc_amb_new(const TrcROpts *o, const double cube_org[3], double cube_siz
     }
     double aa = o->aa > 0 ? o->aa : 0;
     TrcAmb *a = rc_calloc(1, sizeof *a);
-    if (!a || amb_cache_init(a) < 0) {
+    if (!a || amb_cache_init(a) < 0 || amb_jitter_init(a, !o->urand, o->seed) < 0) {
+        if (a)
+            rc_free(a->node);
         rc_free(a);
         rc_fail(err, "", 0, "out of memory (ambient cache)");
         return NULL;
@@ -90,6 +92,7 @@ void trc_amb_free(TrcAmb *a)
         return;
     rc_free(a->rec);
     rc_free(a->node);
+    rc_free(a->urperm);
     rc_free(a);
 }
 

@@ -13,6 +13,7 @@
 #define AMB_MINADIV   7         /* least divisions of a cached hemisphere */
 #define AMB_MINSDIST  0.2       /* least sample spacing, in divisions */
 #define AMB_MAXAD     (1 << 20) /* our -ad limit: 1024^2 samples at most */
+#define AMB_LOTSIZE   512       /* positions kept for trading (ambjitter.c) */
 #define AMB_MAXDEPTH  256       /* hemispheres nested at most (-ab beyond
                                 ** this could never finish anyway) */
 
@@ -59,6 +60,11 @@ struct TrcAmb {
     size_t  nloaded;            /* rec[0..nloaded-1] came from af */
     const TrcAmb *model;        /* pricing: new records copy this cache's */
     TrcAmbStats st;
+    /* where samples fall in their cells (ambjitter.c) */
+    uint16_t *urperm;           /* rpict's quasi-random table; NULL: -u+ */
+    float   lot[AMB_LOTSIZE][2];    /* positions kept for trading */
+    int     gterm[5];           /* ends of the lot's corner classes, fill */
+    TrcRng  lotrng;
 };
 
 /* A sample cell of a hemisphere. */
@@ -78,6 +84,7 @@ typedef struct AmbHemi {
     double  rweight;            /* the weight of the ray at org */
     int     back;               /* TAMBIENT rays, else RAMBIENT */
     int     cached;             /* -aa > 0: coefficient 0.5 to rayorigin */
+    unsigned key;               /* the hemisphere's quasi-random key */
     int     ns;                 /* divisions per axis */
     int     sampok;             /* cells traced; negative = some refused */
     double  acoef[3];           /* per-cell coefficient, c/N^2 */
@@ -92,6 +99,16 @@ typedef struct AmbHemi {
 ** with amb_hemi_free); h->sampok < 0 marks refused samples. */
 int  amb_hemi_sample(AmbHemi *h, const double c[3], double wt);
 void amb_hemi_free(AmbHemi *h);
+
+/* ambjitter.c: the quasi-random table (quasi != 0: rpict's -u-) and the
+** trade lot, 0 or -1 out of memory; a hemisphere's key; the position in
+** [0,1)^2 of the n-th sample of a cell (n > 0: super-samples); and a
+** position traded in for one too close to a neighbour's. */
+int      amb_jitter_init(TrcAmb *a, int quasi, uint64_t seed);
+unsigned amb_jitter_key(const TrcAmb *a, TrcRng *rng);
+void     amb_cell_position(const TrcAmb *a, TrcRng *rng, unsigned key, int cell, int n,
+                           double ss[2]);
+void     amb_trade_position(TrcAmb *a, double ss[2]);
 
 /* ambradii.c: what a record needs from a fully sampled hemisphere of
 ** weight wt: axes uv, radii ra, gradients pg and dg, leak flags.  The

@@ -3,8 +3,9 @@
 # the fixture rows whose counts hang on a few rare primary samples (chair:
 # a rough-steel reflection that slips into the open bottom of the post
 # tube bounces there up to -lr times, with an ambient hemisphere at each
-# bounce), rerun with -pj from .52 to .82, so that rpict's own spread of
-# counts under pixel jitter is known.  Same command as the fixture table
+# bounce; cmds: about 20 hemispheres in all, at the few primary samples
+# that meet its thin objects), rerun with -pj from .52 to .82, so that
+# rpict's own spread of counts under pixel jitter is known.  Same command as the fixture table
 # (../shared/fixtures/rpict-counts.tsv) plus -pj.
 #
 # Usage: RADCBIN=.../radc/build/bin RADLIB=.../rad/build/lib \
@@ -32,3 +33,5 @@ row() {     # scene set res options...
 }
 row chair b 128 -ab 1
 row chair c 64 -ab 2 -aa .15 -ar 128 -ad 1024 -as 256
+row cmds b 128 -ab 1
+row cmds c 64 -ab 2 -aa .15 -ar 128 -ad 1024 -as 256
