@@ -116,25 +116,29 @@ why() {
 into the open bottom of the chair's post tube bounces there up to -lr times, with an \
 ambient hemisphere at each bounce, so rpict's own count moves by up to 2x when only -pj \
 changes (test/ref/rpict-jitter.tsv: rpict at 16 -pj values; over the same values our \
-mean is +6.9 % of rpict's for set b at 128 and +14.7 % for set c at 64, the latter \
-about 2.5 standard errors)."
+mean is +3.7 % of rpict's for set b at 128 and -2.6 % for set c at 64)."
     case "$1 $2 $3 $4" in
-    "fixture chair c "*)
-        echo "$tubes Beyond the spread, at -ab 2 our ambient cache makes about 7 % more" \
-             "records at both bounces (chair at 32, mean of 7 -pj values: 6.0 against 5.6" \
-             "hemispheres of 1024 rays at primary hits, 69 against 65 of 529 rays one" \
-             "bounce on): the records' reuse (radii, error test) is the suspect." ;;
-    "fixture chair b "*|"fixture inst b "*|"fixture inst c "*)
+    "fixture chair b "*|"fixture chair c "*|"fixture inst b "*|"fixture inst c "*)
         echo "$tubes" ;;
+    "fixture cmds c 64"|"fixture cmds c 256")
+        echo "rpict's own variance: a few primary samples meet cmds' thin objects and make" \
+             "its ambient records (rpict: 41 at 64, 270 at 256), so one render's count moves" \
+             "by tens of percent: at 8 -pj values (.52-.78) rpict traces 171542 to 186907" \
+             "rays at 256 (mean 180228; our mean over seeds 1-8 is +3.0 %), and at 16 -pj" \
+             "values at 64 its mean is 26561 with ours at the same -pj values +5.1 %" \
+             "(test/ref/rpict-jitter.tsv, judged so by t_rpict)." ;;
     "fixture cmds c 32")
         echo "at 32x23 nearly all of the 102 primary samples miss the scene, and whether one" \
              "meets the thin objects in view decides whether any ambient hemisphere is made:" \
              "our seed 1 meets none (rpict at -pj .55 traces 7547 rays, at .60 1126)." ;;
     "model teapot c 32")
-        echo "tests per ray +5.2 % follow the mix of kinds: we trace 8 % more shadow rays" \
-             "(847 k against 781 k) with the ambient rays within 0.5 %, so the -dt/-dc" \
-             "selection at the hits of ambient rays takes more samples than rpict's; not" \
-             "investigated further." ;;
+        echo "rpict's own variance: over 8 -pj values (.55-.75) rpict traces 2.05 to 2.36" \
+             "M rays with 10.09 to 10.67 tests per ray (mean 2.20 M, 10.40); over our seeds" \
+             "1-8 we trace 2.04 to 2.35 M with 9.87 to 10.61 (mean 2.21 M, 10.31: +0.5 %" \
+             "rays, -0.9 % tests per ray). The shadow rays, which set the tests per ray," \
+             "are those of the second bounce's hits: every sample of the two lamps is" \
+             "tested there (no ambient value yet), so they follow where the -ab 2 records" \
+             "sit (teapot or floor)." ;;
     *)
         echo "not yet investigated." ;;
     esac
