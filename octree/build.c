@@ -158,20 +158,35 @@ static int kid_close(OctBuild *b, Kid *kid)
     return 0;
 }
 
-static int kid_add(OctBuild *b, Kid *kid, int32_t obj)
+static int add_tested(OctBuild *b, uint32_t ni, const double org[3], double size, int depth,
+                      int32_t obj, int r);
+
+/* r: the object's test against the kid's cube if made already, else
+** UNTESTED (made here, in the order oconv makes it). */
+#define UNTESTED 3
+#define KIDS_KNOWN 0x100
+
+/* Kid k's answer from a split's kids[] entry. */
+static int kid_answer(uint16_t kids, int k)
 {
-    int r;
+    if (!(kids & KIDS_KNOWN))
+        return UNTESTED;
+    return (kids >> k) & 1 ? OCT_HIT : OCT_MISS;
+}
+
+static int kid_add(OctBuild *b, Kid *kid, int32_t obj, int r)
+{
     if (kid->open && kid->n >= b->objlim && kid_close(b, kid) < 0)
         return -1;
-    if (!kid->open)
-        return oct_add(b, kid->ni, kid->org, kid->size, kid->depth, obj);
-    if (kid->n >= OCT_MAXSET) {         /* objlim above the set limit: addfull's warning */
-        if (kid_close(b, kid) < 0)
-            return -1;
-        return oct_add(b, kid->ni, kid->org, kid->size, kid->depth, obj);
-    }
-    if ((r = oct_cube_test(&b->ctx, obj, kid->org, kid->size)) <= 0)
+    if (kid->open && kid->n >= OCT_MAXSET   /* objlim above the set limit: addfull's warning */
+        && kid_close(b, kid) < 0)
+        return -1;
+    if (r == UNTESTED)
+        r = oct_cube_test(&b->ctx, obj, kid->org, kid->size);
+    if (r <= 0)
         return r;
+    if (!kid->open)
+        return add_tested(b, kid->ni, kid->org, kid->size, kid->depth, obj, r);
     kid->m[kid->n++] = obj;
     return 0;
 }
@@ -183,6 +198,7 @@ static int split(OctBuild *b, uint32_t ni, const double org[3], double size, int
     const RadObj *objs = t->scene->obj;
     int32_t mem[OCT_MAXSET];
     unsigned char kind[OCT_MAXSET];     /* 0 plain, 1 volume not IN, 2 volume IN */
+    uint16_t kids[OCT_MAXSET + 1];      /* KIDS_KNOWN | hits of oct_cube_kids, or 0 */
     uint32_t ref = OCT_REF(t->node[ni]);
     int n = t->set[ref], j, k, pass;
     int64_t first;
@@ -205,6 +221,13 @@ static int split(OctBuild *b, uint32_t ni, const double org[3], double size, int
             kind[j] = r == OCT_IN ? 2 : 1;
         }
     }
+    /* the answers of the tests that can be made for all 8 kids at once (pure
+    ** ones: making them before their turn changes nothing); obj's at kids[n] */
+    for (j = 0; j <= n; j++) {
+        unsigned hits;
+        kids[j] = oct_cube_kids(&b->ctx, j < n ? mem[j] : obj, org, size, &hits)
+                  ? (uint16_t)(KIDS_KNOWN | hits) : 0;
+    }
     oct_set_free(t, &b->pool, ref);
     if ((first = oct_nodes_new(t, &b->pool)) < 0)
         return oom(b->ctx.err);
@@ -219,12 +242,13 @@ static int split(OctBuild *b, uint32_t ni, const double org[3], double size, int
         oct_child_org(org, size, k, kid.org);
         for (pass = 0; pass < 4; pass++) {
             if (pass == 1) {
-                if (kid_add(b, &kid, obj) < 0)
+                if (kid_add(b, &kid, obj, kid_answer(kids[n], k)) < 0)
                     return -1;
                 continue;
             }
             for (j = 0; j < n; j++)
-                if (kind[j] == (pass == 0 ? 0 : pass - 1) && kid_add(b, &kid, mem[j]) < 0)
+                if (kind[j] == (pass == 0 ? 0 : pass - 1)
+                    && kid_add(b, &kid, mem[j], kid_answer(kids[j], k)) < 0)
                     return -1;
         }
         if (kid.open && kid_close(b, &kid) < 0)
@@ -254,24 +278,26 @@ static int addfull(OctBuild *b, uint32_t ni, const double org[3], double size, i
     return split(b, ni, org, size, depth, obj);
 }
 
-int oct_add(OctBuild *b, uint32_t ni, const double org[3], double size, int depth,
-            int32_t obj)
+/* add() once the test of obj against this cube said r (HIT or IN). */
+static int add_tested(OctBuild *b, uint32_t ni, const double org[3], double size, int depth,
+                      int32_t obj, int r)
 {
     OctTree *t = b->ctx.t;
-    int r = oct_cube_test(&b->ctx, obj, org, size);
-    OctNode n;
+    OctNode n = t->node[ni];
     int64_t ref;
+    unsigned hits;
 
-    if (r <= 0)
-        return r;
-    n = t->node[ni];
     switch (OCT_KIND(n)) {
     case OCT_TREE: {
         uint32_t c = OCT_REF(n);
+        int all = !oct_cube_kids(&b->ctx, obj, org, size, &hits);
         for (int k = 0; k < 8; k++) {
             double co[3];
+            if (!all && !((hits >> k) & 1))
+                continue;
             oct_child_org(org, size, k, co);
-            if (oct_add(b, c + k, co, size * 0.5, depth + 1, obj) < 0)
+            if (all ? oct_add(b, c + k, co, size * 0.5, depth + 1, obj) < 0
+                    : add_tested(b, c + k, co, size * 0.5, depth + 1, obj, OCT_HIT) < 0)
                 return -1;
         }
         return 0;
@@ -284,6 +310,15 @@ int oct_add(OctBuild *b, uint32_t ni, const double org[3], double size, int dept
     default:
         return addfull(b, ni, org, size, depth, obj, r);
     }
+}
+
+int oct_add(OctBuild *b, uint32_t ni, const double org[3], double size, int depth,
+            int32_t obj)
+{
+    int r = oct_cube_test(&b->ctx, obj, org, size);
+    if (r <= 0)
+        return r;
+    return add_tested(b, ni, org, size, depth, obj, r);
 }
 
 /* ---- the whole build ------------------------------------------------------- */

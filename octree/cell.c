@@ -253,6 +253,89 @@ int oct_cube_instance(const OctInstance *in, const double org[3], double size)
     return OCT_MISS;
 }
 
+/* ---- the eight children at once ---------------------------------------------
+** The insertion tests an object against all 8 children of a cube (a TREE
+** node, a split).  For a sphere or a polygon those 8 tests share most of
+** their sums: per axis a child's origin is one of two values, so the
+** per-axis terms are made twice instead of eight times.  Each child's
+** answer is made of the very operations oct_cube_sphere/oct_cube_faceref
+** would do on it (same operands, same order), so the bits are the same. */
+
+OCT_FMA_CLONES
+unsigned oct_sphere_kids(const double c[3], double r, const double org[3], double size)
+{
+    double half = size * 0.5, h = (ROOT3 / 2) * half, v[3][2], w[3][2];
+    double xo = r + h + FTINY, xi = r - h - FTINY, xh = r + FTINY;
+    int inner = h < r;
+    unsigned hits = 0;
+    if (r <= FTINY && r >= -FTINY)
+        return 0;
+    for (int i = 0; i < 3; i++)
+        for (int s = 0; s < 2; s++) {
+            double o = s ? org[i] + half : org[i];      /* oct_child_org's */
+            v[i][s] = (o + half * 0.5) - c[i];
+            if (c[i] < o)
+                w[i][s] = o - c[i];
+            else if (c[i] > o + half)
+                w[i][s] = c[i] - (o + half);
+            else
+                w[i][s] = 0.0;
+        }
+    xo *= xo;
+    xi *= xi;
+    xh *= xh;
+    for (int k = 0; k < 8; k++) {
+        int a = k & 1, b = (k >> 1) & 1, d = k >> 2;
+        double D = fma(v[2][d], v[2][d], fma(v[0][a], v[0][a], v[1][b] * v[1][b]));
+        if (D > xo || (inner && D < xi))
+            continue;
+        if ((inner && D < xh)
+            || fma(w[2][d], w[2][d], fma(w[0][a], w[0][a], w[1][b] * w[1][b])) <= xh)
+            hits |= 1u << k;
+    }
+    return hits;
+}
+
+static unsigned face_kids(const RadFace *f, const double box[6], const double org[3],
+                          double size)
+{
+    double half = size * 0.5;
+    unsigned hits = 0;
+    int near[3][2];             /* the box reaches the child's slab on this axis */
+    for (int j = 0; j < 3; j++)
+        for (int s = 0; s < 2; s++) {
+            double lo = (s ? org[j] + half : org[j]) - FTINY, hi = (lo + half) + 2.0 * FTINY;
+            near[j][s] = !(box[3 + j] < lo - FTINY || box[j] > hi + FTINY);
+        }
+    for (int k = 0; k < 8; k++) {
+        double co[3];
+        if (!near[0][k & 1] || !near[1][(k >> 1) & 1] || !near[2][k >> 2])
+            continue;
+        oct_child_org(org, size, k, co);
+        if (oct_cube_face(f, co, half) == OCT_HIT)
+            hits |= 1u << k;
+    }
+    return hits;
+}
+
+int oct_cube_kids(OctCtx *ctx, int32_t i, const double org[3], double size, unsigned *hits)
+{
+    const OctObjRef *ref;
+    if (ctx->refs == NULL)
+        return 0;
+    ref = &ctx->refs[i];
+    if (ref->kind == OCT_REF_SPHERE) {
+        const double *c = ref->p;
+        *hits = oct_sphere_kids(c, c[3], org, size);
+        return 1;
+    }
+    if (ref->kind == OCT_REF_FACE) {
+        *hits = face_kids(ref->p, ctx->boxes[ref->box], org, size);
+        return 1;
+    }
+    return 0;
+}
+
 /* ---- dispatch -------------------------------------------------------------- */
 
 int oct_cube_test(OctCtx *ctx, int32_t i, const double org[3], double size)

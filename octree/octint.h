@@ -101,6 +101,13 @@ int oct_cube_cone(const RadCone *c, const double org[3], double size, double min
 int oct_cube_instance(const OctInstance *in, const double org[3], double size);
 /* Object i against the cube: OCT_MISS/HIT/IN, or -1 with ctx->err. */
 int oct_cube_test(OctCtx *ctx, int32_t i, const double org[3], double size);
+/* Object i against the 8 children of the cube at once: bit k of *hits is
+** set where oct_cube_test would say HIT for child k (these objects are never
+** IN).  Returns 1, or 0 when the object has no such test (then test child
+** by child): it is for spheres and polygons with their OctObjRef, whose
+** tests never fail. */
+int oct_cube_kids(OctCtx *ctx, int32_t i, const double org[3], double size, unsigned *hits);
+unsigned oct_sphere_kids(const double c[3], double r, const double org[3], double size);
 
 /* Child k's origin (spec §2.5). */
 static inline void oct_child_org(const double org[3], double size, int k, double out[3])
