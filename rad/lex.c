@@ -8,7 +8,6 @@
 */
 #include "rad/lex.h"
 
-#include <ctype.h>
 #include <string.h>
 
 void lex_init(RadLex *lx, const char *name, const char *text, size_t len)
@@ -18,6 +17,15 @@ void lex_init(RadLex *lx, const char *name, const char *text, size_t len)
     lx->end = text + len;
     lx->line = 1;
     lx->word_line = 1;
+    lx->word_len = 0;
+    lx->word_plain = 0;
+}
+
+/* isspace() of the C locale (raycost never sets another), without the
+** table look-up per character. */
+static int is_space(int c)
+{
+    return c == ' ' || (c >= '\t' && c <= '\r');
 }
 
 /* Consume one character and return it (-1 at end). */
@@ -40,7 +48,7 @@ static int peek(const RadLex *lx)
 int lex_peek_nonspace(RadLex *lx)
 {
     int c;
-    while ((c = peek(lx)) >= 0 && isspace(c))
+    while ((c = peek(lx)) >= 0 && is_space(c))
         take(lx);
     return c;
 }
@@ -52,6 +60,8 @@ int lex_peek_nonspace(RadLex *lx)
 int lex_word(RadLex *lx, char *buf)
 {
     int c, quote = 0, n = 0;
+    lx->word_len = 0;
+    lx->word_plain = 0;
     if (lex_peek_nonspace(lx) < 0) {
         buf[0] = '\0';
         return 0;
@@ -61,10 +71,17 @@ int lex_word(RadLex *lx, char *buf)
     ** end) are copied without take()'s line counting */
     while (lx->p < lx->end && n < LEX_WORDMAX) {
         c = (unsigned char)*lx->p;
-        if (c == '"' || c == '\'' || isspace(c))
+        if (c == '"' || c == '\'' || is_space(c))
             break;
         buf[n++] = (char)c;
         lx->p++;
+    }
+    if (n < LEX_WORDMAX && (lx->p >= lx->end || is_space((unsigned char)*lx->p))) {
+        take(lx);               /* the white space that ends it, if any */
+        buf[n] = '\0';
+        lx->word_len = n;
+        lx->word_plain = 1;
+        return 1;
     }
     while ((c = take(lx)) >= 0) {
         if (quote) {
@@ -75,7 +92,7 @@ int lex_word(RadLex *lx, char *buf)
         } else if (c == '"' || c == '\'') {
             quote = c;
             continue;
-        } else if (isspace(c)) {
+        } else if (is_space(c)) {
             break;
         }
         if (n == LEX_WORDMAX)
@@ -83,6 +100,7 @@ int lex_word(RadLex *lx, char *buf)
         buf[n++] = (char)c;
     }
     buf[n] = '\0';
+    lx->word_len = n;
     return 1;
 }
 

@@ -15,6 +15,9 @@ typedef struct RadLex {
     const char *p, *end;        /* the text being read */
     int line;                   /* current line (1-based) */
     int word_line;              /* line where the last word started */
+    int word_len;               /* characters lex_word stored */
+    int word_plain;             /* 1: the last word had no quote and was not
+                                ** cut by the length limit (the usual case) */
 } RadLex;
 
 void lex_init(RadLex *lx, const char *name, const char *text, size_t len);

@@ -11,6 +11,8 @@
 #include "rad/rad.h"
 #include "rad/lex.h"
 #include "rad/names.h"
+#include "rad/realword.h"
+#include "rad/textmap.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -160,10 +162,14 @@ static int word(Reader *r)
     long nquote = 0, used;
     if (lex_peek_nonspace(lx) < 0) {
         r->w[0] = '\0';
+        lx->word_len = 0;
+        lx->word_plain = 1;
         return 0;
     }
     start = lx->p;
     got = lex_word(lx, r->w);
+    if (lx->word_plain)
+        return got;             /* no quote, nothing cut */
     for (p = start; p < lx->p; p++) {
         if (quote ? *p == quote : (*p == '"' || *p == '\'')) {
             quote = quote ? 0 : *p;
@@ -179,7 +185,7 @@ static int word(Reader *r)
                        LEX_WORDMAX);
     }
     /* characters taken that are neither stored, quotes nor the terminator */
-    used = (long)(lx->p - start) - nquote - (long)strlen(r->w);
+    used = (long)(lx->p - start) - nquote - lx->word_len;
     if (lx->p > start && isspace((unsigned char)lx->p[-1]))
         used--;
     if (used > 0)
@@ -191,13 +197,37 @@ static int word(Reader *r)
 
 static int no_tab(Reader *r, const char *what)
 {
-    if (strchr(r->w, '\t'))
+    if (!r->lx.word_plain && memchr(r->w, '\t', (size_t)r->lx.word_len))   /* only quoted */
         return rc_fail(r->err, r->src->name, r->lx.word_line,
                        "tab character in %s '%s'", what, r->w);
     return 0;
 }
 
 /* ---- object records ---------------------------------------------------- */
+
+/* The word just read, copied into the scene's arena. */
+static char *arena_word(Reader *r)
+{
+    char *s = rc_arena_alloc(r->sc->arena, (size_t)r->lx.word_len + 1);
+    if (s != NULL)
+        memcpy(s, r->w, (size_t)r->lx.word_len + 1);
+    return s;
+}
+
+/* The usual count word, 1 to 9 plain digits: its value in *n, 1; else 0. */
+static int small_count(const Reader *r, long *n)
+{
+    long v = 0;
+    if (r->lx.word_len < 1 || r->lx.word_len > 9)
+        return 0;
+    for (int i = 0; i < r->lx.word_len; i++) {
+        if (r->w[i] < '0' || r->w[i] > '9')
+            return 0;
+        v = v * 10 + (r->w[i] - '0');
+    }
+    *n = v;
+    return 1;
+}
 
 /* A count word: an integer word >= 0 that the rest of the text could hold
 ** (each word takes at least one character and a separator). */
@@ -212,17 +242,21 @@ static int count(Reader *r, const RadObj *o, const char *what, long *n)
         return rc_fail(r->err, r->src->name, r->lx.word_line,
                        "bad arguments for %s '%s': end of input before the %s count",
                        rad_type_name(o->type), o->id, what);
-    if (!rc_is_int_word(r->w))
-        return rc_fail(r->err, r->src->name, r->lx.word_line,
-                       "bad arguments for %s '%s': %s count '%s' is not an integer",
-                       rad_type_name(o->type), o->id, what, r->w);
-    errno = 0;
-    *n = strtol(r->w, &e, 10);
-    if (*n < 0)
-        return rc_fail(r->err, r->src->name, r->lx.word_line,
-                       "bad arguments for %s '%s': negative %s count %s",
-                       rad_type_name(o->type), o->id, what, r->w);
-    if (errno == ERANGE || *n > MAX_ARGS)
+    if (!small_count(r, n)) {
+        if (!rc_is_int_word(r->w))
+            return rc_fail(r->err, r->src->name, r->lx.word_line,
+                           "bad arguments for %s '%s': %s count '%s' is not an integer",
+                           rad_type_name(o->type), o->id, what, r->w);
+        errno = 0;
+        *n = strtol(r->w, &e, 10);
+        if (*n < 0)
+            return rc_fail(r->err, r->src->name, r->lx.word_line,
+                           "bad arguments for %s '%s': negative %s count %s",
+                           rad_type_name(o->type), o->id, what, r->w);
+        if (errno == ERANGE)
+            *n = LONG_MAX;                      /* too large, as said next */
+    }
+    if (*n > MAX_ARGS)
         return rc_fail(r->err, r->src->name, r->lx.word_line,
                        "bad arguments for %s '%s': %s count %s is too large (limit %ld)",
                        rad_type_name(o->type), o->id, what, r->w, MAX_ARGS);
@@ -255,7 +289,7 @@ static int read_strings(Reader *r, RadObj *o)
     for (k = 0; k < n; k++) {
         if ((got = word(r)) <= 0)
             return got < 0 ? -1 : premature_end(r, o, "strings", k, n);
-        if ((o->sargs[k] = rc_arena_strdup(r->sc->arena, r->w)) == NULL)
+        if ((o->sargs[k] = arena_word(r)) == NULL)
             return oom(r->err, r->src->name, r->lx.word_line);
     }
     return 0;
@@ -276,11 +310,10 @@ static int read_reals(Reader *r, RadObj *o)
     for (k = 0; k < n; k++) {
         if ((got = word(r)) <= 0)
             return got < 0 ? -1 : premature_end(r, o, "reals", k, n);
-        if (!rc_is_real_word(r->w))
+        if (!rad_real_word(r->w, &o->fargs[k]))
             return rc_fail(r->err, r->src->name, r->lx.word_line,
                            "bad arguments for %s '%s': real %ld '%s' is not a number",
                            rad_type_name(o->type), o->id, k + 1, r->w);
-        o->fargs[k] = strtod(r->w, NULL);
         if (!isfinite(o->fargs[k]))
             return rc_fail(r->err, r->src->name, r->lx.word_line,
                            "bad arguments for %s '%s': real %ld '%s' is out of range",
@@ -344,7 +377,7 @@ static int read_object(Reader *r)
     memset(&o, 0, sizeof o);
     if (word(r) < 0 || no_tab(r, "modifier") < 0)
         return -1;
-    memcpy(modword, r->w, sizeof modword);
+    memcpy(modword, r->w, (size_t)r->lx.word_len + 1);
     modline = r->lx.word_line;
     o.line = r->src->at_file ? r->src->at_line : modline;
     o.file = r->src->at_file ? r->src->at_file : r->src->name;
@@ -364,7 +397,7 @@ static int read_object(Reader *r)
     if (rad_is_modifier(o.type) && (!strcmp(r->w, "void") || !strcmp(r->w, "inherit")))
         return rc_fail(r->err, r->src->name, r->lx.word_line,
                        "a modifier may not be named '%s'", r->w);
-    if ((o.id = rc_arena_strdup(sc->arena, r->w)) == NULL)
+    if ((o.id = arena_word(r)) == NULL)
         return oom(r->err, r->src->name, r->lx.word_line);
     if (!strcmp(modword, "inherit")) {
         if (o.type != RAD_ALIAS)
@@ -518,6 +551,19 @@ static int remember_input(RadScene *sc, const char *input, RcErr *err)
     return 0;
 }
 
+/* A regular file, read from its mapping: 1 done, -1 failed, 0 not mapped. */
+static int read_mapped(RadScene *sc, const char *path, RcErr *err)
+{
+    RadText t;
+    int rc = rad_text_map(&t, path, err);
+    if (rc <= 0)
+        return rc;
+    rc = rad_read_text(sc, path, ".", t.s, t.len, err);
+    if (rad_text_unmap(&t, path, err) < 0)
+        rc = -1;                /* the file changed: that, not what it made */
+    return rc < 0 ? -1 : 1;
+}
+
 int rad_read_input(RadScene *sc, const char *input, RcErr *err)
 {
     RcBuf text = {0};
@@ -538,6 +584,8 @@ int rad_read_input(RadScene *sc, const char *input, RcErr *err)
         rc_buf_free(&text);
         return rc;
     }
+    if ((rc = read_mapped(sc, input, err)) != 0)
+        return rc < 0 ? -1 : 0;
     if (rc_buf_read_file(&text, input, err) < 0) {
         rc_buf_free(&text);
         return -1;
