@@ -166,9 +166,16 @@ void cal_rpict_kind_rays(const CalRpictPred *p, double rays[4]);
 int  cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err);
 /* Writes f's keys, keeping the file's other keys. */
 int  cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err);
-/* The calibration file's key lines that are rpict's (rpict != 0) or the
-** others, appended to keep as "  \"key\": value,\n" lines. */
+/* The calibration file's key lines that are the renderers' (rpict != 0:
+** "rpict_" and "rtrace_" keys) or the others (the mini tracer's),
+** appended to keep as "  \"key\": value,\n" lines. */
 void cal_keep_keys(const char *path, int rpict, RcBuf *keep);
+/* The same for every key line not starting with prefix ("rtrace_"). */
+void cal_keep_keys_except(const char *path, const char *prefix, RcBuf *keep);
+/* cal_rpict_load/save for either renderer's keys: name "rpict" or
+** "rtrace" (keys "rtrace_c0", ...; the same terms). */
+int  cal_renderer_load(const char *path, const char *name, CalRpictFit *f, RcErr *err);
+int  cal_renderer_save(const char *path, const char *name, const CalRpictFit *f, RcErr *err);
 /* Weighted non-negative least squares: min sum w_i (A_i.x - y_i)^2, x >= 0;
 ** A is n rows of p (p <= 10).  0, or -1 on bad sizes. */
 int  cal_nnls(const double *A, const double *y, const double *w, int n, int p, double *x);
@@ -185,5 +192,16 @@ void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu,
 ** sizes, record_growth = b of records ~ rays^b); traced whole when small. */
 int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
                        const double *rays, long n, CalRpictPred *p, RcErr *err);
+/* The same job traced whole (exact for the policy), however many rays. */
+int cal_rtrace_trace(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
+                     const double *rays, long n, CalRpictPred *p, RcErr *err);
+/* All input rays of fp in rt's input format (flushes dropped, -x/-y's
+** limit kept) into *out (rc_alloc'ed, 6 numbers a ray): their number, or
+** -1 with err. */
+long cal_rtrace_read_rays(FILE *fp, const TrcRTOpts *rt, const char *name, double **out,
+                          RcErr *err);
+/* `raycost calibrate --rtrace PROGRAM ...` (rtcalib.c): this machine's
+** rtrace constants, kept under "rtrace_" keys (CalRpictFit's terms). */
+int  cal_rtrace_main(int argc, char **argv);
 
 #endif

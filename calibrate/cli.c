@@ -45,6 +45,14 @@ static int usage(FILE *fp)
 "c_record*records; --runs takes lines 'CPU-SECONDS rpict OPTIONS OCTREE' of\n"
 "renders you timed instead.  raycost estimate then answers in rpict's time.\n"
 "\n"
+"       raycost calibrate --rtrace PROGRAM [models ...] [--quick] [-o FILE] [--json]\n"
+"       raycost calibrate --rtrace PROGRAM --runs jobs.txt [-o FILE] [--json]\n"
+"\n"
+"With --rtrace: the same for your rtrace, on each model's sensor grid (-I\n"
+"-ab 0, 1, 2) and view rays (-ab 0, 1); --runs takes lines\n"
+"'CPU-SECONDS rtrace OPTIONS OCTREE < POINTS'.  The constants are kept\n"
+"beside rpict's; raycost estimate --rtrace answers in rtrace's time.\n"
+"\n"
 "Fits this machine's constants of the paper's eq 8, time per ray =\n"
 "alpha*Ct + beta*mCt, by least squares (weighted for relative error), and\n"
 "the measured-counts form a*cells + b*tests.  The first form renders each\n"
@@ -247,9 +255,11 @@ int cmd_calibrate_main(int argc, char **argv)
     char msg[2048], path[1024];
     const char *saved = NULL;
     int n = 0, i, j, pr;
-    for (i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--rpict"))
-            return cal_rpict_main(argc, argv);
+    for (i = 1; i < argc && strcmp(argv[i], "-h") && strcmp(argv[i], "--help"); i++)
+        ;
+    for (j = 1; i == argc && j < argc; j++)     /* -h anywhere: the usage */
+        if (!strcmp(argv[j], "--rpict") || !strcmp(argv[j], "--rtrace"))
+            return argv[j][3] == 'p' ? cal_rpict_main(argc, argv) : cal_rtrace_main(argc, argv);
     pr = parse_args(&a, argc, argv);
     if (pr > 0)
         return usage(stdout);

@@ -1,8 +1,8 @@
 /*
-** rpstore.c — the rpict (and rtrace) calibration inside the calibration
-** file: keys prefixed "rpict_" beside the mini tracer's, so that either
-** can be refitted without losing the other.  The file stays one flat JSON
-** object with one key a line.
+** rpstore.c — the rpict and rtrace calibrations inside the calibration
+** file: keys prefixed "rpict_" and "rtrace_" beside the mini tracer's, so
+** that any of the three can be refitted without losing the others.  The
+** file stays one flat JSON object with one key a line.
 */
 #include "calibrate/calibrate.h"
 
@@ -44,46 +44,66 @@ void cal_rpict_kind_rays(const CalRpictPred *p, double rays[4])
     rays[3] = p->rays[TRC_K_SPECULAR] + p->rays[TRC_K_TRANSMITTED];
 }
 
-int cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err)
+int cal_renderer_load(const char *path, const char *name, CalRpictFit *f, RcErr *err)
 {
     RcBuf b = { 0 };
     double v;
+    char key[64];
     memset(f, 0, sizeof *f);
     if (access(path, F_OK) != 0)
         return 0;
     if (rc_buf_read_file(&b, path, err) < 0)
         return -1;
-    if (!rc_json_number(b.s, "rpict_c0", &f->c0)) {
+    snprintf(key, sizeof key, "%s_c0", name);
+    if (!rc_json_number(b.s, key, &f->c0)) {
         rc_buf_free(&b);
-        return 0;                           /* a file without rpict's keys */
+        return 0;                           /* a file without this renderer's keys */
     }
     int ok = 1;
     for (int k = 0; k < 4; k++) {
-        char key[32];
-        snprintf(key, sizeof key, "rpict_c_%s", cal_rpict_kind[k]);
+        snprintf(key, sizeof key, "%s_c_%s", name, cal_rpict_kind[k]);
         ok &= rc_json_number(b.s, key, &f->c_kind[k]) && f->c_kind[k] >= 0;
     }
-    ok = ok &&
-             rc_json_number(b.s, "rpict_c_cell", &f->c_cell) &&
-             rc_json_number(b.s, "rpict_c_test", &f->c_test) &&
-             rc_json_number(b.s, "rpict_c_record", &f->c_record);
-    if (rc_json_number(b.s, "rpict_c_potential", &v) && v >= 0) f->c_potential = v;
-    if (rc_json_number(b.s, "rpict_loo_mape", &v)) f->loo_mape = v;
-    if (rc_json_number(b.s, "rpict_runs", &v)) f->nruns = (int)v;
-    json_string(b.s, "rpict_renderer", f->renderer, sizeof f->renderer);
-    json_string(b.s, "rpict_machine", f->machine, sizeof f->machine);
+    static const char *const term[3] = { "cell", "test", "record" };
+    double *val[3] = { &f->c_cell, &f->c_test, &f->c_record };
+    for (int k = 0; k < 3; k++) {
+        snprintf(key, sizeof key, "%s_c_%s", name, term[k]);
+        ok = ok && rc_json_number(b.s, key, val[k]);
+    }
+    snprintf(key, sizeof key, "%s_c_potential", name);
+    if (rc_json_number(b.s, key, &v) && v >= 0) f->c_potential = v;
+    snprintf(key, sizeof key, "%s_loo_mape", name);
+    if (rc_json_number(b.s, key, &v)) f->loo_mape = v;
+    snprintf(key, sizeof key, "%s_runs", name);
+    if (rc_json_number(b.s, key, &v)) f->nruns = (int)v;
+    snprintf(key, sizeof key, "%s_renderer", name);
+    json_string(b.s, key, f->renderer, sizeof f->renderer);
+    snprintf(key, sizeof key, "%s_machine", name);
+    json_string(b.s, key, f->machine, sizeof f->machine);
     rc_buf_free(&b);
     if (!ok || f->c0 < 0 || f->c_cell < 0 || f->c_test < 0 || f->c_record < 0)
-        return rc_fail(err, path, 0, "damaged calibration file (rpict_c0, rpict_c_primary, "
-                       "_shadow, _diffuse, _other, rpict_c_cell, rpict_c_test, rpict_c_record: "
-                       "numbers >= 0)");
+        return rc_fail(err, path, 0, "damaged calibration file (%s_c0, %s_c_primary, "
+                       "_shadow, _diffuse, _other, %s_c_cell, %s_c_test, %s_c_record: "
+                       "numbers >= 0)", name, name, name, name, name);
     f->ok = 1;
     return 1;
 }
 
-/* The key lines of the existing file that are rpict's (rpict != 0) or
-** the others, each ending in ",\n". */
-void cal_keep_keys(const char *path, int rpict, RcBuf *keep)
+int cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err)
+{
+    return cal_renderer_load(path, "rpict", f, err);
+}
+
+/* Does the key line p (at its opening quote) belong to a renderer? */
+static int renderer_key(const char *p)
+{
+    return !strncmp(p, "\"rpict_", 7) || !strncmp(p, "\"rtrace_", 8);
+}
+
+/* The key lines of the existing file for which keep(line, prefix) holds,
+** each ending in ",\n". */
+static void keep_lines(const char *path, int (*keep)(const char *, const char *),
+                       const char *prefix, RcBuf *out)
 {
     RcBuf b = { 0 };
     RcErr e;
@@ -95,46 +115,89 @@ void cal_keep_keys(const char *path, int rpict, RcBuf *keep)
         size_t n;
         while (*p == ' ')
             p++;
-        if (*p != '"' || !strncmp(p, "\"rpict_", 7) != !!rpict)
+        if (*p != '"' || !keep(p, prefix))
             continue;
-        rc_buf_puts(keep, "  ");
+        rc_buf_puts(out, "  ");
         n = strlen(p);
-        rc_buf_add(keep, p, n && p[n - 1] == ',' ? n - 1 : n);
-        rc_buf_puts(keep, ",\n");
+        rc_buf_add(out, p, n && p[n - 1] == ',' ? n - 1 : n);
+        rc_buf_puts(out, ",\n");
     }
     rc_buf_free(&b);
 }
 
-int cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err)
+static int is_renderer(const char *p, const char *prefix)
+{
+    (void)prefix;
+    return renderer_key(p);
+}
+
+static int is_mini(const char *p, const char *prefix)
+{
+    (void)prefix;
+    return !renderer_key(p);
+}
+
+static int not_prefixed(const char *p, const char *prefix)
+{
+    return strncmp(p + 1, prefix, strlen(prefix)) != 0;
+}
+
+void cal_keep_keys(const char *path, int rpict, RcBuf *keep)
+{
+    keep_lines(path, rpict ? is_renderer : is_mini, NULL, keep);
+}
+
+void cal_keep_keys_except(const char *path, const char *prefix, RcBuf *keep)
+{
+    keep_lines(path, not_prefixed, prefix, keep);
+}
+
+int cal_renderer_save(const char *path, const char *name, const CalRpictFit *f, RcErr *err)
 {
     RcBuf out = { 0 };
     FILE *fp;
+    char prefix[40];
+    snprintf(prefix, sizeof prefix, "%s_", name);
     rc_buf_puts(&out, "{\n");
-    cal_keep_keys(path, 0, &out);
-    rc_buf_puts(&out, "  \"rpict_renderer\": ");
+    cal_keep_keys_except(path, prefix, &out);
+    rc_buf_printf(&out, "  \"%srenderer\": ", prefix);
     rc_json_quote(&out, f->renderer);
-    rc_buf_puts(&out, ",\n  \"rpict_machine\": ");
+    rc_buf_printf(&out, ",\n  \"%smachine\": ", prefix);
     rc_json_quote(&out, f->machine);
-    rc_buf_printf(&out, ",\n  \"rpict_c0\": %.9g,\n", f->c0);
+    rc_buf_printf(&out, ",\n  \"%sc0\": %.9g,\n", prefix, f->c0);
     for (int k = 0; k < 4; k++)
-        rc_buf_printf(&out, "  \"rpict_c_%s\": %.9g,\n", cal_rpict_kind[k], f->c_kind[k]);
-    rc_buf_printf(&out, "  \"rpict_c_cell\": %.9g,\n  \"rpict_c_test\": %.9g,\n"
-                  "  \"rpict_c_record\": %.9g,\n  \"rpict_c_potential\": %.9g,\n"
-                  "  \"rpict_loo_mape\": %.4f,\n  \"rpict_runs\": %d\n}\n", f->c_cell,
-                  f->c_test, f->c_record, f->c_potential, f->loo_mape, f->nruns);
+        rc_buf_printf(&out, "  \"%sc_%s\": %.9g,\n", prefix, cal_rpict_kind[k], f->c_kind[k]);
+    rc_buf_printf(&out, "  \"%sc_cell\": %.9g,\n  \"%sc_test\": %.9g,\n"
+                  "  \"%sc_record\": %.9g,\n  \"%sc_potential\": %.9g,\n"
+                  "  \"%sloo_mape\": %.4f,\n  \"%sruns\": %d\n}\n", prefix, f->c_cell,
+                  prefix, f->c_test, prefix, f->c_record, prefix, f->c_potential, prefix,
+                  f->loo_mape, prefix, f->nruns);
     if (out.oom) {
         rc_buf_free(&out);
         return rc_fail(err, path, 0, "memory limit reached");
     }
+    /* written whole beside the file, then renamed: a failure leaves the old file */
     char tmp[1100];
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    if (!(fp = fopen(tmp, "w")) || fwrite(out.s, 1, out.len, fp) != out.len || fclose(fp) != 0 ||
-        rename(tmp, path) != 0) {
+    int bad = !(fp = fopen(tmp, "w"));
+    if (!bad) {
+        bad = fwrite(out.s, 1, out.len, fp) != out.len;
+        bad = (fclose(fp) != 0) || bad;
+        bad = bad || rename(tmp, path) != 0;
+        if (bad)
+            remove(tmp);
+    }
+    if (bad) {
         rc_buf_free(&out);
         return rc_fail(err, path, 0, "cannot write calibration: %s", strerror(errno));
     }
     rc_buf_free(&out);
     return 0;
+}
+
+int cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err)
+{
+    return cal_renderer_save(path, "rpict", f, err);
 }
 
 void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu, double range[2])

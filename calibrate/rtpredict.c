@@ -194,6 +194,42 @@ static double cache_factor(const Levels lv[4], double m, double scale, CalRpictP
     return den > 0 ? (w1 * r1 + w2 * r2) / den : scale;     /* walks without records */
 }
 
+/* Source samples direct() evaluates: those of the input rays' own trees
+** scale with the rays, those of new records as the records' walks. */
+static void potentials(CalRpictPred *p, const TrcRPResult *r, double scale, double cache)
+{
+    double cached = (double)r->potentials_cached;
+    p->potentials = ((double)r->potentials - cached) * scale + cached * cache;
+}
+
+static void finish(CalRpictPred *p, const TrcRPResult *r, long n, double t0)
+{
+    p->samples = (double)n;
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        p->total += p->rays[k];
+        p->startup += (double)r->startup.k[k].rays;
+    }
+    p->nsources = r->nsources;
+    p->estimate_seconds = rc_now() - t0;
+}
+
+int cal_rtrace_trace(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
+                     const double *rays, long n, CalRpictPred *p, RcErr *err)
+{
+    double t0 = rc_now();
+    TrcRPResult r[4];
+    Levels lv[4];
+    memset(p, 0, sizeof *p);
+    if (sample(ts, o, rt, rays, n, n, r, lv, err) < 0)
+        return -1;
+    add_scaled(p, &r[3].cnt, 1.0);
+    p->records = (double)r[3].amb_records;
+    potentials(p, &r[3], 1.0, 1.0);
+    p->exact = 1;
+    finish(p, &r[3], n, t0);
+    return 0;
+}
+
 int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
                        const double *rays, long n, CalRpictPred *p, RcErr *err)
 {
@@ -201,33 +237,23 @@ int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *r
     long m = n / PASSFRAC > MINPASS ? n / PASSFRAC : MINPASS;
     TrcRPResult r[4];
     Levels lv[4];
+    TrcCounts per;
+    if (3 * m >= 2 * n)                 /* small enough: trace it all */
+        return cal_rtrace_trace(ts, o, rt, rays, n, p, err);
     memset(p, 0, sizeof *p);
-    if (3 * m >= 2 * n) {               /* small enough: trace it all */
-        if (sample(ts, o, rt, rays, n, n, r, lv, err) < 0)
-            return -1;
-        add_scaled(p, &r[3].cnt, 1.0);
-        p->records = (double)r[3].amb_records;
-        p->exact = 1;
-    } else {
-        TrcCounts per;
-        if (sample(ts, o, rt, rays, n, m, r, lv, err) < 0)
-            return -1;
-        per = r[3].cnt;
-        sub(&per, &r[3].startup);
-        sub(&per, &r[3].cached);
-        double scale = (double)n / (double)r[3].samples;
-        add_scaled(p, &r[3].startup, 1.0);
-        add_scaled(p, &per, scale);
-        add_scaled(p, &r[3].cached, cache_factor(lv, (double)r[3].samples, scale, p));
-        p->pass_pixels[0] = (double)r[1].samples;
-        p->pass_pixels[1] = (double)r[3].samples;
-    }
-    p->samples = (double)n;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        p->total += p->rays[k];
-        p->startup += (double)r[3].startup.k[k].rays;
-    }
-    p->nsources = r[3].nsources;
-    p->estimate_seconds = rc_now() - t0;
+    if (sample(ts, o, rt, rays, n, m, r, lv, err) < 0)
+        return -1;
+    per = r[3].cnt;
+    sub(&per, &r[3].startup);
+    sub(&per, &r[3].cached);
+    double scale = (double)n / (double)r[3].samples;
+    double cache = cache_factor(lv, (double)r[3].samples, scale, p);
+    add_scaled(p, &r[3].startup, 1.0);
+    add_scaled(p, &per, scale);
+    add_scaled(p, &r[3].cached, cache);
+    potentials(p, &r[3], scale, cache);
+    p->pass_pixels[0] = (double)r[1].samples;
+    p->pass_pixels[1] = (double)r[3].samples;
+    finish(p, &r[3], n, t0);
     return 0;
 }

@@ -3,15 +3,15 @@
 ** [--points FILE | < rays]`: the rays by kind, ambient records, cells and
 ** tests per ray of the rtrace job those options and rays make, predicted
 ** from two samples of the rays (calibrate/rtpredict.c), and its CPU time
-** from this machine's rpict calibration: rtrace and rpict share the ray
-** code, so a walk, a cell, a test and a record cost the same in both.
+** from this machine's rtrace calibration (raycost calibrate --rtrace).
+** Without one, the rpict calibration stands in, with a warning: rtrace and
+** rpict share the ray code, so a walk, a cell, a test and a record cost
+** about the same in both, but rtrace's own start-up and input are not in it.
 */
 #include "estimate/render.h"
 
 #include <stdlib.h>
 #include <string.h>
-
-#define MAXRAYS 50000000L       /* input rays held in memory at most */
 
 static const char usage_text[] =
 "usage: raycost estimate --rtrace [rtrace options] [-c calib.json] [--json] [-q]\n"
@@ -21,12 +21,20 @@ static const char usage_text[] =
 "`rtrace [options] scene.oct < rays` (one process: one ambient cache for all\n"
 "the rays), from two evenly spread samples of the rays traced with\n"
 "rtrace's ray policy; and its CPU seconds when the calibration file has\n"
-"rpict constants (raycost calibrate --rpict rpict).  rtrace's options as\n"
+"rtrace constants (raycost calibrate --rtrace rtrace), or else rpict's\n"
+"(raycost calibrate --rpict rpict; with a warning).  rtrace's options as\n"
 "for `raycost trace --rtrace -h`; -I for sensor grids.\n";
 
 static const char *const kind_name[TRC_NKINDS] = {
     "primary", "shadow", "diffuse", "specular", "transmitted"
 };
+
+/* The time constants used and whose they are. */
+typedef struct Calib {
+    CalRpictFit f;
+    const char *from;           /* "rtrace", or "rpict" standing in */
+    char path[1024];
+} Calib;
 
 typedef struct Args {
     TrcROpts    o;
@@ -71,51 +79,12 @@ static int parse(Args *a, int argc, char **argv, RcErr *err)
     return trc_rtrace_args(&a->o, &a->rt, &a->scene, argc, argv, own_cb, a, err);
 }
 
-/* All input rays (flushes dropped, -x/-y's limit kept) into *out. */
-static long read_rays(const Args *a, FILE *fp, const char *name, double **out, RcErr *err)
-{
-    double *v = NULL, org[3], dir[3];
-    long n = 0, cap = 0, line = 1, left;
-    int k;
-    left = a->rt.xres > 1 ? (long)a->rt.xres * a->rt.yres : a->rt.yres;
-    while ((k = trc_rt_read(fp, a->rt.inform, org, dir, &line, name, err)) > 0) {
-        if (rc_dot(dir, dir) > 0.0) {
-            if (n >= MAXRAYS) {
-                rc_free(v);
-                return rc_fail(err, name, 0, "more than %ld input rays", MAXRAYS);
-            }
-            if (n == cap) {
-                cap = cap ? 2 * cap : 4096;
-                double *g = rc_alloc((size_t)cap * 6 * sizeof *g);
-                if (!g) {
-                    rc_free(v);
-                    return rc_fail(err, name, 0, "out of memory for %ld rays", cap);
-                }
-                if (v)
-                    memcpy(g, v, (size_t)n * 6 * sizeof *g);
-                rc_free(v);
-                v = g;
-            }
-            memcpy(v + 6 * n, org, sizeof org);
-            memcpy(v + 6 * n + 3, dir, sizeof dir);
-            n++;
-        }
-        if (left > 0 && !--left)
-            break;
-    }
-    if (k < 0) {
-        rc_free(v);
-        return -1;
-    }
-    *out = v;
-    return n;
-}
-
 static double per(double a, double n) { return n > 0 ? a / n : 0.0; }
 
-static void report_json(FILE *fp, const Args *a, const CalRpictPred *p, const CalRpictFit *f,
+static void report_json(FILE *fp, const Args *a, const CalRpictPred *p, const Calib *c,
                         double cpu, const double range[2])
 {
+    const CalRpictFit *f = &c->f;
     fprintf(fp, "{\"scene\": ");
     rc_json_fquote(fp, a->scene);
     fprintf(fp, ",\n  \"render\": {\"renderer\": \"rtrace\", \"mode\": \"%s\", \"input_rays\": %.0f, "
@@ -137,14 +106,18 @@ static void report_json(FILE *fp, const Args *a, const CalRpictPred *p, const Ca
         rc_json_fquote(fp, f->renderer);
         fprintf(fp, ", \"machine\": ");
         rc_json_fquote(fp, f->machine);
-        fprintf(fp, ", \"from\": \"rpict\", \"loo_mape\": %.4g}", f->loo_mape);
+        fprintf(fp, ", \"from\": \"%s\", \"loo_mape\": %.4g", c->from, f->loo_mape);
+        if (strcmp(c->from, "rtrace"))
+            fprintf(fp, ", \"warning\": \"no rtrace calibration: rpict's constants used\"");
+        fprintf(fp, "}");
     }
     fprintf(fp, "}\n}\n");
 }
 
-static void report_text(FILE *fp, const Args *a, const CalRpictPred *p, const CalRpictFit *f,
-                        double cpu, const double range[2], const char *fitpath)
+static void report_text(FILE *fp, const Args *a, const CalRpictPred *p, const Calib *c,
+                        double cpu, const double range[2])
 {
+    const CalRpictFit *f = &c->f;
     fprintf(fp, "render prediction: rtrace over %.0f input rays of %s (%s; -ab %d -aa %g "
             "-ad %d -as %d -dt %g -ds %g)\n", p->samples, a->scene,
             a->rt.castonly ? "cast only" : a->o.irrad_point ? "irradiance, -I" : "radiance",
@@ -161,12 +134,35 @@ static void report_text(FILE *fp, const Args *a, const CalRpictPred *p, const Ca
                 p->record_growth, p->pass_pixels[0], p->pass_pixels[1]);
     fprintf(fp, "%s\n", p->exact ? " (all rays traced: exact for raycost)" : "");
     if (f->ok)
-        fprintf(fp, "  time               %.4g s CPU (range %.3g..%.3g s), from the rpict "
-                "calibration of %s (%s)\n", cpu, range[0], range[1], f->renderer, f->machine);
+        fprintf(fp, "  time               %.4g s CPU (range %.3g..%.3g s), from the %s "
+                "calibration of %s (%s)\n", cpu, range[0], range[1], c->from, f->renderer,
+                f->machine);
     else
-        fprintf(fp, "  time               unknown: no rpict calibration in %s (run "
-                "'raycost calibrate --rpict rpict')\n", fitpath);
+        fprintf(fp, "  time               unknown: no rtrace calibration in %s (run "
+                "'raycost calibrate --rtrace rtrace')\n", c->path);
+    if (f->ok && strcmp(c->from, "rtrace"))
+        fprintf(fp, "                     (no rtrace calibration in %s: rpict's constants "
+                "stand in; run 'raycost calibrate --rtrace rtrace')\n", c->path);
     fprintf(fp, "  this estimate took %.3g s\n", p->estimate_seconds);
+}
+
+/* rtrace's constants, else rpict's standing in (with a warning). */
+static int load_calib(const Args *a, Calib *c, RcErr *err)
+{
+    int k;
+    memset(c, 0, sizeof *c);
+    if (a->calib)
+        snprintf(c->path, sizeof c->path, "%s", a->calib);
+    else
+        cal_default_path(c->path, sizeof c->path);
+    c->from = "rtrace";
+    if ((k = cal_renderer_load(c->path, "rtrace", &c->f, err)) != 0)
+        return k;
+    c->from = "rpict";
+    if ((k = cal_rpict_load(c->path, &c->f, err)) > 0)
+        rc_warn(c->path, 0, "no rtrace calibration: the time is from rpict's constants "
+                "(run 'raycost calibrate --rtrace rtrace')");
+    return k;
 }
 
 static int run(const Args *a, RcErr *err)
@@ -177,31 +173,25 @@ static int run(const Args *a, RcErr *err)
     OctTree *t = NULL;
     TrcScene *ts = NULL;
     CalRpictPred p;
-    CalRpictFit f;
-    char fitpath[1024];
+    Calib c;
     int rc = -1;
-    if (a->calib)
-        snprintf(fitpath, sizeof fitpath, "%s", a->calib);
-    else
-        cal_default_path(fitpath, sizeof fitpath);
-    memset(&f, 0, sizeof f);
-    if (cal_rpict_load(fitpath, &f, err) < 0)
+    if (load_calib(a, &c, err) < 0)
         return -1;
     if (a->points && !(fp = fopen(a->points, a->rt.inform == 'a' ? "r" : "rb")))
         return rc_fail(err, a->points, 0, "cannot open the points");
-    n = read_rays(a, fp, a->points ? a->points : "<stdin>", &rays, err);
+    n = cal_rtrace_read_rays(fp, &a->rt, a->points ? a->points : "<stdin>", &rays, err);
     if (fp != stdin)
         fclose(fp);
     if (n < 0)
         return -1;
     if ((t = trc_load_octree(a->scene, err)) && (ts = trc_scene_new(t, err)) &&
         cal_rtrace_predict(ts, &a->o, &a->rt, rays, n, &p, err) == 0) {
-        if (f.ok)
-            cal_rpict_seconds(&f, &p, &cpu, range);
+        if (c.f.ok)
+            cal_rpict_seconds(&c.f, &p, &cpu, range);
         if (a->json)
-            report_json(stdout, a, &p, &f, cpu, range);
+            report_json(stdout, a, &p, &c, cpu, range);
         else
-            report_text(stdout, a, &p, &f, cpu, range, fitpath);
+            report_text(stdout, a, &p, &c, cpu, range);
         rc = 0;
     }
     rc_free(rays);

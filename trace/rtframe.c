@@ -140,6 +140,8 @@ void trc_rt_result(const TrcRT *rt, TrcRPResult *res)
     res->startup = rt->startup;
     res->cached = rt->rp.cnt_amb;
     res->samples = rt->nrays;
+    res->potentials = rt->rp.npot;
+    res->potentials_cached = rt->rp.npot_amb;
     if (rt->rp.amb) {
         TrcAmbStats as;
         trc_amb_stats(rt->rp.amb, &as);

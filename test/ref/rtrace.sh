@@ -2,7 +2,7 @@
 # rtrace.sh — reference counts for `raycost trace --rtrace`: sensor grids
 # on fixture scenes traced by a counting build of Radiance's rtrace.
 #
-#   RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin test/ref/rtrace.sh [grids|counts|all]
+#   RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin test/ref/rtrace.sh [grids|counts|cpu|all]
 #
 # grids:  writes test/data/rtrace/<scene>.pts (ox oy oz dx dy dz, one line a
 #         point) from fixed rules (awk only, except terrain: its ground
@@ -10,7 +10,14 @@
 #         test/data/rtrace/<scene>.view.pts (vwrays of views.txt's view);
 # counts: runs every case of cases() below with the counting rtrace and writes
 #         test/data/ref/rtrace-counts.tsv: case, scene, options, input, then
-#         RCOUNT's calls cells fullcells tests and calls by kind.
+#         RCOUNT's calls cells fullcells tests and calls by kind;
+# cpu:    runs the same cases with the STOCK rtrace (RADBIN) under nice -n 19,
+#         one at a time, CPU seconds from the child's rusage (cputime.c), and
+#         writes test/data/ref/rtrace-cpu.tsv: case, scene, options, input,
+#         status (done or skipped), user_s, sys_s, cpu_s, wall_s, command.
+#         A case whose counting run took more than CPU_MAX (default 120)
+#         seconds is skipped and listed as such; runs under 2 s are run
+#         three times and the least CPU kept.
 # Run from the top of the worktree; FIXTURES defaults to ../shared/fixtures.
 set -eu
 FIX=${FIXTURES:-../shared/fixtures}
@@ -91,9 +98,42 @@ run_counts() {
     rm -f $err $err.t
 }
 
+# The stock rtrace's CPU seconds for every row of the counts table.
+CPUTSV=test/data/ref/rtrace-cpu.tsv
+run_cpu() {
+    tmp=$(mktemp -d "${TMPDIR:-/tmp}/rtrace-cpu.XXXXXX")
+    cc -O2 -std=c11 -o "$tmp/cputime" test/ref/cputime.c
+    printf 'case\tscene\toptions\tinput\tstatus\tuser_s\tsys_s\tcpu_s\twall_s\tcommand\n' > $CPUTSV
+    tail -n +2 $TSV | while IFS='	' read -r name s opts input calls rest; do
+        cmd="rtrace -h $opts octrees/$s.oct < rtrace/$s.$input"
+        slow=$(awk -F'\t' -v n="$name" -v s="$s" -v max="${CPU_MAX:-120}" \
+            '$1 == n && $2 == s { print ($15 > max) }' $TSV)
+        if [ "$slow" = 1 ]; then
+            printf '%s\t%s\t%s\t%s\tskipped\t-\t-\t-\t-\t%s\n' "$name" "$s" "$opts" "$input" "$cmd" | tee -a $CPUTSV
+            continue
+        fi
+        best=
+        for try in 1 2 3; do
+            # opts is a word list on purpose
+            # shellcheck disable=SC2086
+            nice -n 19 "$tmp/cputime" "$tmp/t" "$RADBIN/rtrace" -h $opts "$FIX/octrees/$s.oct" \
+                < $OUT/$s.$input > /dev/null
+            t=$(awk '{ printf "%.6f\t%.6f\t%.6f\t%.3f", $1, $2, $1 + $2, $3 }' "$tmp/t")
+            cpu=$(echo "$t" | cut -f3)
+            if [ -z "$best" ] || awk -v a="$cpu" -v b="$(echo "$best" | cut -f3)" 'BEGIN { exit !(a < b) }'; then
+                best=$t
+            fi
+            awk -v a="$cpu" 'BEGIN { exit !(a >= 2) }' && break
+        done
+        printf '%s\t%s\t%s\t%s\tdone\t%s\t%s\n' "$name" "$s" "$opts" "$input" "$best" "$cmd" | tee -a $CPUTSV
+    done
+    rm -rf "$tmp"
+}
+
 case $what in
 grids) make_grids ;;
 counts) run_counts ;;
-all) make_grids; run_counts ;;
-*) echo "usage: rtrace.sh [grids|counts|all]" >&2; exit 2 ;;
+cpu) run_cpu ;;
+all) make_grids; run_counts; run_cpu ;;
+*) echo "usage: rtrace.sh [grids|counts|cpu|all]" >&2; exit 2 ;;
 esac
