@@ -69,6 +69,11 @@ study: raycost
 rpict-study: raycost
 	python3 test/rpict_study.py docs/rpict-study.md
 
+# raycost's rtrace prediction (rays, CPU seconds) against the committed
+# reference runs: docs/rtrace-study.md (a few minutes on 2 cores; needs ../shared)
+rtrace-study: raycost
+	python3 test/rtrace_study.py docs/rtrace-study.md
+
 # every row of rpict's reference tables against ours: docs/rpict-table.md
 rpict-table: raycost
 	test/rpict_table.sh ./raycost > docs/rpict-table.md.tmp && mv -f docs/rpict-table.md.tmp docs/rpict-table.md
@@ -80,7 +85,7 @@ install: raycost
 clean:
 	rm -rf build build-check build-fuzz raycost
 
-.PHONY: all test check bench study rpict-study rpict-table install clean
+.PHONY: all test check bench study rpict-study rtrace-study rpict-table install clean
 
 # == fuzzing (clang's libFuzzer): make fuzz FUZZ_TIME=60 =====================
 FUZZ_TIME ?= 60

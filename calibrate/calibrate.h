@@ -140,6 +140,9 @@ typedef struct CalRpictPred {
     int    exact;                       /* small render: traced, not predicted */
     int    nsources;
     double estimate_seconds;            /* what the prediction took */
+    double objects;                     /* rtrace: the scene's objects (its start-up
+                                        ** reads them); 0 for rpict */
+    double lookups;                     /* rtrace: ambient cache lookups; 0 for rpict */
 } CalRpictPred;
 
 int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err);
@@ -157,6 +160,9 @@ typedef struct CalRpictFit {
     double c0, c_kind[4], c_cell, c_test, c_record, c_potential;
     double loo_mape;                    /* leave-one-model-out error */
     int    nruns;
+    double c_object, c_input;           /* rtrace only (else 0): per scene object
+                                        ** (start-up) and per input ray (samples) */
+    double c_lookup;                    /* rtrace only: per ambient cache lookup */
 } CalRpictFit;
 
 /* The kinds of c_kind, and a prediction's rays split that way. */
@@ -177,7 +183,7 @@ void cal_keep_keys_except(const char *path, const char *prefix, RcBuf *keep);
 int  cal_renderer_load(const char *path, const char *name, CalRpictFit *f, RcErr *err);
 int  cal_renderer_save(const char *path, const char *name, const CalRpictFit *f, RcErr *err);
 /* Weighted non-negative least squares: min sum w_i (A_i.x - y_i)^2, x >= 0;
-** A is n rows of p (p <= 10).  0, or -1 on bad sizes. */
+** A is n rows of p (p <= 12).  0, or -1 on bad sizes. */
 int  cal_nnls(const double *A, const double *y, const double *w, int n, int p, double *x);
 /* `raycost calibrate --rpict PROGRAM ...` (rpcalib.c). */
 int  cal_rpict_main(int argc, char **argv);

@@ -124,6 +124,9 @@ void rcal_set_counts(RcalRun *r, const CalRpictPred *p)
     r->x[6] = p->tests;
     r->x[7] = p->records;
     r->x[8] = p->potentials;
+    r->x[9] = p->objects;
+    r->x[10] = p->samples;
+    r->x[11] = p->lookups;
     r->rays = p->total;
 }
 
@@ -211,17 +214,19 @@ static int measure(const RcalRenderer *R, RcalJob *j, RcalRun *runs, int *nruns,
 {
     const char *const *names = mdl_names();
     int rc = 0;
-    snprintf(j->dir, sizeof j->dir, "/tmp/raycost-calib-XXXXXX");
-    if (!mkdtemp(j->dir))
-        return rc_fail(err, NULL, 0, "cannot make a temporary directory: %s", strerror(errno));
+    snprintf(j->dir, sizeof j->dir, "%s", j->keep ? j->keep : "/tmp/raycost-calib-XXXXXX");
+    if (j->keep ? mkdir(j->dir, 0755) < 0 && errno != EEXIST : !mkdtemp(j->dir))
+        return rc_fail(err, j->dir, 0, "cannot make the directory: %s", strerror(errno));
     *nruns = 0;
     for (int m = 0; names[m] && *nruns < RCAL_MAXRUNS && rc == 0; m++)
         if (wanted(j, names[m]))
             rc = measure_model(R, j, names[m], runs, nruns, err);
-    char cmd[200];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", j->dir);
-    if (system(cmd) != 0)
-        rc_warn(NULL, 0, "could not remove %s", j->dir);
+    if (!j->keep) {
+        char cmd[600];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", j->dir);
+        if (system(cmd) != 0)
+            rc_warn(NULL, 0, "could not remove %s", j->dir);
+    }
     return rc;
 }
 
@@ -274,19 +279,20 @@ static int read_runs(const RcalRenderer *R, const char *path, RcalRun *runs, int
 
 /* Fit on the runs whose model is not `skip` (NULL: all); weights 1/y^2
 ** so that every run counts by its relative error. */
-static int fit_without(const RcalRun *runs, int n, const char *skip, double *x)
+static int fit_without(const RcalRun *runs, int n, int p, const char *skip, double *x)
 {
     static double A[RCAL_MAXRUNS * RCAL_NPARAM], y[RCAL_MAXRUNS], w[RCAL_MAXRUNS];
     int m = 0;
+    memset(x, 0, RCAL_NPARAM * sizeof *x);
     for (int i = 0; i < n; i++) {
         if (skip && !strcmp(runs[i].model, skip))
             continue;
-        memcpy(A + m * RCAL_NPARAM, runs[i].x, sizeof runs[i].x);
+        memcpy(A + m * p, runs[i].x, (size_t)p * sizeof *runs[i].x);
         y[m] = runs[i].seconds;
         w[m] = 1.0 / (runs[i].seconds * runs[i].seconds);
         m++;
     }
-    return m > 0 ? cal_nnls(A, y, w, m, RCAL_NPARAM, x) : -1;
+    return m > 0 ? cal_nnls(A, y, w, m, p, x) : -1;
 }
 
 static double eval(const double *c, const double *x)
@@ -297,10 +303,10 @@ static double eval(const double *c, const double *x)
     return s;
 }
 
-static int fit(RcalRun *runs, int n, CalRpictFit *f)
+static int fit(RcalRun *runs, int n, int p, CalRpictFit *f)
 {
     double c[RCAL_NPARAM], sum = 0;
-    if (fit_without(runs, n, NULL, c) < 0)
+    if (fit_without(runs, n, p, NULL, c) < 0)
         return -1;
     f->c0 = c[0];
     for (int k = 0; k < 4; k++)
@@ -309,10 +315,13 @@ static int fit(RcalRun *runs, int n, CalRpictFit *f)
     f->c_test = c[6];
     f->c_record = c[7];
     f->c_potential = c[8];
+    f->c_object = c[9];
+    f->c_input = c[10];
+    f->c_lookup = c[11];
     f->nruns = n;
     for (int i = 0; i < n; i++) {
         double cl[RCAL_NPARAM];
-        if (fit_without(runs, n, runs[i].model, cl) < 0)
+        if (fit_without(runs, n, p, runs[i].model, cl) < 0)
             runs[i].pred = eval(c, runs[i].x);      /* one model only: in sample */
         else
             runs[i].pred = eval(cl, runs[i].x);
@@ -336,7 +345,10 @@ static void json_run(const RcalRenderer *R, const RcalRun *r)
     } else {
         printf(", \"input\": ");
         rc_json_fquote(stdout, r->input);
-        printf(", \"input_rays\": %d", r->xres);
+        printf(", \"input_rays\": %d, \"terms\": [", r->xres);
+        for (int k = 0; k < R->nterms; k++)     /* what the fit saw, in CPU s = c . terms */
+            printf("%s%.6g", k ? ", " : "", r->x[k]);
+        printf("]");
     }
     printf(", \"rays\": %.6g, \"records\": %.6g, \"cpu_seconds\": %.6g, "
            "\"predicted_seconds\": %.6g}", r->rays, r->x[7], r->seconds, r->pred);
@@ -359,8 +371,12 @@ static void print_json(const RcalRenderer *R, const RcalRun *r, int n, const Cal
     for (int k = 0; k < 4; k++)
         printf("\"c_%s\": %.6g, ", cal_rpict_kind[k], f->c_kind[k]);
     printf("\"c_cell\": %.6g, \"c_test\": %.6g, \"c_record\": %.6g, \"c_potential\": %.6g, "
-           "\"loo_mape\": %.4f, \"saved\": ", f->c_cell, f->c_test, f->c_record,
-           f->c_potential, f->loo_mape);
+           "\"loo_mape\": %.4f, ", f->c_cell, f->c_test, f->c_record, f->c_potential,
+           f->loo_mape);
+    if (R->nterms > 9)
+        printf("\"c_object\": %.6g, \"c_input\": %.6g, \"c_lookup\": %.6g, ", f->c_object,
+               f->c_input, f->c_lookup);
+    printf("\"saved\": ");
     if (saved)
         rc_json_fquote(stdout, saved);
     else
@@ -382,6 +398,9 @@ static void print_text(const RcalRenderer *R, const RcalRun *r, int n, const Cal
            "          + %.4g/cell + %.4g/test + %.4g/record + %.4g/potential\n", f->c0,
            f->c_kind[0], f->c_kind[1], f->c_kind[2], f->c_kind[3], f->c_cell, f->c_test,
            f->c_record, f->c_potential);
+    if (R->nterms > 9)
+        printf("          + %.4g/scene object + %.4g/input ray + %.4g/lookup\n", f->c_object,
+               f->c_input, f->c_lookup);
     printf("  %-10s %-34s %9s %12s %9s %9s %7s\n", "model", "options",
            R->picture ? "size" : "input", "rays", "cpu s", "loo s", "error");
     for (int i = 0; i < n; i++) {
@@ -408,10 +427,14 @@ static int parse(const RcalRenderer *R, RcalJob *j, int argc, char **argv, RcErr
     memset(j, 0, sizeof *j);
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
-        if (!strcmp(s, own) || !strcmp(s, "-o") || !strcmp(s, "--runs")) {
+        if (!strcmp(s, own) || !strcmp(s, "-o") || !strcmp(s, "--runs") || !strcmp(s, "--keep")) {
             if (i + 1 >= argc)
                 return rc_fail(err, NULL, 0, "%s needs a value", s);
-            *(!strcmp(s, "-o") ? &j->out : !strcmp(s, own) ? &j->program : &j->runs) = argv[++i];
+            *(!strcmp(s, "-o") ? &j->out : !strcmp(s, own) ? &j->program :
+              !strcmp(s, "--keep") ? &j->keep : &j->runs) = argv[++i];
+        } else if (!strcmp(s, "--inputs") && i + 1 < argc) {
+            j->keep = argv[++i];
+            j->inputs_only = 1;
         } else if (!strcmp(s, "--json")) {
             j->json = 1;
         } else if (!strcmp(s, "--quick")) {
@@ -453,14 +476,22 @@ int rcal_main(const RcalRenderer *R, int argc, char **argv)
     int n = 0;
     const char *saved;
     memset(&f, 0, sizeof f);
-    if (parse(R, &j, argc, argv, &err) < 0 || gather(R, &j, runs, &n, &f, &err) < 0)
+    if (parse(R, &j, argc, argv, &err) < 0)
+        goto fail;
+    if (j.inputs_only) {                /* the models' octrees and inputs, for studies */
+        if (measure(R, &j, runs, &n, &err) < 0)
+            goto fail;
+        printf("%s\n", j.dir);
+        return 0;
+    }
+    if (gather(R, &j, runs, &n, &f, &err) < 0)
         goto fail;
     if (n < 2) {
         rc_fail(&err, NULL, 0, "%d run%s: too few to fit", n, n == 1 ? "" : "s");
         goto fail;
     }
     gethostname(f.machine, sizeof f.machine - 1);
-    if (fit(runs, n, &f) < 0) {
+    if (fit(runs, n, R->nterms, &f) < 0) {
         rc_fail(&err, NULL, 0, "the fit failed (runs too alike)");
         goto fail;
     }

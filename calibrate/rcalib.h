@@ -13,7 +13,8 @@
 #include "calibrate/calibrate.h"
 
 #define RCAL_MAXRUNS  128
-#define RCAL_NPARAM   9         /* c0, rays of 4 kinds, cells, tests, records, potentials */
+#define RCAL_NPARAM   12        /* c0, rays of 4 kinds, cells, tests, records, potentials,
+                                ** objects, input rays, ambient lookups */
 #define RCAL_MAXWORDS 250       /* words of one command line */
 
 /* One timed run and what the policy says it traced. */
@@ -23,7 +24,8 @@ typedef struct RcalRun {
     char   input[32];           /* rtrace: "grid", "view" or the points file */
     int    xres, yres;          /* rpict: the picture; rtrace: xres = input rays */
     double seconds;             /* measured CPU seconds */
-    double x[RCAL_NPARAM];      /* 1, rays by kind (4), cells, tests, records, potentials */
+    double x[RCAL_NPARAM];      /* 1, rays by kind (4), cells, tests, records, potentials,
+                                ** objects, input rays, lookups (the renderer's first nterms) */
     double rays;
     double pred;                /* the fit's seconds (leave-one-out) */
 } RcalRun;
@@ -31,15 +33,18 @@ typedef struct RcalRun {
 /* What a calibration was asked for and where it runs. */
 typedef struct RcalJob {
     const char *program, *out, *runs;
+    const char *keep;           /* --keep DIR: the models' octrees and inputs stay there */
+    int  inputs_only;           /* --inputs DIR: write them there, run nothing */
     const char *models[16];
     int  nmodels, json, quick;
     char prog[1024];            /* the program found */
-    char dir[64];               /* scratch directory of the runs */
+    char dir[512];              /* scratch directory of the runs */
 } RcalJob;
 
 typedef struct RcalRenderer {
     const char *name;           /* "rpict": its option --rpict, its keys rpict_... */
     int  picture;               /* runs have a picture size (else input rays) */
+    int  nterms;                /* terms of the fit: RcalRun.x's first nterms */
     const char *runs_form;      /* one --runs line, for messages */
     /* The runs of built-in model `model` (octree file oct, read as t,
     ** scene ts, its default view), appended at runs + *n (at most

@@ -67,6 +67,8 @@ static int model_runs(const RcalJob *j, const char *model, const char *oct, cons
                       OctTree *t, const TrcScene *ts, RcalRun *runs, int *n, RcErr *err)
 {
     (void)t;
+    if (j->inputs_only)
+        return 0;
     for (int s = 0; s < (j->quick ? 2 : 3); s++)
         for (int res = 64; res <= (j->quick ? 64 : 128) && *n < RCAL_MAXRUNS; res *= 2) {
             if (one_run(j, model, oct, view, ts, s, res, &runs[*n], err) < 0)
@@ -93,7 +95,7 @@ static int line_run(char **w, int nw, RcalRun *r, RcErr *err)
 }
 
 const RcalRenderer rcal_rpict = {
-    "rpict", 1, "CPU-seconds rpict [options] octree", model_runs, line_run
+    "rpict", 1, 9, "CPU-seconds rpict [options] octree", model_runs, line_run
 };
 
 int cal_rpict_main(int argc, char **argv)

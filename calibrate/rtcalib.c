@@ -150,7 +150,7 @@ static int count_run(const TrcScene *ts, char **w, int nw, const char *pts, int 
 static int one_run(const RcalJob *j, const char *model, const char *oct, const TrcScene *ts,
                    int s, RcalRun *r, RcErr *err)
 {
-    char line[256], pts[128], *w[64], *argv[70];
+    char line[256], pts[600], *w[64], *argv[70];
     snprintf(line, sizeof line, "-h %s", option_sets[s].opts);
     snprintf(pts, sizeof pts, "%s/%s.%s.pts", j->dir, model, option_sets[s].input);
     int nw = rcal_split_words(line, w, 60);
@@ -173,12 +173,14 @@ static int one_run(const RcalJob *j, const char *model, const char *oct, const T
 static int model_runs(const RcalJob *j, const char *model, const char *oct, const char *view,
                       OctTree *t, const TrcScene *ts, RcalRun *runs, int *n, RcErr *err)
 {
-    char grid[128], vw[128];
+    char grid[600], vw[600];
     snprintf(grid, sizeof grid, "%s/%s.grid.pts", j->dir, model);
     snprintf(vw, sizeof vw, "%s/%s.view.pts", j->dir, model);
     if (write_grid(grid, t, j->quick ? GRID_QUICK : GRID, err) < 0 ||
         write_view(vw, view, j->quick ? VIEW_QUICK : VIEW, err) < 0)
         return -1;
+    if (j->inputs_only)
+        return 0;
     for (size_t s = 0; s < sizeof option_sets / sizeof *option_sets && *n < RCAL_MAXRUNS; s++) {
         if (j->quick && !option_sets[s].quick)
             continue;
@@ -213,7 +215,7 @@ static int line_run(char **w, int nw, RcalRun *r, RcErr *err)
 }
 
 const RcalRenderer rcal_rtrace = {
-    "rtrace", 0, "CPU-seconds rtrace [options] octree < points", model_runs, line_run
+    "rtrace", 0, 12, "CPU-seconds rtrace [options] octree < points", model_runs, line_run
 };
 
 int cal_rtrace_main(int argc, char **argv)

@@ -202,14 +202,24 @@ static void potentials(CalRpictPred *p, const TrcRPResult *r, double scale, doub
     p->potentials = ((double)r->potentials - cached) * scale + cached * cache;
 }
 
-static void finish(CalRpictPred *p, const TrcRPResult *r, long n, double t0)
+/* Ambient lookups happen where rays hit: the sample's lookups per walk
+** (after the start-up), times the job's walks. */
+static void lookups(CalRpictPred *p, const TrcRPResult *r)
+{
+    double w = walks(&r->cnt) - walks(&r->startup), job = p->total - p->startup;
+    p->lookups = w > 0 ? (double)r->amb_lookups * job / w : (double)r->amb_lookups;
+}
+
+static void finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, long n, double t0)
 {
     p->samples = (double)n;
     for (int k = 0; k < TRC_NKINDS; k++) {
         p->total += p->rays[k];
         p->startup += (double)r->startup.k[k].rays;
     }
+    lookups(p, r);
     p->nsources = r->nsources;
+    p->objects = (double)trc_oct_scene(trc_scene_root(ts))->nobj;
     p->estimate_seconds = rc_now() - t0;
 }
 
@@ -226,7 +236,7 @@ int cal_rtrace_trace(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
     p->records = (double)r[3].amb_records;
     potentials(p, &r[3], 1.0, 1.0);
     p->exact = 1;
-    finish(p, &r[3], n, t0);
+    finish(p, ts, &r[3], n, t0);
     return 0;
 }
 
@@ -254,6 +264,6 @@ int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *r
     potentials(p, &r[3], scale, cache);
     p->pass_pixels[0] = (double)r[1].samples;
     p->pass_pixels[1] = (double)r[3].samples;
-    finish(p, &r[3], n, t0);
+    finish(p, ts, &r[3], n, t0);
     return 0;
 }

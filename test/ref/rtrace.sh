@@ -2,7 +2,7 @@
 # rtrace.sh — reference counts for `raycost trace --rtrace`: sensor grids
 # on fixture scenes traced by a counting build of Radiance's rtrace.
 #
-#   RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin test/ref/rtrace.sh [grids|counts|cpu|all]
+#   RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin test/ref/rtrace.sh [grids|counts|cpu|models|all]
 #
 # grids:  writes test/data/rtrace/<scene>.pts (ox oy oz dx dy dz, one line a
 #         point) from fixed rules (awk only, except terrain: its ground
@@ -17,7 +17,12 @@
 #         status (done or skipped), user_s, sys_s, cpu_s, wall_s, command.
 #         A case whose counting run took more than CPU_MAX (default 120)
 #         seconds is skipped and listed as such; runs under 2 s are run
-#         three times and the least CPU kept.
+#         three times and the least CPU kept;
+# models: `raycost calibrate --rtrace` with the stock rtrace on the built-in
+#         models (their sensor grids and view rays, written by `raycost
+#         calibrate --rtrace rtrace --inputs DIR`), under nice -n 19, into
+#         test/data/ref/rtrace-cpu-models.tsv: model, options, input,
+#         input_rays, cpu_s, command.
 # Run from the top of the worktree; FIXTURES defaults to ../shared/fixtures.
 set -eu
 FIX=${FIXTURES:-../shared/fixtures}
@@ -130,10 +135,24 @@ run_cpu() {
     rm -rf "$tmp"
 }
 
+# The built-in models' calibration runs, timed by raycost calibrate itself.
+run_models() {
+    tmp=$(mktemp -d "${TMPDIR:-/tmp}/rtrace-models.XXXXXX")
+    nice -n 19 "${RAYCOST:-./raycost}" calibrate --rtrace "$RADBIN/rtrace" --json -o "$tmp/calib.json" |
+        python3 -c 'import json, sys
+print("model\toptions\tinput\tinput_rays\tcpu_s\tcommand")
+for r in json.load(sys.stdin)["runs"]:
+    print("%s\t%s\t%s\t%d\t%.6f\trtrace -h %s %s.oct < %s.%s.pts" % (r["model"], r["options"],
+          r["input"], r["input_rays"], r["cpu_seconds"], r["options"], r["model"], r["model"],
+          r["input"]))' > test/data/ref/rtrace-cpu-models.tsv
+    rm -rf "$tmp"
+}
+
 case $what in
 grids) make_grids ;;
+models) run_models ;;
 counts) run_counts ;;
 cpu) run_cpu ;;
-all) make_grids; run_counts; run_cpu ;;
-*) echo "usage: rtrace.sh [grids|counts|cpu|all]" >&2; exit 2 ;;
+all) make_grids; run_counts; run_cpu; run_models ;;
+*) echo "usage: rtrace.sh [grids|counts|cpu|models|all]" >&2; exit 2 ;;
 esac
