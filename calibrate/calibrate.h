@@ -140,8 +140,9 @@ typedef struct CalRpictPred {
     int    exact;                       /* small render: traced, not predicted */
     int    nsources;
     double estimate_seconds;            /* what the prediction took */
-    double objects;                     /* rtrace: the scene's objects (its start-up
-                                        ** reads them); 0 for rpict */
+    double scene_words;                 /* rtrace: the scene's objects and their
+                                        ** arguments (its start-up reads them);
+                                        ** 0 for rpict */
     double lookups;                     /* rtrace: ambient cache lookups; 0 for rpict */
 } CalRpictPred;
 
@@ -160,7 +161,7 @@ typedef struct CalRpictFit {
     double c0, c_kind[4], c_cell, c_test, c_record, c_potential;
     double loo_mape;                    /* leave-one-model-out error */
     int    nruns;
-    double c_object, c_input;           /* rtrace only (else 0): per scene object
+    double c_word, c_input;             /* rtrace only (else 0): per scene word
                                         ** (start-up) and per input ray (samples) */
     double c_lookup;                    /* rtrace only: per ambient cache lookup */
 } CalRpictFit;

@@ -124,7 +124,7 @@ void rcal_set_counts(RcalRun *r, const CalRpictPred *p)
     r->x[6] = p->tests;
     r->x[7] = p->records;
     r->x[8] = p->potentials;
-    r->x[9] = p->objects;
+    r->x[9] = p->scene_words;
     r->x[10] = p->samples;
     r->x[11] = p->lookups;
     r->rays = p->total;
@@ -315,7 +315,7 @@ static int fit(RcalRun *runs, int n, int p, CalRpictFit *f)
     f->c_test = c[6];
     f->c_record = c[7];
     f->c_potential = c[8];
-    f->c_object = c[9];
+    f->c_word = c[9];
     f->c_input = c[10];
     f->c_lookup = c[11];
     f->nruns = n;
@@ -374,7 +374,7 @@ static void print_json(const RcalRenderer *R, const RcalRun *r, int n, const Cal
            "\"loo_mape\": %.4f, ", f->c_cell, f->c_test, f->c_record, f->c_potential,
            f->loo_mape);
     if (R->nterms > 9)
-        printf("\"c_object\": %.6g, \"c_input\": %.6g, \"c_lookup\": %.6g, ", f->c_object,
+        printf("\"c_word\": %.6g, \"c_input\": %.6g, \"c_lookup\": %.6g, ", f->c_word,
                f->c_input, f->c_lookup);
     printf("\"saved\": ");
     if (saved)
@@ -399,7 +399,7 @@ static void print_text(const RcalRenderer *R, const RcalRun *r, int n, const Cal
            f->c_kind[0], f->c_kind[1], f->c_kind[2], f->c_kind[3], f->c_cell, f->c_test,
            f->c_record, f->c_potential);
     if (R->nterms > 9)
-        printf("          + %.4g/scene object + %.4g/input ray + %.4g/lookup\n", f->c_object,
+        printf("          + %.4g/scene word + %.4g/input ray + %.4g/lookup\n", f->c_word,
                f->c_input, f->c_lookup);
     printf("  %-10s %-34s %9s %12s %9s %9s %7s\n", "model", "options",
            R->picture ? "size" : "input", "rays", "cpu s", "loo s", "error");

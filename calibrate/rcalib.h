@@ -14,7 +14,7 @@
 
 #define RCAL_MAXRUNS  128
 #define RCAL_NPARAM   12        /* c0, rays of 4 kinds, cells, tests, records, potentials,
-                                ** objects, input rays, ambient lookups */
+                                ** scene words, input rays, ambient lookups */
 #define RCAL_MAXWORDS 250       /* words of one command line */
 
 /* One timed run and what the policy says it traced. */
@@ -25,7 +25,7 @@ typedef struct RcalRun {
     int    xres, yres;          /* rpict: the picture; rtrace: xres = input rays */
     double seconds;             /* measured CPU seconds */
     double x[RCAL_NPARAM];      /* 1, rays by kind (4), cells, tests, records, potentials,
-                                ** objects, input rays, lookups (the renderer's first nterms) */
+                                ** scene words, input rays, lookups (the renderer's first nterms) */
     double rays;
     double pred;                /* the fit's seconds (leave-one-out) */
 } RcalRun;

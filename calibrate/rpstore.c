@@ -72,8 +72,8 @@ int cal_renderer_load(const char *path, const char *name, CalRpictFit *f, RcErr 
     }
     snprintf(key, sizeof key, "%s_c_potential", name);
     if (rc_json_number(b.s, key, &v) && v >= 0) f->c_potential = v;
-    snprintf(key, sizeof key, "%s_c_object", name);
-    if (rc_json_number(b.s, key, &v) && v >= 0) f->c_object = v;
+    snprintf(key, sizeof key, "%s_c_word", name);
+    if (rc_json_number(b.s, key, &v) && v >= 0) f->c_word = v;
     snprintf(key, sizeof key, "%s_c_input", name);
     if (rc_json_number(b.s, key, &v) && v >= 0) f->c_input = v;
     snprintf(key, sizeof key, "%s_c_lookup", name);
@@ -174,8 +174,8 @@ int cal_renderer_save(const char *path, const char *name, const CalRpictFit *f, 
     for (int k = 0; k < 4; k++)
         rc_buf_printf(&out, "  \"%sc_%s\": %.9g,\n", prefix, cal_rpict_kind[k], f->c_kind[k]);
     if (strcmp(name, "rpict"))          /* rtrace's terms; rpict's file stays as it was */
-        rc_buf_printf(&out, "  \"%sc_object\": %.9g,\n  \"%sc_input\": %.9g,\n"
-                      "  \"%sc_lookup\": %.9g,\n", prefix, f->c_object, prefix, f->c_input,
+        rc_buf_printf(&out, "  \"%sc_word\": %.9g,\n  \"%sc_input\": %.9g,\n"
+                      "  \"%sc_lookup\": %.9g,\n", prefix, f->c_word, prefix, f->c_input,
                       prefix, f->c_lookup);
     rc_buf_printf(&out, "  \"%sc_cell\": %.9g,\n  \"%sc_test\": %.9g,\n"
                   "  \"%sc_record\": %.9g,\n  \"%sc_potential\": %.9g,\n"
@@ -216,7 +216,7 @@ void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu,
     double rays[4];
     cal_rpict_kind_rays(p, rays);
     *cpu = f->c0 + f->c_cell * p->cells + f->c_test * p->tests + f->c_record * p->records +
-           f->c_potential * p->potentials + f->c_object * p->objects + f->c_input * p->samples +
+           f->c_potential * p->potentials + f->c_word * p->scene_words + f->c_input * p->samples +
            f->c_lookup * p->lookups;
     for (int k = 0; k < 4; k++)
         *cpu += f->c_kind[k] * rays[k];

@@ -66,6 +66,8 @@ static double growth(double x1, double y1, double x2, double y2, double lo, doub
 typedef struct Levels {
     double r1, r2;                      /* records: first level, deeper */
     double s11, s12, s22, c1, c2;       /* the fit's sums */
+    double l1, l2, lnorec;              /* the same for ambient lookups; and the
+                                        ** lookups of rays that made no record */
 } Levels;
 
 static double walks(const TrcCounts *c)
@@ -80,8 +82,11 @@ static void observe(Levels *lv, const TrcRPResult *before, const TrcRPResult *af
 {
     double drec = (double)(after->amb_records - before->amb_records);
     double dw = walks(&after->cached) - walks(&before->cached);
-    if (drec < 1)
-        return;                         /* looked up, or no ambient at all */
+    double dl = (double)(after->amb_lookups - before->amb_lookups);
+    if (drec < 1) {
+        lv->lnorec += dl;               /* looked up, or no ambient at all */
+        return;
+    }
     double x2 = drec - 1;
     lv->r1 += 1;
     lv->r2 += x2;
@@ -90,6 +95,8 @@ static void observe(Levels *lv, const TrcRPResult *before, const TrcRPResult *af
     lv->s22 += x2 * x2;
     lv->c1 += dw;
     lv->c2 += x2 * dw;
+    lv->l1 += dl;
+    lv->l2 += x2 * dl;
 }
 
 /* Trace m of the n rays (6 numbers each): NBLOCKS runs of consecutive
@@ -166,28 +173,41 @@ static double deeper(const Levels lv[4], double octaves, double *b)
     return lo < up ? sqrt(lo * up) : up;
 }
 
+/* y_i = a [ray i made a first-level record] + b (its deeper records),
+** least squares from the sums (c1 = sum y, c2 = sum x2 y). */
+static void split(const Levels *l, double c1, double c2, double *a, double *b)
+{
+    double det = l->s11 * l->s22 - l->s12 * l->s12;
+    if (l->r2 > 0 && det > 1e-9 * l->s11 * l->s22) {
+        *a = (c1 * l->s22 - c2 * l->s12) / det;
+        *b = (l->s11 * c2 - l->s12 * c1) / det;
+    } else {
+        *a = l->s11 > 0 ? c1 / l->s11 : 0;
+        *b = 0;
+    }
+}
+
 /* The cached walks of the whole job over those of the sample: each
 ** level's records extrapolated, each record costing the walks the fit
 ** gives its level. */
 static double cache_factor(const Levels lv[4], double m, double scale, CalRpictPred *p)
 {
     const Levels *l = &lv[3];
-    double det = l->s11 * l->s22 - l->s12 * l->s12, w1, w2, b1, b2, oct = log2(scale);
+    double w1, w2, b1, b2, oct = log2(scale);
     /* first level: the runs keep the grid's density, so their last
     ** quarter makes records at the job's steady rate */
     double rate = (l->r1 - lv[2].r1) / (0.25 * m);
     double r1 = l->r1 + (scale - 1.0) * m * (rate > 0 ? rate : 0);
     b1 = l->r1 > 0 ? rate * m / l->r1 : 0;
     double r2 = deeper(lv, oct, &b2);
-    if (l->r2 > 0 && det > 1e-9 * l->s11 * l->s22) {
-        w1 = (l->c1 * l->s22 - l->c2 * l->s12) / det;
-        w2 = (l->s11 * l->c2 - l->s12 * l->c1) / det;
-    } else {
-        w1 = l->s11 > 0 ? l->c1 / l->s11 : 0;
-        w2 = 0;
-    }
+    split(l, l->c1, l->c2, &w1, &w2);
     if (w1 < 0 || w2 < 0)               /* no sense in the split: one cost */
         w1 = w2 = 1;
+    double k1, k2;                      /* lookups a record of each level brings */
+    split(l, l->l1, l->l2, &k1, &k2);
+    if (k1 < 0 || k2 < 0)
+        k1 = k2 = l->r1 + l->r2 > 0 ? l->l1 / (l->r1 + l->r2) : 0;
+    p->lookups = l->lnorec * scale + k1 * r1 + k2 * r2;
     p->records = r1 + r2;
     p->record_growth = l->r1 + l->r2 > 0 ? (b1 * l->r1 + b2 * l->r2) / (l->r1 + l->r2) : 0;
     double den = w1 * l->r1 + w2 * l->r2;
@@ -202,12 +222,14 @@ static void potentials(CalRpictPred *p, const TrcRPResult *r, double scale, doub
     p->potentials = ((double)r->potentials - cached) * scale + cached * cache;
 }
 
-/* Ambient lookups happen where rays hit: the sample's lookups per walk
-** (after the start-up), times the job's walks. */
-static void lookups(CalRpictPred *p, const TrcRPResult *r)
+/* What rtrace's start-up reads: a word for each object, string and real
+** argument (a triangle weighs 10, a sphere 5). */
+static double scene_words(const RadScene *sc)
 {
-    double w = walks(&r->cnt) - walks(&r->startup), job = p->total - p->startup;
-    p->lookups = w > 0 ? (double)r->amb_lookups * job / w : (double)r->amb_lookups;
+    double w = 0;
+    for (int32_t i = 0; i < sc->nobj; i++)
+        w += 1.0 + sc->obj[i].nsargs + sc->obj[i].nfargs;
+    return w;
 }
 
 static void finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, long n, double t0)
@@ -217,9 +239,8 @@ static void finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, lo
         p->total += p->rays[k];
         p->startup += (double)r->startup.k[k].rays;
     }
-    lookups(p, r);
     p->nsources = r->nsources;
-    p->objects = (double)trc_oct_scene(trc_scene_root(ts))->nobj;
+    p->scene_words = scene_words(trc_oct_scene(trc_scene_root(ts)));
     p->estimate_seconds = rc_now() - t0;
 }
 
@@ -234,6 +255,7 @@ int cal_rtrace_trace(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
         return -1;
     add_scaled(p, &r[3].cnt, 1.0);
     p->records = (double)r[3].amb_records;
+    p->lookups = (double)r[3].amb_lookups;
     potentials(p, &r[3], 1.0, 1.0);
     p->exact = 1;
     finish(p, ts, &r[3], n, t0);

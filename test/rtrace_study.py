@@ -131,7 +131,10 @@ def main():
                       % (m["model"], m["options"], m["input"], m["input_rays"], p["rays"],
                          p["cpu_seconds"], p["predicted_seconds"], pct(dt),
                          "" if abs(dt) <= CPU_TOL else " **miss**"))
-    radiance = open(os.path.join(REF, "radiance.txt")).readline().strip()
+    radiance = "master"
+    for line in open(os.path.join(REF, "radiance.txt")):
+        if line.startswith("commit"):
+            radiance = line.split()[1][:12]
     with open(out, "w") as f:
         f.write("# Predicting rtrace: rays and CPU seconds against real runs\n\n")
         f.write("Made by `make rtrace-study` (test/rtrace_study.py) from the committed "
@@ -149,11 +152,11 @@ def main():
         f.write("**Rays within %d %%: %d of %d; CPU seconds within %d %%: %d of %d; median CPU "
                 "error %.1f %%.** Fit on all runs: CPU s = %.3g + %.3g/primary + %.3g/shadow + "
                 "%.3g/diffuse + %.3g/other ray + %.3g/cell + %.3g/test + %.3g/record + "
-                "%.3g/potential.\n\n"
+                "%.3g/potential + %.3g/scene word + %.3g/input ray + %.3g/ambient lookup.\n\n"
                 % (100 * RAYS_TOL, nr, len(rows), 100 * CPU_TOL, nt, ntimed, 100 * med,
                    res["c0"], res["c_primary"], res["c_shadow"], res["c_diffuse"],
                    res["c_other"], res["c_cell"], res["c_test"], res["c_record"],
-                   res["c_potential"]))
+                   res["c_potential"], res["c_word"], res["c_input"], res["c_lookup"]))
         f.write("| scene | case | input | rtrace rays | predicted | error | rtrace CPU s "
                 "| predicted | error |\n|---|---|---|---:|---:|---:|---:|---:|---:|\n")
         f.write("\n".join(lines) + "\n")
