@@ -257,7 +257,9 @@ int cmd_calibrate_main(int argc, char **argv)
     int n = 0, i, j, pr;
     for (i = 1; i < argc && strcmp(argv[i], "-h") && strcmp(argv[i], "--help"); i++)
         ;
-    for (j = 1; i == argc && j < argc; j++)     /* -h anywhere: the usage */
+    if (i < argc)                               /* -h anywhere: the usage */
+        return usage(stdout);
+    for (j = 1; j < argc; j++)
         if (!strcmp(argv[j], "--rpict") || !strcmp(argv[j], "--rtrace"))
             return argv[j][3] == 'p' ? cal_rpict_main(argc, argv) : cal_rtrace_main(argc, argv);
     pr = parse_args(&a, argc, argv);

@@ -128,6 +128,7 @@ void rcal_set_counts(RcalRun *r, const CalRpictPred *p)
     r->x[10] = p->samples;
     r->x[11] = p->lookups;
     r->rays = p->total;
+    r->estimate_seconds = p->estimate_seconds;
 }
 
 void rcal_progress(const RcalJob *j, const char *fmt, ...)
@@ -345,13 +346,14 @@ static void json_run(const RcalRenderer *R, const RcalRun *r)
     } else {
         printf(", \"input\": ");
         rc_json_fquote(stdout, r->input);
-        printf(", \"input_rays\": %d, \"terms\": [", r->xres);
-        for (int k = 0; k < R->nterms; k++)     /* what the fit saw, in CPU s = c . terms */
-            printf("%s%.6g", k ? ", " : "", r->x[k]);
-        printf("]");
+        printf(", \"input_rays\": %d", r->xres);
     }
     printf(", \"rays\": %.6g, \"records\": %.6g, \"cpu_seconds\": %.6g, "
-           "\"predicted_seconds\": %.6g}", r->rays, r->x[7], r->seconds, r->pred);
+           "\"predicted_seconds\": %.6g, \"estimate_seconds\": %.6g, \"x\": [", r->rays,
+           r->x[7], r->seconds, r->pred, r->estimate_seconds);
+    for (int k = 0; k < R->nterms; k++)         /* what the fit saw: CPU s = c . x */
+        printf("%s%.6g", k ? ", " : "", r->x[k]);
+    printf("]}");
 }
 
 /* rpict's "renderer" is what `rpict -version` said (as it always was);

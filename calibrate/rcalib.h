@@ -12,7 +12,7 @@
 
 #include "calibrate/calibrate.h"
 
-#define RCAL_MAXRUNS  128
+#define RCAL_MAXRUNS  512
 #define RCAL_NPARAM   12        /* c0, rays of 4 kinds, cells, tests, records, potentials,
                                 ** scene words, input rays, ambient lookups */
 #define RCAL_MAXWORDS 250       /* words of one command line */
@@ -28,6 +28,7 @@ typedef struct RcalRun {
                                 ** scene words, input rays, lookups (the renderer's first nterms) */
     double rays;
     double pred;                /* the fit's seconds (leave-one-out) */
+    double estimate_seconds;    /* what counting it took */
 } RcalRun;
 
 /* What a calibration was asked for and where it runs. */
