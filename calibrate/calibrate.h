@@ -140,13 +140,15 @@ typedef struct CalRpictPred {
     int    exact;                       /* small render: traced, not predicted */
     int    nsources;
     double estimate_seconds;            /* what the prediction took */
-    double scene_words;                 /* rtrace: the scene's objects and their
-                                        ** arguments (its start-up reads them);
-                                        ** 0 for rpict */
-    double lookups;                     /* rtrace: ambient cache lookups; 0 for rpict */
+    double scene_words;                 /* the scene's objects and their
+                                        ** arguments (the start-up reads them) */
+    double lookups;                     /* ambient cache lookups */
 } CalRpictPred;
 
 int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err);
+/* What a renderer's start-up reads: a word for each object, string and
+** real argument (a triangle weighs 10, a sphere 5). */
+double cal_scene_words(const RadScene *sc);
 
 /* This machine's constants for rpict: CPU seconds = c0 + the rays of each
 ** kind times its c_kind (primary, shadow, diffuse, specular and

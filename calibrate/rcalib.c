@@ -401,8 +401,8 @@ static void print_text(const RcalRenderer *R, const RcalRun *r, int n, const Cal
            f->c_kind[0], f->c_kind[1], f->c_kind[2], f->c_kind[3], f->c_cell, f->c_test,
            f->c_record, f->c_potential);
     if (R->nterms > 9)
-        printf("          + %.4g/scene word + %.4g/input ray + %.4g/lookup\n", f->c_word,
-               f->c_input, f->c_lookup);
+        printf("          + %.4g/scene word + %.4g/%s + %.4g/lookup\n", f->c_word,
+               f->c_input, R->picture ? "pixel sample" : "input ray", f->c_lookup);
     printf("  %-10s %-34s %9s %12s %9s %9s %7s\n", "model", "options",
            R->picture ? "size" : "input", "rays", "cpu s", "loo s", "error");
     for (int i = 0; i < n; i++) {

@@ -102,6 +102,7 @@ static int fixed_samples(const TrcScene *ts, const TrcROpts *o, double pp, CalRp
     add_scaled(p, &r2.cached, f);      /* none: no records */
     p->samples = (double)n;
     p->potentials = (double)r2.potentials * f;
+    p->lookups = (double)r2.amb_lookups * f;
     p->pass_pixels[0] = (double)o2.xres * o2.yres;
     p->pass_pixels[1] = pixels;
     p->nsources = r2.nsources;
@@ -124,6 +125,7 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
             pp = fmin(PASS_PIXELS, fmax(MIN_PASS_PIXELS, 0.01 * pixels));
         if (fixed_samples(ts, o, pp, p, err) < 0)
             return -1;
+        p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
         p->estimate_seconds = rc_now() - t0;
         return 0;
     }
@@ -139,6 +141,7 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
         p->potentials = (double)r2.potentials;
         p->records = (double)r2.amb_records;
         p->samples = (double)r2.samples;
+        p->lookups = (double)r2.amb_lookups;
         p->exact = 1;
     } else {
         TrcAmb *model = NULL;
@@ -180,9 +183,16 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
     for (int k = 0; k < TRC_NKINDS; k++)
         p->total += p->rays[k];
     p->startup = 0;
-    for (int k = 0; k < TRC_NKINDS; k++)
+    double passrays = 0;
+    for (int k = 0; k < TRC_NKINDS; k++) {
         p->startup += (double)r2.startup.k[k].rays;
+        passrays += (double)(r2.cnt.k[k].rays - r2.startup.k[k].rays);
+    }
+    /* lookups follow the rays (samples at -ab 1, records' subtrees deeper) */
+    if (!p->exact)
+        p->lookups = passrays > 0 ? (double)r2.amb_lookups * (p->total - p->startup) / passrays : 0;
     p->nsources = r2.nsources;
+    p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
     p->estimate_seconds = rc_now() - t0;
     return 0;
 }

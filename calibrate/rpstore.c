@@ -173,10 +173,9 @@ int cal_renderer_save(const char *path, const char *name, const CalRpictFit *f, 
     rc_buf_printf(&out, ",\n  \"%sc0\": %.9g,\n", prefix, f->c0);
     for (int k = 0; k < 4; k++)
         rc_buf_printf(&out, "  \"%sc_%s\": %.9g,\n", prefix, cal_rpict_kind[k], f->c_kind[k]);
-    if (strcmp(name, "rpict"))          /* rtrace's terms; rpict's file stays as it was */
-        rc_buf_printf(&out, "  \"%sc_word\": %.9g,\n  \"%sc_input\": %.9g,\n"
-                      "  \"%sc_lookup\": %.9g,\n", prefix, f->c_word, prefix, f->c_input,
-                      prefix, f->c_lookup);
+    rc_buf_printf(&out, "  \"%sc_word\": %.9g,\n  \"%sc_input\": %.9g,\n"
+                  "  \"%sc_lookup\": %.9g,\n", prefix, f->c_word, prefix, f->c_input,
+                  prefix, f->c_lookup);
     rc_buf_printf(&out, "  \"%sc_cell\": %.9g,\n  \"%sc_test\": %.9g,\n"
                   "  \"%sc_record\": %.9g,\n  \"%sc_potential\": %.9g,\n"
                   "  \"%sloo_mape\": %.4f,\n  \"%sruns\": %d\n}\n", prefix, f->c_cell,

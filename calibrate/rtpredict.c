@@ -222,9 +222,7 @@ static void potentials(CalRpictPred *p, const TrcRPResult *r, double scale, doub
     p->potentials = ((double)r->potentials - cached) * scale + cached * cache;
 }
 
-/* What rtrace's start-up reads: a word for each object, string and real
-** argument (a triangle weighs 10, a sphere 5). */
-static double scene_words(const RadScene *sc)
+double cal_scene_words(const RadScene *sc)
 {
     double w = 0;
     for (int32_t i = 0; i < sc->nobj; i++)
@@ -240,7 +238,7 @@ static void finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, lo
         p->startup += (double)r->startup.k[k].rays;
     }
     p->nsources = r->nsources;
-    p->scene_words = scene_words(trc_oct_scene(trc_scene_root(ts)));
+    p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
     p->estimate_seconds = rc_now() - t0;
 }
 

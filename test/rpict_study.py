@@ -93,10 +93,11 @@ def main():
         f.write("Rays within 15 %%: %d of %d; CPU seconds within 25 %%: %d of %d; median CPU "
                 "error %.1f %%. Fit on all runs: CPU s = %.3g + %.3g/primary + %.3g/shadow + "
                 "%.3g/diffuse + %.3g/other ray + %.3g/cell + %.3g/test + %.3g/record + "
-                "%.3g/potential.\n\n"
+                "%.3g/potential + %.3g/scene word + %.3g/pixel sample + %.3g/lookup.\n\n"
                 % (nr, len(rows), nt, len(rows), 100 * med, fit["c0"], fit["c_primary"],
                    fit["c_shadow"], fit["c_diffuse"], fit["c_other"], fit["c_cell"], fit["c_test"],
-                   fit["c_record"], fit["c_potential"]))
+                   fit["c_record"], fit["c_potential"], fit.get("c_word", 0),
+                   fit.get("c_input", 0), fit.get("c_lookup", 0)))
         f.write("| source | scene | set | size | rpict rays | predicted | error | rpict CPU s "
                 "| predicted | error |\n|---|---|---|---|---|---|---|---|---|---|\n")
         f.write("\n".join(rows) + "\n")
