@@ -165,12 +165,27 @@ static void ref_complete(Tst *t, const RefTable *tb, const RefTable *runs, const
 #define COUNT_HEADER "scene\tset\tres\tcalls\tcells\tfullcells\ttests\tprimary\tshadow" \
     "\tambient\tspecular\ttrans\tother\txres\tyres"
 
-/* The final resolution: the larger axis is res, the other no larger. */
+/* A run's asked resolution: "N" (N x N) or "WxH". */
+static int ref_res(const char *s, long long *w, long long *h)
+{
+    char buf[64];
+    const char *x = strchr(s, 'x');
+    if (!x)
+        return ref_is_count(s, w) && ref_is_count(s, h);
+    if ((size_t)(x - s) >= sizeof buf)
+        return 0;
+    memcpy(buf, s, (size_t)(x - s));
+    buf[x - s] = '\0';
+    return ref_is_count(buf, w) && ref_is_count(x + 1, h);
+}
+
+/* The final resolution: one axis as asked, the other no larger (rpict
+** shrinks one axis to the view's aspect). */
 static void ref_check_res(Tst *t, const char *name, char *const *c, int cres, int cx, int cy)
 {
-    long long res, x, y;
-    if (!ref_is_count(c[cres], &res) || !ref_is_count(c[cx], &x) || !ref_is_count(c[cy], &y)
-        || x > res || y > res || (x != res && y != res) || x == 0 || y == 0)
+    long long w, h, x, y;
+    if (!ref_res(c[cres], &w, &h) || !ref_is_count(c[cx], &x) || !ref_is_count(c[cy], &y)
+        || x > w || y > h || (x != w && y != h) || x == 0 || y == 0)
         FAILF("%s: %s %s %s: resolution %s x %s", name, c[0], c[1], c[cres], c[cx], c[cy]);
 }
 
@@ -181,9 +196,10 @@ static void ref_check_counts(Tst *t, const char *name, const RefTable *tb)
         FAILF("%s: header is \"%s\"", name, tb->header);
     for (int i = 0; i < tb->nrow; i++) {
         char *const *c = tb->cell[i];
-        long long v[15], kinds = 0;
+        long long v[15], kinds = 0, w, h;
         int ok = tb->ncol[i] == 15 && strchr(ref_sets, c[1][0]) && c[1][0] && !c[1][1];
-        for (int k = 2; ok && k < 15; k++)
+        ok = ok && ref_res(c[2], &w, &h);
+        for (int k = 3; ok && k < 15; k++)
             ok = ref_is_count(c[k], &v[k]);
         if (!ok) {
             FAILF("%s: row %d: not 15 counts", name, i + 2);
