@@ -13,7 +13,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-/* tmpdir/name with text, mode 0755 if exec; its path (4 kept). */
+/* tmpdir/name with text, mode 0755 if exec; its path (8 kept). */
 static const char *put(const char *name, const char *text, int exec)
 {
     static char path[8][1024];
@@ -93,6 +93,7 @@ TEST(rtcal_fake_rtrace_calibration)
     free(out);
     text = tst_slurp(file, NULL);
     CHECK(text && strstr(text, "\"rtrace_c0\": ") && strstr(text, "\"rtrace_runs\": 6"));
+    CHECK(text && strstr(text, "\"rtrace_c_word\": ") && strstr(text, "\"rtrace_c_lookup\": "));
     CHECK(text && strstr(text, "\"rtrace_renderer\": \"RADIANCE fake 1.0 (test rtrace)\""));
     CHECK(text && strstr(text, "\"alpha\": 2.5e-07") && strstr(text, "\"beta\": 1.5e-07"));
     free(text);
@@ -239,4 +240,27 @@ TEST(rtcal_estimate_uses_rtrace_constants)
     CHECK(err && strstr(err, "no rtrace calibration"));
     free(out);
     free(err);
+}
+
+/* The mini tracer's calibration keeps both renderers' keys. */
+TEST(rtcal_mini_keeps_renderer_keys)
+{
+    static const char both[] =
+        "{\n  \"rpict_c0\": 5,\n  \"rpict_c_primary\": 1,\n  \"rtrace_c0\": 0.02,\n"
+        "  \"rtrace_c_lookup\": 1e-05,\n  \"alpha\": 9,\n  \"runs\": 1\n}\n";
+    const char *oct = small_scene(), *file = put("rtcal-mini.json", both, 0), *csv;
+    char cmd[4096], *text;
+    if (!oct) {
+        FAILF("could not make the test scene");
+        return;
+    }
+    csv = put("rtcal-mini.csv", "octree,seconds,rays,ab\nrtcal-crate.oct,1.5,100000,0\n"
+              "rtcal-crate.oct,3.1,200000,1\n", 0);
+    snprintf(cmd, sizeof cmd, "'%s' calibrate --runs '%s' -o '%s'", tst_raycost(), csv, file);
+    CHECK(tst_run(cmd, NULL, NULL, NULL) == 0);
+    text = tst_slurp(file, NULL);
+    CHECK(text && strstr(text, "\"rpict_c0\": 5") && strstr(text, "\"rpict_c_primary\": 1"));
+    CHECK(text && strstr(text, "\"rtrace_c0\": 0.02") && strstr(text, "\"rtrace_c_lookup\": 1e-05"));
+    CHECK(text && !strstr(text, "\"alpha\": 9"));       /* the mini tracer's own: refitted */
+    free(text);
 }
