@@ -114,7 +114,10 @@ describe_machine() {
     {
         printf 'rpict -version\t%s\n' "$("$RADBIN/rpict" -version 2>&1)"
         if [ -n "${RADGIT:-}" ]; then
-            printf 'commit\t%s\n' "$(git -C "$RADGIT" log -1 --format='%H %ad %s' --date=short)"
+            # master is what build-radiance.sh builds; the copy's default branch
+            # may be an unrelated import
+            printf 'commit\t%s (%s: what ../shared/tools/build-radiance.sh builds; the copy'"'"'s default branch is an unrelated import)\n' \
+                "$(git -C "$RADGIT" log -1 --format='%H %ad %s' --date=short "${RADREV:-master}")" "${RADREV:-master}"
         fi
     } >"$OUT/radiance.txt"
 }
