@@ -284,14 +284,14 @@ unsigned oct_sphere_kids(const double c[3], double r, const double org[3], doubl
     xo *= xo;
     xi *= xi;
     xh *= xh;
+    /* oct_cube_sphere's branches as one expression, both sums always made:
+    ** which way a child goes is a coin toss the branch predictor loses */
     for (int k = 0; k < 8; k++) {
         int a = k & 1, b = (k >> 1) & 1, d = k >> 2;
         double D = fma(v[2][d], v[2][d], fma(v[0][a], v[0][a], v[1][b] * v[1][b]));
-        if (D > xo || (inner && D < xi))
-            continue;
-        if ((inner && D < xh)
-            || fma(w[2][d], w[2][d], fma(w[0][a], w[0][a], w[1][b] * w[1][b])) <= xh)
-            hits |= 1u << k;
+        double W = fma(w[2][d], w[2][d], fma(w[0][a], w[0][a], w[1][b] * w[1][b]));
+        int hit = !(D > xo) & !(inner & (D < xi)) & ((inner & (D < xh)) | (W <= xh));
+        hits |= (unsigned)hit << k;
     }
     return hits;
 }

@@ -19,9 +19,9 @@ typedef struct OctPool {
     uint32_t  freeset[OCT_MAXSET + 1];  /* free blocks by set size, +1 (0 = none) */
     uint32_t  freenode;         /* free 8-node blocks, +1 (0 = none) */
     size_t    nfreenode, freewords;
-    uint32_t *hash;             /* open addressing, per slot: ref+1 (0 empty,
-                                ** ~0 deleted) and the set's hash (pool.c) */
-    size_t    hcap, hcount, hused;
+    uint32_t *hash;             /* open addressing, per slot: ref+1 (0 empty)
+                                ** and the set's hash (pool.c) */
+    size_t    hcap, hcount;
 } OctPool;
 
 /* The set m[0..n-1] (ascending, 1 <= n <= 511), one more reference.

@@ -18,7 +18,6 @@
 #include "octree/octint.h"
 
 #define REF_MAX   0x3fffffffu
-#define TOMB      0xffffffffu
 
 static uint32_t hash_members(const int32_t *m, int32_t n)
 {
@@ -33,22 +32,23 @@ static uint32_t hash_members(const int32_t *m, int32_t n)
 
 /* ---- hash table of interned sets ------------------------------------------ */
 
-/* Slot j is hash[2j] (the entry: ref+1, 0 empty, TOMB deleted) and
-** hash[2j+1] (the set's hash): a probe rejects most other sets without
-** reading them, and growing needs no set read at all. */
-static int hash_grow(OctTree *t, OctPool *p)
+/* Slot j is hash[2j] (the entry: ref+1, 0 empty) and hash[2j+1] (the set's
+** hash): a probe rejects most other sets without reading them, and growing
+** needs no set read at all.  Linear probing, at most three quarters full;
+** a deletion moves later entries of the run back (no tombstones), so the
+** table is never rebuilt only to sweep them (leaves growing one member at a
+** time free a set per insert).  It is kept small because on a virtual
+** machine each new page costs microseconds: a table grown to 4 times the
+** live sets made a quarter of oconv's page faults on office. */
+static int hash_grow(OctPool *p)
 {
-    size_t ncap = 1024;
-    uint32_t *nh;
-    (void)t;
-    while (ncap < (p->hcount + 1) * 4)     /* live sets fill at most a quarter */
-        ncap *= 2;
-    nh = rc_calloc(2 * ncap, sizeof *nh);
+    size_t ncap = p->hcap ? 2 * p->hcap : 1024;
+    uint32_t *nh = rc_calloc(2 * ncap, sizeof *nh);
     if (nh == NULL)
         return -1;
     for (size_t i = 0; i < p->hcap; i++) {
         uint32_t e = p->hash[2 * i], h = p->hash[2 * i + 1];
-        if (e == 0 || e == TOMB)
+        if (e == 0)
             continue;
         size_t j = h & (ncap - 1);
         while (nh[2 * j])
@@ -59,25 +59,19 @@ static int hash_grow(OctTree *t, OctPool *p)
     rc_free(p->hash);
     p->hash = nh;
     p->hcap = ncap;
-    p->hused = p->hcount;
     return 0;
 }
 
-/* Slot holding the set equal to m[0..n-1], or the slot to put it in. */
+/* Slot holding the set equal to m[0..n-1], or the empty slot to put it in. */
 static size_t hash_find(const OctTree *t, const OctPool *p, const int32_t *m, int32_t n,
                         uint32_t h, int *found)
 {
-    size_t j = h & (p->hcap - 1), free_at = (size_t)-1;
+    size_t j = h & (p->hcap - 1);
     for (;; j = (j + 1) & (p->hcap - 1)) {
         uint32_t e = p->hash[2 * j];
         if (e == 0) {
             *found = 0;
-            return free_at != (size_t)-1 ? free_at : j;
-        }
-        if (e == TOMB) {
-            if (free_at == (size_t)-1)
-                free_at = j;
-            continue;
+            return j;
         }
         if (p->hash[2 * j + 1] != h)
             continue;
@@ -87,6 +81,27 @@ static size_t hash_find(const OctTree *t, const OctPool *p, const int32_t *m, in
             return j;
         }
     }
+}
+
+/* Empty slot i: each later entry of the run whose home slot is not in
+** (i, j] (cyclically) would no longer be found past the hole, so it moves
+** into the hole, which moves on to where it was. */
+static void hash_delete(OctPool *p, size_t i)
+{
+    size_t mask = p->hcap - 1, j = i;
+    for (;;) {
+        j = (j + 1) & mask;
+        if (p->hash[2 * j] == 0)
+            break;
+        size_t home = p->hash[2 * j + 1] & mask;
+        if (i <= j ? (home > i && home <= j) : (home > i || home <= j))
+            continue;
+        p->hash[2 * i] = p->hash[2 * j];
+        p->hash[2 * i + 1] = p->hash[2 * j + 1];
+        i = j;
+    }
+    p->hash[2 * i] = 0;
+    p->hash[2 * i + 1] = 0;
 }
 
 /* ---- blocks ------------------------------------------------------------- */
@@ -117,7 +132,7 @@ int64_t oct_set_intern(OctTree *t, OctPool *p, const int32_t *m, int32_t n)
 
     if (n < 1 || n > OCT_MAXSET)
         return -1;
-    if ((p->hused + 1) * 2 > p->hcap && hash_grow(t, p) < 0)
+    if ((p->hcount + 1) * 4 > p->hcap * 3 && hash_grow(p) < 0)
         return -1;
     j = hash_find(t, p, m, n, h, &found);
     if (found) {
@@ -129,8 +144,6 @@ int64_t oct_set_intern(OctTree *t, OctPool *p, const int32_t *m, int32_t n)
     t->set[b] = 1;
     t->set[b + 1] = n;
     memcpy(t->set + b + 2, m, (size_t)n * sizeof *m);
-    if (p->hash[2 * j] == 0)
-        p->hused++;
     p->hash[2 * j] = (uint32_t)b + 2;
     p->hash[2 * j + 1] = h;
     p->hcount++;
@@ -153,9 +166,10 @@ void oct_set_free(OctTree *t, OctPool *p, uint32_t ref)
             found = 1;
             break;
         }
-    if (found)
-        p->hash[2 * j] = TOMB;
-    p->hcount--;
+    if (found) {
+        hash_delete(p, j);
+        p->hcount--;
+    }
     t->set[b] = (int32_t)p->freeset[n];
     p->freeset[n] = b + 1;
     p->freewords += (size_t)n + 2;
