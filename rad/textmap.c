@@ -23,8 +23,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-/* The mapping being read (one at a time: scene files are read one after
-** another, and what a !command writes is never mapped). */
+/* The mapping being read.  One at a time: scene files are read one after
+** another (what a !command writes is never mapped), and a second one asked
+** for meanwhile is read the ordinary way. */
 static char *map_lo, *map_hi;
 static uintptr_t page_mask;
 static volatile sig_atomic_t map_shrunk;
@@ -66,6 +67,8 @@ int rad_text_map(RadText *t, const char *path, RcErr *err)
     void *m;
     const char *nul;
     memset(t, 0, sizeof *t);
+    if (map_lo != NULL)         /* one mapping at a time: this one is read */
+        return 0;
     if (strcmp(path, "-") == 0 || (fd = open(path, O_RDONLY)) < 0)
         return 0;
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size <= 0

@@ -51,8 +51,13 @@ TEST(rad_textmap_cut_short)
     CHECK(sum >= (int)(len - 2 * 4096));
     CHECK(rad_text_unmap(&m, path, &err) == -1);
     CHECK(strstr(err.msg, "cut short") != NULL);
-    /* the next mapping starts clean */
+    /* the next mapping starts clean; a second one meanwhile is not made */
     CHECK(rad_text_map(&m, path, &err) == 1 && m.len == 4096);
+    {
+        RadText m2;
+        CHECK(rad_text_map(&m2, path, &err) == 0 && m2.s == NULL);
+        CHECK(rad_text_unmap(&m2, path, &err) == 0);
+    }
     CHECK(rad_text_unmap(&m, path, &err) == 0);
 }
 
