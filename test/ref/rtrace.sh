@@ -32,6 +32,7 @@ grid() {
 make_grids() {
     mkdir -p $OUT
     grid 0 24 48 0 18.29 36 0.8 > $OUT/office.pts          # desk height, 1 728 points
+    head -300 $OUT/office.pts > $OUT/office.first300.pts    # its first 300 points
     grid -4 8 40 -4 5 30 0.8 > $OUT/cmds.pts                # table height, 1 200 points
     grid -11.5 11.5 46 -11.5 11.5 46 -0.4 > $OUT/balls.pts  # 0.1 above the ground, 2 116
     # terrain: 0.1 above the height field, found by a ray straight down
@@ -55,6 +56,7 @@ cases() {
     if [ "$1" = office ]; then
         echo "I2|-I -ab 2 -ad 128 -as 32|pts"
         echo "hbl|-I $HBL|pts"
+        echo "hbs|-I $HBL|first300.pts"     # small enough for make test
     else
         echo "I2|-I -ab 2 -ad 512 -as 128|pts"
         echo "hb|-I $HB|pts"
