@@ -157,8 +157,11 @@ e `-ab 0 -ps 1 -dt 0 -ds 0 -dr 0`.
 
 A row passes with rays within ±10 % of rpict's and cells and tests per ray within ±5 %.
 "kinds off" lists the ray kinds (as the counting rpict sorts them) that hold over 5 % of
-the rays and differ by more than 10 %. Rows whose rpict run traced more than the budget
-are skipped. Why each miss misses is below the table.
+the rays and differ by more than 10 %. Why each miss misses is below the table.
+EOF
+echo "Rows whose rpict run traced more than $BUDGET rays are skipped (BUDGET=N make rpict-table;"
+echo "3 million unless told)."
+cat <<'EOF'
 
 | scene | set | res | rpict rays | our rays | rays | cells/ray R / ours | cells/ray | tests/ray R / ours | tests/ray | verdict | kinds off |
 |---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|
