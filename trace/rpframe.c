@@ -71,7 +71,7 @@ static void pixel(void *ctx, int x, int y, float col[3], float *z)
     for (int i = 0; i < 3; i++)
         col[i] = (float)r.col[i];
     if (z)
-        *z = (float)r.w.rot;
+        *z = (float)rp_distance(&r);     /* rpict: the effective length */
     if (f->cost)
         f->cost[(size_t)(f->yres - 1 - y) * f->xres + x] += (float)rp->pixcost_acc;
 }
