@@ -57,6 +57,13 @@ def main():
     runfile = os.path.join(tmp, "runs.txt")
     with open(runfile, "w") as f:
         f.writelines(lines)
+    if os.environ.get("STUDY_FROM"):            # a fit saved by STUDY_JSON: no rerun
+        fit = json.load(open(os.environ["STUDY_FROM"]))
+        if len(fit["runs"]) != len(runs):
+            sys.exit("%s: %d runs, the tables have %d" % (os.environ["STUDY_FROM"],
+                                                           len(fit["runs"]), len(runs)))
+        write(out, runs, counts, key, fit)
+        return
     res = subprocess.run([RAYCOST, "calibrate", "--rpict", "rpict", "--runs", runfile, "--json",
                           "-o", os.path.join(tmp, "calib.json")], cwd=os.path.join(FIX, "scenes"),
                          capture_output=True, text=True)
@@ -66,7 +73,11 @@ def main():
     if os.environ.get("STUDY_JSON"):            # the fit and its features, for analysis
         with open(os.environ["STUDY_JSON"], "w") as f:
             f.write(res.stdout)
-    rows, nr, nt, errs = [], 0, 0, []
+    write(out, runs, counts, key, fit)
+
+
+def write(out, runs, counts, key, fit):
+    rows, nr, nt, errs, big = [], 0, 0, [], []
     for r, p in zip(runs, fit["runs"]):
         meas = counts[key(r)]
         dr = p["rays"] / meas - 1
@@ -74,10 +85,17 @@ def main():
         nr += abs(dr) <= 0.15
         nt += abs(dt) <= 0.25
         errs.append(abs(dt))
-        rows.append("| %s | %s | %s | %dx%d | %.0f | %.0f | %+.1f %% %s | %.3f | %.3f | %+.1f %% %s |"
+        est = p.get("estimate_seconds", 0)
+        share = est / float(r["cpu_s"])
+        if r["res"] == "1024x768":
+            big.append(share)
+        rows.append("| %s | %s | %s | %dx%d | %.0f | %.0f | %+.1f %% %s | %.3f | %.3f | %+.1f %% %s "
+                    "| %.3f | %.1f %% %s |"
                     % (r["source"], r["scene"], r["set"], p["xres"], p["yres"], meas, p["rays"],
                        100 * dr, "" if abs(dr) <= 0.15 else "**miss**", float(r["cpu_s"]),
-                       p["predicted_seconds"], 100 * dt, "" if abs(dt) <= 0.25 else "**miss**"))
+                       p["predicted_seconds"], 100 * dt, "" if abs(dt) <= 0.25 else "**miss**",
+                       est, 100 * share,
+                       "**over**" if r["res"] == "1024x768" and share > 0.02 else ""))
     errs.sort()
     med = errs[len(errs) // 2] if errs else 0
     with open(out, "w") as f:
@@ -98,8 +116,16 @@ def main():
                    fit["c_shadow"], fit["c_diffuse"], fit["c_other"], fit["c_cell"], fit["c_test"],
                    fit["c_record"], fit["c_potential"], fit.get("c_word", 0),
                    fit.get("c_input", 0), fit.get("c_lookup", 0)))
+        big.sort()
+        if big:
+            f.write("The estimate's own time (the last two columns: seconds, and their share of "
+                    "rpict's CPU seconds) at 1024x768: at most 2 %% in %d of %d runs, median "
+                    "%.1f %%; **over** marks the others.  Timed on the same shared machine as "
+                    "the study ran, beside other jobs.\n\n"
+                    % (sum(1 for b in big if b <= 0.02), len(big), 100 * big[len(big) // 2]))
         f.write("| source | scene | set | size | rpict rays | predicted | error | rpict CPU s "
-                "| predicted | error |\n|---|---|---|---|---|---|---|---|---|---|\n")
+                "| predicted | error | estimate s | of rpict |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         f.write("\n".join(rows) + "\n")
     print("wrote %s: rays %d/%d within 15 %%, seconds %d/%d within 25 %%, median %.1f %%"
           % (out, nr, len(rows), nt, len(rows), 100 * med))
