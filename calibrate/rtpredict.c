@@ -20,8 +20,11 @@
 ** visit the whole grid.  (Every k-th point instead, a sparser grid over
 ** the same area, makes a record nearly every point: it overestimated the
 ** fixture cmds grid's rays 2x.)  Records at the input rays' own hits then
-** grow at the rate the runs' last quarter shows; deeper records, which
-** land anywhere in the scene, saturate over the scene (deeper()).
+** grow at the rate the runs' last quarter shows.  Deeper records (at the
+** hits of those records' hemisphere rays) grow with the first-level
+** records at the rate a second sample shows, a prefix of the input as
+** long as the runs together: a patch of the grid, two-dimensional as the
+** job is, where the short runs are not (deeper()).
 */
 #include "calibrate/calibrate.h"
 
@@ -99,20 +102,20 @@ static void observe(Levels *lv, const TrcRPResult *before, const TrcRPResult *af
     lv->l2 += x2 * dl;
 }
 
-/* Trace m of the n rays (6 numbers each): NBLOCKS runs of consecutive
-** rays spread evenly through the input.  The runs are traced a quarter
+/* Trace m of the n rays (6 numbers each): nblocks runs of consecutive
+** rays spread evenly through the input (1: the first m rays).  The runs are traced a quarter
 ** at a time (the first quarter of every run, then the second...), so
 ** that after quarter q the rays traced are a sample of (q+1)m/4 rays of
 ** the same layout: res[q] and lv[q] are the counts then. */
 static int sample(const TrcScene *ts, const TrcROpts *full, const TrcRTOpts *rt,
-                  const double *rays, long n, long m, TrcRPResult res[4], Levels lv[4],
-                  RcErr *err)
+                  const double *rays, long n, long m, long nblocks, TrcRPResult res[4],
+                  Levels lv[4], RcErr *err)
 {
     TrcROpts o = *full;
     TrcRT *run;
     TrcRPResult before, after;
     Levels acc;
-    long nb = m >= n || m < NBLOCKS ? 1 : NBLOCKS, len = m / nb;   /* all: in order */
+    long nb = m >= n || m < nblocks ? 1 : nblocks, len = m / nb;   /* all: in order */
     memset(&acc, 0, sizeof acc);
     o.af[0] = '\0';                     /* never write the user's ambient file */
     if (!(run = trc_rt_new(ts, &o, rt, err)))
@@ -154,15 +157,13 @@ static double extrapolate(double rq, double rh, double rm, double octaves, doubl
     return rm * pow(2.0, lg);
 }
 
-/* Deeper records (made below the input rays' own hits) land anywhere in
-** the scene, so their cache saturates over the scene, not locally.  Two
-** laws bracket it: a power law with the exponent falling as measured
+/* Deeper records from the runs alone, as if their cache saturated over
+** the scene: between a power law with the exponent falling as measured
 ** (extrapolate; it never saturates) and a single-scale coverage process,
 ** R = Rmax (1 - q^k) through R(m/2) and R(m) (it saturates as fast as one
-** record size allows).  Records of many sizes lie between: their
-** geometric mean (fixture terrain -ab 2: rtrace's 5 170 deeper records
-** against 7 900 and 3 300 for the two laws). */
-static double deeper(const Levels lv[4], double octaves, double *b)
+** record size allows), their geometric mean.  A floor only (deeper()): it
+** found 60 % of the deeper records of the fixture balls and office grids. */
+static double deeper_runs(const Levels lv[4], double octaves, double *b)
 {
     double up = extrapolate(lv[0].r2, lv[1].r2, lv[3].r2, octaves, b), lo = up;
     double h = lv[1].r2, f = lv[3].r2;
@@ -171,6 +172,38 @@ static double deeper(const Levels lv[4], double octaves, double *b)
         lo = rmax * (1 - pow(q, 2 * pow(2.0, octaves)));
     }
     return lo < up ? sqrt(lo * up) : up;
+}
+
+/* Deeper records (made below the input rays' own hits) at r1 first-level
+** records, from a prefix of the input traced alone (pre).  They grow with
+** the first-level records whose hemispheres find them, at the rate the
+** prefix's second half shows, and go on growing at it: a prefix of a grid
+** is a patch of it, whose cache fills as the job's does in two dimensions
+** (each new point's hemisphere sees much of what the rows before it saw),
+** while the runs are one-dimensional and make twice their rate or more.
+** Laws that saturate over the scene from the runs' counts found half the
+** deeper records of the fixture balls and office grids; the prefix's
+** rate, within 12 % of all four fixture grids'. */
+static double deeper_prefix(const Levels pre[4], double r1, double *b)
+{
+    const Levels *h = &pre[1], *f = &pre[3];
+    double d1 = f->r1 - h->r1, rate = d1 > 0 ? (f->r2 - h->r2) / d1 : 0;
+    if (rate < 0)
+        rate = 0;
+    *b = f->r2 > 0 && f->r1 > 0 ? rate * f->r1 / f->r2 : 0;
+    if (*b > 1)
+        *b = 1;
+    return f->r2 + (r1 > f->r1 ? (r1 - f->r1) * rate : 0);
+}
+
+/* The prefix's law, but never fewer than the runs' (which saturate): a
+** prefix may see only a corner of the input, say a view's top rows of sky. */
+static double deeper(const Levels lv[4], const Levels pre[4], double r1, double octaves,
+                     double *b)
+{
+    double bp, br, rp = deeper_prefix(pre, r1, &bp), rr = deeper_runs(lv, octaves, &br);
+    *b = rp >= rr ? bp : br;
+    return rp >= rr ? rp : rr;
 }
 
 /* y_i = a [ray i made a first-level record] + b (its deeper records),
@@ -190,16 +223,17 @@ static void split(const Levels *l, double c1, double c2, double *a, double *b)
 /* The cached walks of the whole job over those of the sample: each
 ** level's records extrapolated, each record costing the walks the fit
 ** gives its level. */
-static double cache_factor(const Levels lv[4], double m, double scale, CalRpictPred *p)
+static double cache_factor(const Levels lv[4], const Levels pre[4], double m, double scale,
+                           CalRpictPred *p)
 {
     const Levels *l = &lv[3];
-    double w1, w2, b1, b2, oct = log2(scale);
+    double w1, w2, b1, b2;
     /* first level: the runs keep the grid's density, so their last
     ** quarter makes records at the job's steady rate */
     double rate = (l->r1 - lv[2].r1) / (0.25 * m);
     double r1 = l->r1 + (scale - 1.0) * m * (rate > 0 ? rate : 0);
     b1 = l->r1 > 0 ? rate * m / l->r1 : 0;
-    double r2 = deeper(lv, oct, &b2);
+    double r2 = deeper(lv, pre, r1, log2(scale), &b2);
     split(l, l->c1, l->c2, &w1, &w2);
     if (w1 < 0 || w2 < 0)               /* no sense in the split: one cost */
         w1 = w2 = 1;
@@ -249,7 +283,7 @@ int cal_rtrace_trace(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
     TrcRPResult r[4];
     Levels lv[4];
     memset(p, 0, sizeof *p);
-    if (sample(ts, o, rt, rays, n, n, r, lv, err) < 0)
+    if (sample(ts, o, rt, rays, n, n, 1, r, lv, err) < 0)
         return -1;
     add_scaled(p, &r[3].cnt, 1.0);
     p->records = (double)r[3].amb_records;
@@ -265,19 +299,20 @@ int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *r
 {
     double t0 = rc_now();
     long m = n / PASSFRAC > MINPASS ? n / PASSFRAC : MINPASS;
-    TrcRPResult r[4];
-    Levels lv[4];
+    TrcRPResult r[4], rp[4];
+    Levels lv[4], pre[4];
     TrcCounts per;
     if (3 * m >= 2 * n)                 /* small enough: trace it all */
         return cal_rtrace_trace(ts, o, rt, rays, n, p, err);
     memset(p, 0, sizeof *p);
-    if (sample(ts, o, rt, rays, n, m, r, lv, err) < 0)
+    if (sample(ts, o, rt, rays, n, m, NBLOCKS, r, lv, err) < 0 ||
+        sample(ts, o, rt, rays, n, m, 1, rp, pre, err) < 0)
         return -1;
     per = r[3].cnt;
     sub(&per, &r[3].startup);
     sub(&per, &r[3].cached);
     double scale = (double)n / (double)r[3].samples;
-    double cache = cache_factor(lv, (double)r[3].samples, scale, p);
+    double cache = cache_factor(lv, pre, (double)r[3].samples, scale, p);
     add_scaled(p, &r[3].startup, 1.0);
     add_scaled(p, &per, scale);
     add_scaled(p, &r[3].cached, cache);
