@@ -305,8 +305,12 @@ int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *r
     if (3 * m >= 2 * n)                 /* small enough: trace it all */
         return cal_rtrace_trace(ts, o, rt, rays, n, p, err);
     memset(p, 0, sizeof *p);
-    if (sample(ts, o, rt, rays, n, m, NBLOCKS, r, lv, err) < 0 ||
-        sample(ts, o, rt, rays, n, m, 1, rp, pre, err) < 0)
+    memset(pre, 0, sizeof pre);         /* no prefix: the runs' law alone */
+    if (sample(ts, o, rt, rays, n, m, NBLOCKS, r, lv, err) < 0)
+        return -1;
+    /* the prefix is for the records hemisphere rays make, from -ab 2 on
+    ** (at -ab 1 deeper records come through specular paths only) */
+    if (o->ab >= 2 && sample(ts, o, rt, rays, n, m, 1, rp, pre, err) < 0)
         return -1;
     per = r[3].cnt;
     sub(&per, &r[3].startup);
