@@ -180,10 +180,11 @@ static double deeper_runs(const Levels lv[4], double octaves, double *b)
 ** prefix's second half shows, and go on growing at it: a prefix of a grid
 ** is a patch of it, whose cache fills as the job's does in two dimensions
 ** (each new point's hemisphere sees much of what the rows before it saw),
-** while the runs are one-dimensional and make twice their rate or more.
-** Laws that saturate over the scene from the runs' counts found half the
+** while the runs are one-dimensional and make 1.5-2.5 times its rate.
+** Laws that saturate over the scene from the runs' counts found 60 % of the
 ** deeper records of the fixture balls and office grids; the prefix's
-** rate, within 12 % of all four fixture grids'. */
+** rate, within 16 % of all four fixture grids' (balls +7 %, office -3 %,
+** terrain +16 %, cmds +13 %). */
 static double deeper_prefix(const Levels pre[4], double r1, double *b)
 {
     const Levels *h = &pre[1], *f = &pre[3];
