@@ -80,8 +80,10 @@ run_row() {
         dir=$tmp
         oct=$tmp/$scene.oct
     fi
+    # RES is N (-x N -y N) or WxH
+    case $res in *x*) xr=${res%x*} yr=${res#*x} ;; *) xr=$res yr=$res ;; esac
     # shellcheck disable=SC2086
-    (cd "$dir" && nice -n 19 "$RC" trace $view -x "$res" -y "$res" $opts "$oct" -q --json) \
+    (cd "$dir" && nice -n 19 "$RC" trace $view -x "$xr" -y "$yr" $opts "$oct" -q --json) \
         > "$tmp/out.json" 2>/dev/null && echo ran || echo failed
 }
 
