@@ -171,6 +171,8 @@ typedef struct CalRpictFit {
 /* The kinds of c_kind, and a prediction's rays split that way. */
 extern const char *const cal_rpict_kind[4];
 void cal_rpict_kind_rays(const CalRpictPred *p, double rays[4]);
+/* Walks c, times f, into p's rays by kind, cells and tests. */
+void cal_pred_add(CalRpictPred *p, const TrcCounts *c, double f);
 /* 1 loaded, 0 none in the file (or no file), -1 damaged. */
 int  cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err);
 /* Writes f's keys, keeping the file's other keys. */

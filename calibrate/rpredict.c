@@ -40,31 +40,12 @@ static int pass(const TrcScene *ts, const TrcROpts *full, double scale, TrcROpts
     return rc;
 }
 
-static void sub(TrcCounts *a, const TrcCounts *b)
-{
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        a->k[k].rays -= b->k[k].rays;
-        a->k[k].cells -= b->k[k].cells;
-        a->k[k].fullcells -= b->k[k].fullcells;
-        a->k[k].tests -= b->k[k].tests;
-    }
-}
-
 /* The three parts of pass res (the per-sample part = all - start-up - cached). */
 static void split(const TrcRPResult *r, TrcCounts *persample)
 {
     *persample = r->cnt;
-    sub(persample, &r->startup);
-    sub(persample, &r->cached);
-}
-
-static void add_scaled(CalRpictPred *p, const TrcCounts *c, double f)
-{
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        p->rays[k] += f * (double)c->k[k].rays;
-        p->cells += f * (double)c->k[k].cells;
-        p->tests += f * (double)c->k[k].tests;
-    }
+    trc_counts_sub(persample, &r->startup);
+    trc_counts_sub(persample, &r->cached);
 }
 
 /* A pricing pass at a fraction of o's resolution (1 = full). */
@@ -80,11 +61,25 @@ static int price(const TrcScene *ts, const TrcROpts *full, double scale, const T
     return trc_rpict_price(ts, &o, model, res, err);
 }
 
+/* What every prediction ends with: the totals, the start-up and the
+** scene from the real pass r, and the time it all took since t0. */
+static void finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, double t0)
+{
+    p->total = p->startup = 0;
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        p->total += p->rays[k];
+        p->startup += (double)r->startup.k[k].rays;
+    }
+    p->nsources = r->nsources;
+    p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
+    p->estimate_seconds = rc_now() - t0;
+}
+
 /* Without a cache (-ab 0 or -aa 0) every sample costs alike at any size,
 ** and at -ps 1 the samples are known without a ray: one pass of about
 ** 1 % of the pixels is the whole prediction. */
 static int fixed_samples(const TrcScene *ts, const TrcROpts *o, double pp, CalRpictPred *p,
-                         RcErr *err)
+                         double t0, RcErr *err)
 {
     int64_t n = trc_rpict_samples_fixed(o);
     double pixels = (double)o->xres * o->yres;
@@ -97,19 +92,15 @@ static int fixed_samples(const TrcScene *ts, const TrcROpts *o, double pp, CalRp
         return -1;
     split(&r2, &ps2);
     double f = r2.samples > 0 ? (double)n / (double)r2.samples : 0;
-    add_scaled(p, &r2.startup, 1.0);
-    add_scaled(p, &ps2, f);
-    add_scaled(p, &r2.cached, f);      /* none: no records */
+    cal_pred_add(p, &r2.startup, 1.0);
+    cal_pred_add(p, &ps2, f);
+    cal_pred_add(p, &r2.cached, f);      /* none: no records */
     p->samples = (double)n;
     p->potentials = (double)r2.potentials * f;
     p->lookups = (double)r2.amb_lookups * f;
     p->pass_pixels[0] = (double)o2.xres * o2.yres;
     p->pass_pixels[1] = pixels;
-    p->nsources = r2.nsources;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        p->total += p->rays[k];
-        p->startup += (double)r2.startup.k[k].rays;
-    }
+    finish(p, ts, &r2, t0);
     return 0;
 }
 
@@ -123,11 +114,7 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
         memset(p, 0, sizeof *p);
         if (!env)
             pp = fmin(PASS_PIXELS, fmax(MIN_PASS_PIXELS, 0.01 * pixels));
-        if (fixed_samples(ts, o, pp, p, err) < 0)
-            return -1;
-        p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
-        p->estimate_seconds = rc_now() - t0;
-        return 0;
+        return fixed_samples(ts, o, pp, p, t0, err);
     }
     double s2 = sqrt(pp / pixels);
     TrcROpts o2;
@@ -137,7 +124,7 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
     if (s2 >= 1.0) {                    /* small enough: render it */
         if (pass(ts, o, 1.0, &o2, &r2, err) < 0)
             return -1;
-        add_scaled(p, &r2.cnt, 1.0);
+        cal_pred_add(p, &r2.cnt, 1.0);
         p->potentials = (double)r2.potentials;
         p->records = (double)r2.amb_records;
         p->samples = (double)r2.samples;
@@ -166,9 +153,9 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
                                    : (double)r2.samples * pixels / ((double)o2.xres * o2.yres);
         double rf = q2.amb_records > 0 ? (double)qf.amb_records * r2.amb_records / q2.amb_records
                                        : (double)r2.amb_records;
-        add_scaled(p, &r2.startup, 1.0);
-        add_scaled(p, &ps2, r2.samples > 0 ? sf / (double)r2.samples : 0.0);
-        add_scaled(p, &r2.cached, r2.amb_records > 0 ? rf / (double)r2.amb_records : 0.0);
+        cal_pred_add(p, &r2.startup, 1.0);
+        cal_pred_add(p, &ps2, r2.samples > 0 ? sf / (double)r2.samples : 0.0);
+        cal_pred_add(p, &r2.cached, r2.amb_records > 0 ? rf / (double)r2.amb_records : 0.0);
         p->records = rf;
         p->samples = sf;
         p->potentials = (double)(r2.potentials - r2.potentials_cached) *
@@ -180,19 +167,12 @@ int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, Rc
         p->pass_pixels[0] = (double)o2.xres * o2.yres;
         p->pass_pixels[1] = pixels;
     }
-    for (int k = 0; k < TRC_NKINDS; k++)
-        p->total += p->rays[k];
-    p->startup = 0;
+    finish(p, ts, &r2, t0);
     double passrays = 0;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        p->startup += (double)r2.startup.k[k].rays;
+    for (int k = 0; k < TRC_NKINDS; k++)
         passrays += (double)(r2.cnt.k[k].rays - r2.startup.k[k].rays);
-    }
     /* lookups follow the rays (samples at -ab 1, records' subtrees deeper) */
     if (!p->exact)
         p->lookups = passrays > 0 ? (double)r2.amb_lookups * (p->total - p->startup) / passrays : 0;
-    p->nsources = r2.nsources;
-    p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
-    p->estimate_seconds = rc_now() - t0;
     return 0;
 }

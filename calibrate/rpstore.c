@@ -44,6 +44,15 @@ void cal_rpict_kind_rays(const CalRpictPred *p, double rays[4])
     rays[3] = p->rays[TRC_K_SPECULAR] + p->rays[TRC_K_TRANSMITTED];
 }
 
+void cal_pred_add(CalRpictPred *p, const TrcCounts *c, double f)
+{
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        p->rays[k] += f * (double)c->k[k].rays;
+        p->cells += f * (double)c->k[k].cells;
+        p->tests += f * (double)c->k[k].tests;
+    }
+}
+
 int cal_renderer_load(const char *path, const char *name, CalRpictFit *f, RcErr *err)
 {
     RcBuf b = { 0 };

@@ -35,25 +35,6 @@
 #define PASSFRAC  64            /* ... or 1/64 of the rays */
 #define NBLOCKS   16            /* runs of consecutive rays a sample is made of */
 
-static void sub(TrcCounts *a, const TrcCounts *b)
-{
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        a->k[k].rays -= b->k[k].rays;
-        a->k[k].cells -= b->k[k].cells;
-        a->k[k].fullcells -= b->k[k].fullcells;
-        a->k[k].tests -= b->k[k].tests;
-    }
-}
-
-static void add_scaled(CalRpictPred *p, const TrcCounts *c, double f)
-{
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        p->rays[k] += f * (double)c->k[k].rays;
-        p->cells += f * (double)c->k[k].cells;
-        p->tests += f * (double)c->k[k].tests;
-    }
-}
-
 static double growth(double x1, double y1, double x2, double y2, double lo, double hi)
 {
     double b = hi;
@@ -286,7 +267,7 @@ int cal_rtrace_trace(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
     memset(p, 0, sizeof *p);
     if (sample(ts, o, rt, rays, n, n, 1, r, lv, err) < 0)
         return -1;
-    add_scaled(p, &r[3].cnt, 1.0);
+    cal_pred_add(p, &r[3].cnt, 1.0);
     p->records = (double)r[3].amb_records;
     p->lookups = (double)r[3].amb_lookups;
     potentials(p, &r[3], 1.0, 1.0);
@@ -314,13 +295,13 @@ int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *r
     if (o->ab >= 2 && sample(ts, o, rt, rays, n, m, 1, rp, pre, err) < 0)
         return -1;
     per = r[3].cnt;
-    sub(&per, &r[3].startup);
-    sub(&per, &r[3].cached);
+    trc_counts_sub(&per, &r[3].startup);
+    trc_counts_sub(&per, &r[3].cached);
     double scale = (double)n / (double)r[3].samples;
     double cache = cache_factor(lv, pre, (double)r[3].samples, scale, p);
-    add_scaled(p, &r[3].startup, 1.0);
-    add_scaled(p, &per, scale);
-    add_scaled(p, &r[3].cached, cache);
+    cal_pred_add(p, &r[3].startup, 1.0);
+    cal_pred_add(p, &per, scale);
+    cal_pred_add(p, &r[3].cached, cache);
     potentials(p, &r[3], scale, cache);
     p->pass_pixels[0] = (double)r[1].samples;
     p->pass_pixels[1] = (double)r[3].samples;

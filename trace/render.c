@@ -29,6 +29,16 @@ void trc_counts_add(TrcCounts *into, const TrcCounts *c)
     }
 }
 
+void trc_counts_sub(TrcCounts *from, const TrcCounts *c)
+{
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        from->k[k].rays -= c->k[k].rays;
+        from->k[k].cells -= c->k[k].cells;
+        from->k[k].fullcells -= c->k[k].fullcells;
+        from->k[k].tests -= c->k[k].tests;
+    }
+}
+
 /* ---- random numbers: xoshiro256**, seeded by splitmix64 ------------------ */
 
 static uint64_t splitmix(uint64_t *x)

@@ -207,6 +207,7 @@ typedef struct TrcCounts {
     TrcKindCount k[TRC_NKINDS];
 } TrcCounts;
 void trc_counts_add(TrcCounts *into, const TrcCounts *c);
+void trc_counts_sub(TrcCounts *from, const TrcCounts *c);
 /* All kinds added up; the by_kind JSON object ("by_kind": {...}, no
 ** newline after) and the text table the policy's commands print (countsout.c). */
 void trc_counts_total(const TrcCounts *c, TrcKindCount *all);
