@@ -143,6 +143,7 @@ typedef struct CalRpictPred {
     double scene_words;                 /* the scene's objects and their
                                         ** arguments (the start-up reads them) */
     double lookups;                     /* ambient cache lookups */
+    double otests[TRC_NOTESTS];         /* the tests by object kind */
 } CalRpictPred;
 
 int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err);

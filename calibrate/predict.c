@@ -51,7 +51,7 @@ static void cosine_dir(const double n[3], uint64_t *g, double d[3])
 static int probe_ray(const TrcScene *ts, EstProbe *pr, int kind, const double o[3],
                      const double d[3], TrcRay *r)
 {
-    TrcCount c = { 0, 0, 0 };
+    TrcCount c = { 0 };
     int hit;
     trc_ray_init(r, o, d);
     hit = trc_trace(ts, r, &c) && r->ro.oct != NULL;
@@ -68,7 +68,7 @@ static void probe_specular(const TrcScene *ts, const TrcRay *r0, const EstProbeH
     double d[3], dn;
     int k, through;
     TrcRay r;
-    TrcCount c = { 0, 0, 0 };
+    TrcCount c = { 0 };
     if (m == NULL)
         return;
     switch (m->type) {
@@ -112,7 +112,7 @@ static void probe_shadow(const TrcScene *ts, EstProbe *pr, const EstLight *l, in
     if (rc_normalize(d) == 0)
         return;
     if (secondary) {            /* kept apart: they start elsewhere */
-        TrcCount c = { 0, 0, 0 };
+        TrcCount c = { 0 };
         trc_ray_init(&r, h->p, d);
         trc_trace(ts, &r, &c);
         pr->shadow2_rays += 1;
@@ -149,7 +149,7 @@ int cal_probe(const TrcScene *ts, const TrcView *v, int xres, int yres, EstProbe
             int px = (int)((i + 0.5) * xres / nx), py = (int)((j + 0.5) * yres / ny);
             double o[3], d[3];
             TrcRay r;
-            TrcCount c = { 0, 0, 0 };
+            TrcCount c = { 0 };
             EstProbeHit *h;
             if (!trc_view_pixel_ray(v, xres, yres, px, py, o, d))
                 continue;

@@ -127,6 +127,8 @@ void rcal_set_counts(RcalRun *r, const CalRpictPred *p)
     r->x[9] = p->scene_words;
     r->x[10] = p->samples;
     r->x[11] = p->lookups;
+    for (int o = 0; o < TRC_NOTESTS; o++)
+        r->x[12 + o] = p->otests[o];
     r->rays = p->total;
     r->estimate_seconds = p->estimate_seconds;
 }
@@ -353,6 +355,9 @@ static void json_run(const RcalRenderer *R, const RcalRun *r)
            r->x[7], r->seconds, r->pred, r->estimate_seconds);
     for (int k = 0; k < R->nterms; k++)         /* what the fit saw: CPU s = c . x */
         printf("%s%.6g", k ? ", " : "", r->x[k]);
+    printf("], \"tests_by_object\": [");
+    for (int o = 0; o < TRC_NOTESTS; o++)
+        printf("%s%.6g", o ? ", " : "", r->x[12 + o]);
     printf("]}");
 }
 

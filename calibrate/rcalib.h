@@ -13,8 +13,9 @@
 #include "calibrate/calibrate.h"
 
 #define RCAL_MAXRUNS  512
-#define RCAL_NPARAM   12        /* c0, rays of 4 kinds, cells, tests, records, potentials,
-                                ** scene words, input rays, ambient lookups */
+#define RCAL_NPARAM   17        /* c0, rays of 4 kinds, cells, tests, records, potentials,
+                                ** scene words, input rays, ambient lookups,
+                                ** tests by object kind (5) */
 #define RCAL_MAXWORDS 250       /* words of one command line */
 
 /* One timed run and what the policy says it traced. */

@@ -50,6 +50,8 @@ void cal_pred_add(CalRpictPred *p, const TrcCounts *c, double f)
         p->rays[k] += f * (double)c->k[k].rays;
         p->cells += f * (double)c->k[k].cells;
         p->tests += f * (double)c->k[k].tests;
+        for (int o = 0; o < TRC_NOTESTS; o++)
+            p->otests[o] += f * (double)c->k[k].otests[o];
     }
 }
 

@@ -15,7 +15,7 @@ void study_random_rays(const TrcScene *ts, const OctTree *t, int nrays, double *
                        double *tests, double *hit)
 {
     TrcRng g;
-    TrcCount c = { 0, 0, 0 };
+    TrcCount c = { 0 };
     long hits = 0;
     int i, k;
     trc_rng_seed(&g, 12345, 0);

@@ -565,7 +565,7 @@ TEST(mesh_walk_worked_example)
     OctTree *tree = NULL;
     TrcScene *sc = NULL;
     TrcRay r;
-    TrcCount c = { 0, 0, 0 };
+    TrcCount c = { 0 };
     TrcMeshSurf ms;
     RcErr err;
     double o[3] = { 4.129045, 7.614006, 8.656843 }, d[3] = { 0.574039, 0.103339, -0.812281 };

@@ -96,7 +96,7 @@ static int shadow_fn(void *ctx, int src, const double org[3], const double dir[3
     double o[3] = { org[0], org[1], org[2] };
     sh->calls++;
     for (int k = 0; k < 100; k++) {
-        TrcCount c = { 0, 0, 0 };
+        TrcCount c = { 0 };
         trc_ray_init(&r, o, dir);
         sh->walks++;
         if (!trc_trace(sh->ts, &r, &c) || (r.ro.oct == trc_scene_root(sh->ts) &&

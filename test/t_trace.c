@@ -131,7 +131,7 @@ static double lum(const float *c)
 static int pixel_hit(const Render *r, int px, int py, TrcRay *ray)
 {
     double org[3], dir[3];
-    TrcCount c = { 0, 0, 0 };
+    TrcCount c = { 0 };
     if (!trc_view_pixel_ray(&r->rp.view, r->img.xres, r->img.yres, px, py, org, dir))
         return 0;
     trc_ray_init(ray, org, dir);
@@ -465,7 +465,7 @@ static int visible_sources(const Render *r, const double p[3], const double n[3]
     for (int k = 0; k < nc; k++) {
         double d[3];
         TrcRay ray;
-        TrcCount cnt = { 0, 0, 0 };
+        TrcCount cnt = { 0 };
         for (int i = 0; i < 3; i++)
             d[i] = c[k].distant ? c[k].p[i] : c[k].p[i] - p[i];
         if (rc_dot(d, n) <= 0)

@@ -101,7 +101,7 @@ TEST(trace_walk_counts_and_checked_set)
 {
     OctNode node[9];
     int32_t set[16], a[2] = {0, 2}, b[2] = {1, 2};
-    TrcCount c = {0, 0, 0};
+    TrcCount c = { 0 };
     Fake f;
     double rot;
     memset(&f, 0, sizeof f);
@@ -120,7 +120,7 @@ TEST(trace_walk_confirms_in_own_cell)
 {
     OctNode node[9];
     int32_t set[16], a[1] = {0};
-    TrcCount c = {0, 0, 0};
+    TrcCount c = { 0 };
     Fake f;
     double rot;
     /* Object 0 is in children 0 and 1.  Hit point in child 0 (x = 0.5):
@@ -152,7 +152,7 @@ TEST(trace_walk_misses_cube)
     OctNode node[1] = { OCT_MAKE(OCT_EMPTY, 0) };
     TrcTree tr = { node, NULL, {0, 0, 0}, 1.0 };
     TrcRay r;
-    TrcCount c = {0, 0, 0};
+    TrcCount c = { 0 };
     double o[3] = {-1, 2, 0.5}, d[3] = {1, 0, 0};
     trc_ray_init(&r, o, d);
     CHECK(!trc_localhit(&tr, &r, fake_setfn, NULL, &c));
@@ -392,4 +392,45 @@ TEST(trace_rays_cli_errors)
     snprintf(cmd, sizeof cmd, "'%s' rays -t x '%s' < /dev/null", tst_raycost(), oct);
     CHECK(tst_run(cmd, &out, &len, &err) != 0);
     free(out); free(err);
+}
+
+/* Every test is of one object kind: on prims (every primitive, no mesh),
+** over its 4,000 reference rays, the kinds add up to the tests and each
+** primitive family is tested. */
+TEST(trace_walk_tests_by_object_kind)
+{
+    char p[PATH_MAX], rp[PATH_MAX];         /* tst_fixture's answer is overwritten */
+    const char *f1 = tst_fixture("octrees/prims.oct");
+    snprintf(p, sizeof p, "%s", f1 ? f1 : "");
+    const char *f2 = tst_fixture("rays/prims.random.ref");
+    snprintf(rp, sizeof rp, "%s", f2 ? f2 : "");
+    OctTree *oct = NULL;
+    TrcScene *ts = NULL;
+    RefRay *ref = NULL;
+    RcErr err = { 0 };
+    TrcCount c = { 0 };
+    if (!f1 || !f2) {
+        tst_skip(t, "octrees/prims.oct or rays/prims.random.ref not present");
+        return;
+    }
+    long n = read_ref(rp, &ref);
+    if (n <= 0 || oct_read(&oct, p, 2, NULL, &err) < 0 || !(ts = trc_scene_new(oct, &err))) {
+        FAILF("prims: %s", err.msg);
+    } else {
+        for (long i = 0; i < n; i++) {
+            TrcRay r;
+            trc_ray_init(&r, ref[i].in, ref[i].in + 3);
+            trc_trace(ts, &r, &c);
+        }
+        long sum = 0;
+        for (int k = 0; k < TRC_NOTESTS; k++)
+            sum += c.otests[k];
+        CHECK_EQ_INT(sum, c.tests);
+        CHECK(c.otests[TRC_OT_FACE] > 0 && c.otests[TRC_OT_SPHERE] > 0);
+        CHECK(c.otests[TRC_OT_CONE] > 0 && c.otests[TRC_OT_RING] > 0);
+        CHECK_EQ_INT(c.otests[TRC_OT_INSTANCE], 0);
+    }
+    trc_scene_free(ts);
+    oct_free(oct);
+    free(ref);
 }

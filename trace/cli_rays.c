@@ -179,7 +179,7 @@ static int run_rays(const TrcScene *sc, FILE *fp, int names, int nthr, RcErr *er
     char line[1024];
     size_t nray = 0;
     long lineno = 0, zero = 0;
-    TrcCount tot = {0, 0, 0};
+    TrcCount tot = { 0 };
     int rc = 0;
     double ttrace = 0.0;    /* tracing only: reading and printing excluded */
     for (int eof = 0; !eof;) {

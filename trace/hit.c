@@ -235,16 +235,22 @@ int trc_hit_object(const TrcOct *o, int32_t idx, TrcRay *r, TrcCount *cnt)
     const TrcGeom *g = &o->g[idx];
     switch (g->kind) {
     case RAD_POLYGON:
+        cnt->otests[TRC_OT_FACE]++;
         return hit_face(o, idx, g->u.face, r);
     case RAD_SPHERE: case RAD_BUBBLE:
+        cnt->otests[TRC_OT_SPHERE]++;
         return hit_sphere(o, idx, g, r);
     case RAD_CONE: case RAD_CUP: case RAD_CYLINDER: case RAD_TUBE:
+        cnt->otests[TRC_OT_CONE]++;
         return hit_cone(o, idx, g, r);
     case RAD_RING:
+        cnt->otests[TRC_OT_RING]++;
         return hit_ring(o, idx, g, r);
     case RAD_INSTANCE:
+        cnt->otests[TRC_OT_INSTANCE]++;
         return trc_hit_instance(o, idx, r, cnt);
     case RAD_MESH:
+        cnt->otests[TRC_OT_INSTANCE]++;
         return trc_mesh_hit(o, idx, g->u.in.inst, r, cnt);
     default:
         return 0;

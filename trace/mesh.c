@@ -168,7 +168,7 @@ int trc_mesh_surface(const TrcScene *s, const TrcRay *r, TrcMeshSurf *out)
     const RadScene *ms;
     TrcRay mr;
     MeshHit h;
-    TrcCount dummy = { 0, 0, 0 };
+    TrcCount dummy = { 0 };
     int32_t v[3], mat;
     double w[3], n[3] = { 0, 0, 0 }, nv[3], uv[2];
     int k, i, nn = 0, nuv = 0;

@@ -26,6 +26,8 @@ void trc_counts_add(TrcCounts *into, const TrcCounts *c)
         into->k[k].cells += c->k[k].cells;
         into->k[k].fullcells += c->k[k].fullcells;
         into->k[k].tests += c->k[k].tests;
+        for (int o = 0; o < TRC_NOTESTS; o++)
+            into->k[k].otests[o] += c->k[k].otests[o];
     }
 }
 
@@ -36,7 +38,19 @@ void trc_counts_sub(TrcCounts *from, const TrcCounts *c)
         from->k[k].cells -= c->k[k].cells;
         from->k[k].fullcells -= c->k[k].fullcells;
         from->k[k].tests -= c->k[k].tests;
+        for (int o = 0; o < TRC_NOTESTS; o++)
+            from->k[k].otests[o] -= c->k[k].otests[o];
     }
+}
+
+void trc_kind_add_walk(TrcKindCount *k, const TrcCount *c)
+{
+    k->rays++;
+    k->cells += c->cells;
+    k->fullcells += c->fullcells;
+    k->tests += c->tests;
+    for (int o = 0; o < TRC_NOTESTS; o++)
+        k->otests[o] += c->otests[o];
 }
 
 /* ---- random numbers: xoshiro256**, seeded by splitmix64 ------------------ */

@@ -87,7 +87,7 @@ int rp_origin(TrcRP *rp, RpRay *r, int type, const RpRay *parent, const double c
 
 int rp_walk(TrcRP *rp, RpRay *r)
 {
-    TrcCount c = { 0, 0, 0 };
+    TrcCount c = { 0 };
     TrcKindCount *k = &rp->cnt.k[kind_of(r->rtype)];
     double rmax = r->w.rmax, org[3], dir[3];
     memcpy(org, r->w.org, sizeof org);          /* trc_ray_init resets the ray */
@@ -95,17 +95,9 @@ int rp_walk(TrcRP *rp, RpRay *r)
     trc_ray_init(&r->w, org, dir);
     r->w.rmax = rmax;
     int hit = trc_trace(rp->ts, &r->w, &c);
-    k->rays++;
-    k->cells += c.cells;
-    k->fullcells += c.fullcells;
-    k->tests += c.tests;
-    if (rp->amb && rp->o.aa > 1e-6 && trc_amb_depth(rp->amb) > 0) {
-        TrcKindCount *a = &rp->cnt_amb.k[kind_of(r->rtype)];
-        a->rays++;
-        a->cells += c.cells;
-        a->fullcells += c.fullcells;
-        a->tests += c.tests;
-    }
+    trc_kind_add_walk(k, &c);
+    if (rp->amb && rp->o.aa > 1e-6 && trc_amb_depth(rp->amb) > 0)
+        trc_kind_add_walk(&rp->cnt_amb.k[kind_of(r->rtype)], &c);
     rp->ncall++;
     rp->pixcost_acc += (double)(c.cells + c.tests);
     return hit;

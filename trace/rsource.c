@@ -376,7 +376,7 @@ int trc_rsrc_start(TrcRSources *L, const TrcROpts *o, TrcCounts *startup,
     L->started = 1;
     if (L->nactive == 0)
         return 0;                   /* rpict: no direct calculation at all */
-    TrcKindCount none = { 0, 0, 0, 0 };
+    TrcKindCount none = { 0 };
     if (rs_cache_init(L, startup ? &startup->k[TRC_K_PRIMARY] : &none, err) < 0)
         return -1;
     if (o->dr > 0 && rs_virtuals(L, o, fn, ctx, err) < 0)

@@ -124,14 +124,6 @@ static int recordable(const TrcRSources *L, int si, TrcObj hit)
     return rs_opaque(L, hit.idx);
 }
 
-static void add_walk(TrcKindCount *k, const TrcCount *c)
-{
-    k->rays++;
-    k->cells += c->cells;
-    k->fullcells += c->fullcells;
-    k->tests += c->tests;
-}
-
 /* Reset the best hit of r, keeping its (unit) direction as it is. */
 static void ray_restart(TrcRay *r, const double org[3])
 {
@@ -153,9 +145,9 @@ static void cast_seed(TrcRSources *L, int si, const double org[3], const double 
     memcpy(r.dir, dir, sizeof r.dir);
     ray_restart(&r, org);
     for (int n = 0; n < RS_MAXRELAUNCH; n++) {
-        TrcCount cnt = { 0, 0, 0 };
+        TrcCount cnt = { 0 };
         int hit = trc_trace(L->ts, &r, &cnt);
-        add_walk(k, &cnt);
+        trc_kind_add_walk(k, &cnt);
         if (!hit)
             return;
         if (recordable(L, si, r.ro) && r.ro.idx == r.surf.idx && r.ro.oct == r.surf.oct) {

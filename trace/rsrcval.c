@@ -10,7 +10,7 @@
 
 int rs_hit(const TrcRSources *L, int32_t obj, TrcRay *r)
 {
-    TrcCount none = { 0, 0, 0 };
+    TrcCount none = { 0 };
     if (obj < 0 || obj >= L->nroot)
         return 0;
     return trc_hit_object(L->root, obj, r, &none);

@@ -69,14 +69,11 @@ typedef struct Path {
 static int trace(TrcShader *sh, int kind, const double org[3], const double dir[3],
                  TrcRay *r)
 {
-    TrcCount c = { 0, 0, 0 };
+    TrcCount c = { 0 };
     TrcKindCount *k = &sh->cnt.k[kind];
     trc_ray_init(r, org, dir);
     int hit = trc_trace(sh->st->ts, r, &c);
-    k->rays++;
-    k->cells += c.cells;
-    k->fullcells += c.fullcells;
-    k->tests += c.tests;
+    trc_kind_add_walk(k, &c);
     return hit;
 }
 

@@ -24,11 +24,20 @@
 #define TRC_MAXCSET   1023      /* checked set limit, 2*(OCT_MAXSET+1)-1 */
 #define TRC_MAXNEST   16        /* instance-in-instance nesting limit */
 
+/* The tests by the kind of object tested: an intersection costs
+** differently for each (a polygon, a sphere, a cone's transform, an
+** instance's ray transform and walk).  Mesh triangles and other objects
+** are the tests not split here. */
+enum { TRC_OT_FACE, TRC_OT_SPHERE, TRC_OT_CONE, TRC_OT_RING, TRC_OT_INSTANCE,
+       TRC_NOTESTS };
+
 /* Counters of spec §5.5.  Per ray or per thread: plain adds, no locks. */
 typedef struct TrcCount {
     long cells;                 /* leaves entered, empty or full */
     long fullcells;             /* of those, the ones holding objects */
     long tests;                 /* objects left after the checked-set filter */
+    long otests[TRC_NOTESTS];   /* of those, tests of each kind (instance:
+                                ** instances and meshes entered) */
 } TrcCount;
 
 typedef struct TrcScene TrcScene;
@@ -201,7 +210,10 @@ extern const char *const trc_kind_name[TRC_NKINDS];
 
 typedef struct TrcKindCount {
     int64_t rays, cells, fullcells, tests;
+    int64_t otests[TRC_NOTESTS];
 } TrcKindCount;
+/* One walk's counts c into k (a ray more). */
+void trc_kind_add_walk(TrcKindCount *k, const TrcCount *c);
 
 typedef struct TrcCounts {
     TrcKindCount k[TRC_NKINDS];

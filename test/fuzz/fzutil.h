@@ -68,7 +68,7 @@ static inline void fz_trace_cube(const TrcScene *ts, const double org[3], double
         c[k] = org[k] + 0.5 * size;
     for (int r = 0; r < 14; r++) {
         TrcRay ray;
-        TrcCount cnt = { 0, 0, 0 };
+        TrcCount cnt = { 0 };
         for (int k = 0; k < 3; k++) {
             d[k] = r < 6 ? (r / 2 == k ? (r & 1 ? -1.0 : 1.0) : 0.01 * (k + 1))
                          : (((r - 6) >> k) & 1 ? -1.0 : 1.0);
