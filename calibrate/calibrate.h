@@ -167,6 +167,8 @@ typedef struct CalRpictFit {
     double c_word, c_input;             /* rtrace only (else 0): per scene word
                                         ** (start-up) and per input ray (samples) */
     double c_lookup;                    /* rtrace only: per ambient cache lookup */
+    double c_instance;                  /* per instance or mesh entered, beyond
+                                        ** its test (its ray's transform) */
 } CalRpictFit;
 
 /* The kinds of c_kind, and a prediction's rays split that way. */

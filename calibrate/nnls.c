@@ -9,7 +9,7 @@
 #include <math.h>
 #include <string.h>
 
-#define MAXP 12
+#define MAXP 17        /* RCAL_NPARAM */
 
 /* Solve the normal equations restricted to the columns in `set` (p
 ** unknowns, the others 0) by Gaussian elimination with pivoting. */

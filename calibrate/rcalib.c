@@ -127,8 +127,11 @@ void rcal_set_counts(RcalRun *r, const CalRpictPred *p)
     r->x[9] = p->scene_words;
     r->x[10] = p->samples;
     r->x[11] = p->lookups;
-    for (int o = 0; o < TRC_NOTESTS; o++)
-        r->x[12 + o] = p->otests[o];
+    /* instances and meshes entered first: rpict's fit takes that term only
+    ** (a test of another kind costs much like any test: docs/calibration.md) */
+    r->x[12] = p->otests[TRC_OT_INSTANCE];
+    for (int o = 0; o < TRC_OT_INSTANCE; o++)
+        r->x[13 + o] = p->otests[o];
     r->rays = p->total;
     r->estimate_seconds = p->estimate_seconds;
 }
@@ -321,6 +324,7 @@ static int fit(RcalRun *runs, int n, int p, CalRpictFit *f)
     f->c_word = c[9];
     f->c_input = c[10];
     f->c_lookup = c[11];
+    f->c_instance = c[12];
     f->nruns = n;
     for (int i = 0; i < n; i++) {
         double cl[RCAL_NPARAM];
@@ -355,10 +359,12 @@ static void json_run(const RcalRenderer *R, const RcalRun *r)
            r->x[7], r->seconds, r->pred, r->estimate_seconds);
     for (int k = 0; k < R->nterms; k++)         /* what the fit saw: CPU s = c . x */
         printf("%s%.6g", k ? ", " : "", r->x[k]);
-    printf("], \"tests_by_object\": [");
+    printf("], \"tests_by_object\": {");
+    static const char *const kind[TRC_NOTESTS] = { "instance", "polygon", "sphere", "cone",
+                                                    "ring" };
     for (int o = 0; o < TRC_NOTESTS; o++)
-        printf("%s%.6g", o ? ", " : "", r->x[12 + o]);
-    printf("]}");
+        printf("%s\"%s\": %.6g", o ? ", " : "", kind[o], r->x[12 + o]);
+    printf("}}");
 }
 
 /* rpict's "renderer" is what `rpict -version` said (as it always was);
@@ -383,6 +389,8 @@ static void print_json(const RcalRenderer *R, const RcalRun *r, int n, const Cal
     if (R->nterms > 9)
         printf("\"c_word\": %.6g, \"c_input\": %.6g, \"c_lookup\": %.6g, ", f->c_word,
                f->c_input, f->c_lookup);
+    if (R->nterms > 12)
+        printf("\"c_instance\": %.6g, ", f->c_instance);
     printf("\"saved\": ");
     if (saved)
         rc_json_fquote(stdout, saved);
@@ -408,6 +416,8 @@ static void print_text(const RcalRenderer *R, const RcalRun *r, int n, const Cal
     if (R->nterms > 9)
         printf("          + %.4g/scene word + %.4g/%s + %.4g/lookup\n", f->c_word,
                f->c_input, R->picture ? "pixel sample" : "input ray", f->c_lookup);
+    if (R->nterms > 12)
+        printf("          + %.4g/instance entered\n", f->c_instance);
     printf("  %-10s %-34s %9s %12s %9s %9s %7s\n", "model", "options",
            R->picture ? "size" : "input", "rays", "cpu s", "loo s", "error");
     for (int i = 0; i < n; i++) {

@@ -15,7 +15,8 @@
 #define RCAL_MAXRUNS  512
 #define RCAL_NPARAM   17        /* c0, rays of 4 kinds, cells, tests, records, potentials,
                                 ** scene words, input rays, ambient lookups,
-                                ** tests by object kind (5) */
+                                ** instances entered, tests of polygons,
+                                ** spheres, cones, rings */
 #define RCAL_MAXWORDS 250       /* words of one command line */
 
 /* One timed run and what the policy says it traced. */
@@ -26,7 +27,8 @@ typedef struct RcalRun {
     int    xres, yres;          /* rpict: the picture; rtrace: xres = input rays */
     double seconds;             /* measured CPU seconds */
     double x[RCAL_NPARAM];      /* 1, rays by kind (4), cells, tests, records, potentials,
-                                ** scene words, input rays, lookups (the renderer's first nterms) */
+                                ** scene words, input rays, lookups, instances entered,
+                                ** tests by kind (the renderer's first nterms) */
     double rays;
     double pred;                /* the fit's seconds (leave-one-out) */
     double estimate_seconds;    /* what counting it took */

@@ -89,6 +89,8 @@ int cal_renderer_load(const char *path, const char *name, CalRpictFit *f, RcErr 
     if (rc_json_number(b.s, key, &v) && v >= 0) f->c_input = v;
     snprintf(key, sizeof key, "%s_c_lookup", name);
     if (rc_json_number(b.s, key, &v) && v >= 0) f->c_lookup = v;
+    snprintf(key, sizeof key, "%s_c_instance", name);
+    if (rc_json_number(b.s, key, &v) && v >= 0) f->c_instance = v;
     snprintf(key, sizeof key, "%s_loo_mape", name);
     if (rc_json_number(b.s, key, &v)) f->loo_mape = v;
     snprintf(key, sizeof key, "%s_runs", name);
@@ -185,8 +187,8 @@ int cal_renderer_save(const char *path, const char *name, const CalRpictFit *f, 
     for (int k = 0; k < 4; k++)
         rc_buf_printf(&out, "  \"%sc_%s\": %.9g,\n", prefix, cal_rpict_kind[k], f->c_kind[k]);
     rc_buf_printf(&out, "  \"%sc_word\": %.9g,\n  \"%sc_input\": %.9g,\n"
-                  "  \"%sc_lookup\": %.9g,\n", prefix, f->c_word, prefix, f->c_input,
-                  prefix, f->c_lookup);
+                  "  \"%sc_lookup\": %.9g,\n  \"%sc_instance\": %.9g,\n", prefix, f->c_word,
+                  prefix, f->c_input, prefix, f->c_lookup, prefix, f->c_instance);
     rc_buf_printf(&out, "  \"%sc_cell\": %.9g,\n  \"%sc_test\": %.9g,\n"
                   "  \"%sc_record\": %.9g,\n  \"%sc_potential\": %.9g,\n"
                   "  \"%sloo_mape\": %.4f,\n  \"%sruns\": %d\n}\n", prefix, f->c_cell,
@@ -227,7 +229,7 @@ void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu,
     cal_rpict_kind_rays(p, rays);
     *cpu = f->c0 + f->c_cell * p->cells + f->c_test * p->tests + f->c_record * p->records +
            f->c_potential * p->potentials + f->c_word * p->scene_words + f->c_input * p->samples +
-           f->c_lookup * p->lookups;
+           f->c_lookup * p->lookups + f->c_instance * p->otests[TRC_OT_INSTANCE];
     for (int k = 0; k < 4; k++)
         *cpu += f->c_kind[k] * rays[k];
     range[0] = *cpu * (1 - e);

@@ -104,6 +104,7 @@ TEST(rtcal_fake_rtrace_calibration)
     CHECK(text && strstr(text, "\"rpict_renderer\": \"RADIANCE fake 1.0 (test rpict)\""));
     CHECK(text && strstr(text, "\"alpha\": 2.5e-07"));
     CHECK(text && count(text, "\"rtrace_c0\"") == 1 && count(text, "\"rpict_c0\"") == 1);
+    CHECK(text && count(text, "\"rpict_c_instance\": ") == 1);
     free(text);
 }
 
