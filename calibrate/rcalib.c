@@ -94,6 +94,24 @@ double rcal_run_child(char *const *argv, const char *in, RcErr *err)
            (double)ru.ru_stime.tv_sec + 1e-6 * ru.ru_stime.tv_usec;
 }
 
+/* What else runs on the machine only ever adds to a run's CPU seconds
+** (shared caches, the host's other threads: seen at 1.4-1.7 times the
+** quiet figure), so a cheap run is timed three times and the least kept. */
+#define RCAL_REPEAT_BELOW 2.0   /* CPU seconds */
+
+double rcal_time_child(char *const *argv, const char *in, RcErr *err)
+{
+    double best = rcal_run_child(argv, in, err);
+    for (int k = 1; k < 3 && best >= 0 && best < RCAL_REPEAT_BELOW; k++) {
+        double s = rcal_run_child(argv, in, err);
+        if (s < 0)
+            return s;
+        if (s < best)
+            best = s;
+    }
+    return best;
+}
+
 static void version_of(const char *prog, char *out, size_t n)
 {
     char cmd[1200];

@@ -70,6 +70,9 @@ int  rcal_split_words(char *s, char **w, int max);
 ** stdout to /dev/null: its CPU seconds (user + system), or -1 with err
 ** quoting the first line it wrote on stderr. */
 double rcal_run_child(char *const *argv, const char *in, RcErr *err);
+/* The same, timed three times and the least kept when it is cheap (under
+** 2 CPU seconds): the time a calibration takes. */
+double rcal_time_child(char *const *argv, const char *in, RcErr *err);
 /* A run's x from the policy's counts. */
 void rcal_set_counts(RcalRun *r, const CalRpictPred *p);
 /* "raycost calibrate: what ...\n" on stderr unless j->json. */

@@ -56,7 +56,7 @@ static int one_run(const RcalJob *j, const char *model, const char *oct, const c
     argv[nw + 1] = (char *)oct;
     argv[nw + 2] = NULL;
     rcal_progress(j, "%s %s at %dx%d", model, option_sets[s], res, res);
-    if ((r->seconds = rcal_run_child(argv, NULL, err)) < 0)
+    if ((r->seconds = rcal_time_child(argv, NULL, err)) < 0)
         return -1;
     snprintf(r->model, sizeof r->model, "%s", model);
     snprintf(r->opts, sizeof r->opts, "%s", option_sets[s]);

@@ -162,7 +162,7 @@ static int one_run(const RcalJob *j, const char *model, const char *oct, const T
     argv[nw + 2] = NULL;
     rcal_progress(j, "%s %s on the %s's %d rays", model, option_sets[s].opts,
                   option_sets[s].input, r->xres);
-    if ((r->seconds = rcal_run_child(argv, pts, err)) < 0)
+    if ((r->seconds = rcal_time_child(argv, pts, err)) < 0)
         return -1;
     snprintf(r->model, sizeof r->model, "%s", model);
     snprintf(r->opts, sizeof r->opts, "%s", option_sets[s].opts);
