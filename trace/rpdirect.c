@@ -116,8 +116,10 @@ static int gather(TrcRP *rp, DirState *ds, RpRay *r, RpCoefFn coef, void *ctx)
                 continue;
             if (!trc_rsrc_value(rp->src, &c->s, r->w.rop, c->val))
                 continue;
+            double f[3];            /* the medium's share on the way */
+            rp_absorb(r->cext, c->s.dist, f);
             for (int i = 0; i < 3; i++)
-                c->val[i] *= c->coef[i];
+                c->val[i] *= c->coef[i] * f[i];
             c->brt = rp_lum(c->val);
             if (c->brt > 0)
                 n++;

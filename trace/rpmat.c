@@ -57,6 +57,21 @@ static int spawn(TrcRP *rp, RpRay *r, RpRay *c, int type, const double coef[3],
     return 1;
 }
 
+/* spawn, for a child that travels another medium than r's (cext). */
+static int spawn_in(TrcRP *rp, RpRay *r, RpRay *c, int type, const double coef[3],
+                    const double dir[3], const double cext[3])
+{
+    if (rp->price || !rp_origin(rp, c, type, r, coef))
+        return 0;
+    memcpy(c->cext, cext, sizeof c->cext);
+    memcpy(c->w.dir, dir, sizeof c->w.dir);
+    rc_normalize(c->w.dir);
+    rp_trace(rp, c);
+    for (int i = 0; i < 3; i++)
+        r->col[i] += c->col[i] * c->coef[i];
+    return 1;
+}
+
 /* r's mirror part is the reflected child c (traced): its value, and r's
 ** mirrored length, which continues along c when `along` (a flat mirror). */
 static void mirrored(RpRay *r, const RpRay *c, int along)
@@ -380,31 +395,61 @@ static void m_glass(TrcRP *rp, RpRay *r, const RadObj *m)
         mirrored(r, &ch, hit_flat(r));
 }
 
+/* The extinction coefficient of a medium that lets t through per unit
+** length (Radiance's: none at t >= 1, a cap for t near 0). */
+static double extinction(double t)
+{
+    return t < 1e-40 ? 100.0 : t >= 1.0 ? 0.0 : -log(t);
+}
+
+static void medium_of(double cext[3], const RadObj *m, int first)
+{
+    for (int i = 0; i < 3; i++)
+        cext[i] = extinction(arg(m, first + i));
+}
+
 /* dielectric, interface: one refracted ray unless totally reflected, one
-** reflected ray for rays that are not shadow rays. */
+** reflected ray for rays that are not shadow rays.  The material's colour
+** is a transmission per unit length, so it is not a coefficient: it makes
+** the medium inside, which a ray arriving from inside has travelled (its
+** own medium becomes that one, so its value, and the weight of what it
+** spawns, lose what that length absorbed) and a refracted ray going in
+** travels next.  The refracted ray's coefficient holds the change of
+** solid angle, eta^2, which can pass 1 (the weight stops at 1). */
 static void m_dielectric(TrcRP *rp, RpRay *r, const RadObj *m)
 {
-    double n = arg(m, 3) > 0 ? arg(m, 3) : 1.0, c[3], dir[3];
-    double cosi = r->w.rod, eta, cost2, refl;
+    int iface = m->type == RAD_INTERFACE && m->nfargs >= 8;
+    double n = iface ? arg(m, 3) / (arg(m, 7) > 0 ? arg(m, 7) : 1) : arg(m, 3) + arg(m, 4) / 500.0;
+    double c[3], dir[3], next[3];           /* next: the refracted ray's medium */
     RpRay ch;
-    int back = cosi < 0;
-    if (m->type == RAD_INTERFACE && m->nfargs >= 8)
-        n = back ? arg(m, 7) / (arg(m, 3) > 0 ? arg(m, 3) : 1) : arg(m, 3) / (arg(m, 7) > 0 ? arg(m, 7) : 1);
-    if (back)
+    int back = r->w.rod < 0;                /* arriving from inside */
+    if (n <= 0)
+        n = 1.0;
+    if (back) {
         flip(r);
-    cosi = r->w.rod;
-    eta = back ? n : 1.0 / n;               /* n_incident / n_transmitted */
-    cost2 = 1.0 - eta * eta * (1.0 - cosi * cosi);
+        medium_of(r->cext, m, 0);
+        if (iface)
+            medium_of(next, m, 4);
+        else
+            memcpy(next, rp->o.me, sizeof next);
+    } else {
+        medium_of(next, m, 0);
+        if (iface)
+            medium_of(r->cext, m, 4);
+    }
+    double cosi = r->w.rod, refl;
+    double eta = back ? n : 1.0 / n;        /* n_incident / n_transmitted */
+    double cost2 = 1.0 - eta * eta * (1.0 - cosi * cosi);
     if (cost2 > RC_FTINY) {
         double ct = sqrt(cost2);
         double rs = (eta * cosi - ct) / (eta * cosi + ct), rpl = (cosi - eta * ct) / (cosi + eta * ct);
         refl = 0.5 * (rs * rs + rpl * rpl);
         for (int i = 0; i < 3; i++) {
-            c[i] = (1.0 - refl) * (back ? 1.0 : arg(m, i));
+            c[i] = (1.0 - refl) * eta * eta;
             dir[i] = eta * r->w.dir[i] + (eta * cosi - ct) * r->w.ron[i];
         }
         /* a flat surface or no bend: the length goes on through it */
-        if (spawn(rp, r, &ch, RP_REFRACTED, c, dir, -1) && (hit_flat(r) || fabs(eta - 1.0) <= RC_FTINY))
+        if (spawn_in(rp, r, &ch, RP_REFRACTED, c, dir, next) && (hit_flat(r) || fabs(eta - 1.0) <= RC_FTINY))
             r->rxt = r->w.rot + rp_distance(&ch);
     } else {
         refl = 1.0;

@@ -61,6 +61,7 @@ int rp_origin(TrcRP *rp, RpRay *r, int type, const RpRay *parent, const double c
     if (!parent) {
         r->crtype = type;
         r->rweight = w;
+        memcpy(r->cext, rp->o.me, sizeof r->cext);    /* the global medium */
     } else {
         if (parent->w.rot >= 0.99 * RC_FHUGE)
             return 0;                   /* continuation of a miss */
@@ -71,10 +72,15 @@ int rp_origin(TrcRP *rp, RpRay *r, int type, const RpRay *parent, const double c
         memcpy(r->w.org, parent->w.rop, sizeof r->w.org);
         if (!(type & RP_REFL) && parent->w.rmax > RC_FTINY)
             r->w.rmax = parent->w.rmax - parent->w.rot;
-        r->ext = parent->ext;
-        if (r->ext * parent->w.rot > 0.1)
-            r->rweight = r->ext * parent->w.rot > 92 ? 0.0
-                       : r->rweight * exp(-r->ext * parent->w.rot);
+        /* the medium goes on; the weight loses what its weakest channel
+        ** absorbed on the parent's way (an estimate, as Radiance's) */
+        memcpy(r->cext, parent->cext, sizeof r->cext);
+        double e = parent->cext[0] < parent->cext[1] ? parent->cext[0] : parent->cext[1];
+        if (parent->cext[2] < e)
+            e = parent->cext[2];
+        e *= parent->w.rot;
+        if (e > 0.1)
+            r->rweight = e > 92 ? 0.0 : r->rweight * exp(-e);
     }
     if (r->rweight <= 0.0)
         return 0;
@@ -142,6 +148,26 @@ static void distant(TrcRP *rp, RpRay *r)
     }
 }
 
+void rp_absorb(const double cext[3], double len, double f[3])
+{
+    for (int i = 0; i < 3; i++) {
+        double e = len * cext[i];
+        f[i] = e <= RC_FTINY ? 1.0 : e > 92 ? 0.0 : exp(-e);
+    }
+}
+
+/* Radiance applies the absorption after shading, with the medium the
+** shading left (a dielectric hit from inside sets it on the ray). */
+static void absorb(RpRay *r)
+{
+    double f[3];
+    if (r->cext[0] + r->cext[1] + r->cext[2] <= 0)
+        return;
+    rp_absorb(r->cext, r->w.rot, f);
+    for (int i = 0; i < 3; i++)
+        r->col[i] *= f[i];
+}
+
 void rp_trace(TrcRP *rp, RpRay *r)
 {
     int32_t midx;
@@ -156,6 +182,7 @@ void rp_trace(TrcRP *rp, RpRay *r)
     } else {
         distant(rp, r);
     }
+    absorb(r);
 }
 
 double rp_distance(const RpRay *r)
@@ -204,6 +231,8 @@ int rp_shadow(TrcRP *rp, const RpRay *parent, const double org[3], int type, int
         rp_shade(rp, &sr, m, midx);
     else
         rp_pass(rp, &sr);
+    int lit = rp_mean(sr.col) > RC_FTINY;   /* judged before the medium */
+    absorb(&sr);
     memcpy(col, sr.col, 3 * sizeof *col);
-    return rp_mean(col) > RC_FTINY;
+    return lit;
 }

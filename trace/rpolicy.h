@@ -39,7 +39,8 @@ typedef struct RpRay {
     double  rxt, rmt;           /* effective lengths: through transparent
                                 ** surfaces, and along the mirror reflection */
     int     rsrc;               /* source aimed at (shadow rays), -1 */
-    double  ext;                /* extinction of the medium it travels */
+    double  cext[3];            /* extinction coefficients of the medium it
+                                ** travels (-me, or a dielectric's inside) */
 } RpRay;
 
 typedef struct TrcRP {
@@ -71,8 +72,13 @@ typedef struct TrcRP {
 ** unchanged).  Returns 1 if the ray may be traced, 0 if refused. */
 int  rp_origin(TrcRP *rp, RpRay *r, int type, const RpRay *parent, const double coef[3]);
 /* Radiance's raytrace: one walk from r->w.org along r->w.dir, then
-** shading of what it hit (or a distant source) into r->col. */
+** shading of what it hit (or a distant source) into r->col, less what
+** the medium absorbed on the way (rp_absorb). */
 void rp_trace(TrcRP *rp, RpRay *r);
+/* What a medium of extinction cext lets through over len, per channel
+** (1 without a medium; 0 over RC_FHUGE, a miss or a distant source, in
+** one): Radiance's path extinction. */
+void rp_absorb(const double cext[3], double len, double f[3]);
 /* One walk, counted by r's kind; 1 on a hit. */
 int  rp_walk(TrcRP *rp, RpRay *r);
 /* Radiance's raydistance: the effective length of a traced ray, the
