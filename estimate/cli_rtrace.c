@@ -46,18 +46,11 @@ typedef struct Args {
 static int own_option(Args *a, int argc, char **argv, int *i, RcErr *err)
 {
     const char *s = argv[*i];
-    if (!strcmp(s, "--json")) {
-        a->json = 1;
-    } else if (!strcmp(s, "--rtrace")) {
+    int k = trc_common_option(argc, argv, i, &a->json, &a->o.seed, err);
+    if (k != 0)
+        return k;
+    if (!strcmp(s, "--rtrace")) {
         /* the mode */
-    } else if (!strcmp(s, "-q")) {
-        rc_set_warnings(0);
-    } else if (!strcmp(s, "-s")) {
-        int v;
-        if (rc_int_option("-s", *i + 1 < argc ? argv[*i + 1] : NULL, 0, 2147483647, &v, err) < 0)
-            return -1;
-        a->o.seed = (uint64_t)v;
-        ++*i;
     } else if (!strcmp(s, "--points") || !strcmp(s, "-c")) {
         if (*i + 1 >= argc)
             return rc_fail(err, NULL, 0, "%s needs a file name", s);
@@ -204,15 +197,9 @@ int est_rtrace_main(int argc, char **argv)
 {
     Args a;
     RcErr err = { 0 };
-    char buf[2048];
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
-            fputs(usage_text, stdout);
-            return 0;
-        }
-    if (parse(&a, argc, argv, &err) < 0 || run(&a, &err) < 0) {
-        fprintf(stderr, "raycost estimate: %s\n", rc_err_text(&err, buf, sizeof buf));
-        return 1;
-    }
+    if (trc_usage_shown(argc, argv, usage_text))
+        return 0;
+    if (parse(&a, argc, argv, &err) < 0 || run(&a, &err) < 0)
+        return trc_command_failed("raycost estimate", &err);
     return 0;
 }

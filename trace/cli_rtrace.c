@@ -42,18 +42,11 @@ typedef struct Cli {
 static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
 {
     const char *a = argv[*i];
-    if (!strcmp(a, "--json")) {
-        c->json = 1;
-    } else if (!strcmp(a, "--rtrace")) {
+    int k = trc_common_option(argc, argv, i, &c->json, &c->o.seed, err);
+    if (k != 0)
+        return k;
+    if (!strcmp(a, "--rtrace")) {
         /* the mode: already chosen */
-    } else if (!strcmp(a, "-q")) {
-        rc_set_warnings(0);
-    } else if (!strcmp(a, "-s")) {
-        int v;
-        if (rc_int_option("-s", *i + 1 < argc ? argv[*i + 1] : NULL, 0, 2147483647, &v, err) < 0)
-            return -1;
-        c->o.seed = (uint64_t)v;
-        ++*i;
     } else if (!strcmp(a, "--points")) {
         if (*i + 1 >= argc)
             return rc_fail(err, NULL, 0, "--points needs a file name");
@@ -207,15 +200,9 @@ int trc_rtrace_main(int argc, char **argv)
 {
     Cli c;
     RcErr err = { 0 };
-    char buf[2048];
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
-            fputs(usage_text, stdout);
-            return 0;
-        }
-    if (parse(&c, argc, argv, &err) < 0 || run(&c, &err) < 0) {
-        fprintf(stderr, "raycost trace: %s\n", rc_err_text(&err, buf, sizeof buf));
-        return 1;
-    }
+    if (trc_usage_shown(argc, argv, usage_text))
+        return 0;
+    if (parse(&c, argc, argv, &err) < 0 || run(&c, &err) < 0)
+        return trc_command_failed("raycost trace", &err);
     return 0;
 }

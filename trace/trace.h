@@ -476,4 +476,16 @@ int trc_rtrace_args(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, ch
 /* `raycost trace --rtrace ...` (cli_rtrace.c). */
 int    trc_rtrace_main(int argc, char **argv);
 
+/* ---- what the renderers' commands share on their command lines (cmdline.c) */
+
+/* The usage printed on stdout when the command line asks for it (--help,
+** or -h as the last word: elsewhere -h is an rtrace option); 1 if it did. */
+int trc_usage_shown(int argc, char **argv, const char *usage);
+/* raycost's own options at argv[*i] that these commands share: --json
+** (sets *json), -q (no warnings), -s N (the seed; moves *i past N).
+** 1 taken, 0 not one of them, -1 bad (err). */
+int trc_common_option(int argc, char **argv, int *i, int *json, uint64_t *seed, RcErr *err);
+/* "cmd: file:line: message" on stderr; returns the exit status, 1. */
+int trc_command_failed(const char *cmd, const RcErr *err);
+
 #endif
