@@ -87,26 +87,13 @@ static int parse(Cli *c, int argc, char **argv, RcErr *err)
     return trc_ropts_finish(&c->o, err);
 }
 
-static double per(int64_t a, int64_t n) { return n ? (double)a / (double)n : 0.0; }
-
 static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r, const TrcCostScale *cs)
 {
-    TrcKindCount all, st;
-    trc_counts_total(&r->cnt, &all);
-    trc_counts_total(&r->startup, &st);
     fprintf(fp, "{\"scene\": ");
     rc_json_fquote(fp, c->scene);
     fprintf(fp, ", \"renderer\": \"rpict\", \"xres\": %d, \"yres\": %d, \"seed\": %llu, "
-            "\"sources\": %d,\n \"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, "
-            "\"tests\": %lld, \"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f,\n"
-            " \"startup_rays\": %lld, \"pixel_samples\": %lld, \"ambient_records\": %lld, "
-            "\"ambient_lookups\": %lld, \"seconds\": %.6f, \"cpu_seconds\": %.6f,\n ",
-            c->o.xres, c->o.yres, (unsigned long long)c->o.seed, r->nsources,
-            (long long)all.rays, (long long)all.cells, (long long)all.fullcells,
-            (long long)all.tests, per(all.cells, all.rays), per(all.tests, all.rays),
-            (long long)st.rays, (long long)r->samples, (long long)r->amb_records,
-            (long long)r->amb_lookups, r->wall, r->cpu);
-    trc_counts_json_by_kind(fp, &r->cnt);
+            "\"sources\": %d", c->o.xres, c->o.yres, (unsigned long long)c->o.seed, r->nsources);
+    trc_result_json(fp, r, "pixel_samples");
     if (cs) {
         RcBuf b = { 0 };
         trc_cost_scale_json(&b, cs);
@@ -118,17 +105,9 @@ static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r, const TrcC
 
 static void report_text(FILE *fp, const Cli *c, const TrcRPResult *r)
 {
-    TrcKindCount all, st;
-    trc_counts_total(&r->cnt, &all);
-    trc_counts_total(&r->startup, &st);
     fprintf(fp, "raycost trace: %s as rpict renders it, %d x %d pixels, %d light source%s\n",
             c->scene, c->o.xres, c->o.yres, r->nsources, r->nsources == 1 ? "" : "s");
-    trc_counts_text_table(fp, &r->cnt);
-    fprintf(fp, "  %lld start-up rays (shadow caches, virtual-source pretest), "
-            "%lld pixel samples\n", (long long)st.rays, (long long)r->samples);
-    fprintf(fp, "  ambient cache: %lld records made, %lld lookups\n",
-            (long long)r->amb_records, (long long)r->amb_lookups);
-    fprintf(fp, "  %.3f s wall, %.3f s cpu\n", r->wall, r->cpu);
+    trc_result_text(fp, r, "pixel samples");
 }
 
 static int run(const Cli *c, int argc, char **argv, RcErr *err)

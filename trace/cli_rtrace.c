@@ -99,45 +99,24 @@ static int parse(Cli *c, int argc, char **argv, RcErr *err)
     return trc_rtrace_args(&c->o, &c->rt, &c->scene, argc, argv, own_cb, c, err);
 }
 
-static double per(int64_t a, int64_t n) { return n ? (double)a / (double)n : 0.0; }
-
 static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r)
 {
-    TrcKindCount all, st;
-    trc_counts_total(&r->cnt, &all);
-    trc_counts_total(&r->startup, &st);
     fprintf(fp, "{\"scene\": ");
     rc_json_fquote(fp, c->scene);
-    fprintf(fp, ", \"renderer\": \"rtrace\", \"mode\": \"%s\", \"seed\": %llu, \"sources\": %d,\n"
-            " \"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, \"tests\": %lld, "
-            "\"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f,\n"
-            " \"startup_rays\": %lld, \"input_rays\": %lld, \"ambient_records\": %lld, "
-            "\"ambient_lookups\": %lld, \"seconds\": %.6f, \"cpu_seconds\": %.6f,\n ",
+    fprintf(fp, ", \"renderer\": \"rtrace\", \"mode\": \"%s\", \"seed\": %llu, \"sources\": %d",
             c->rt.castonly ? "cast" : c->o.irrad_point ? "irradiance" : "radiance",
-            (unsigned long long)c->o.seed, r->nsources,
-            (long long)all.rays, (long long)all.cells, (long long)all.fullcells,
-            (long long)all.tests, per(all.cells, all.rays), per(all.tests, all.rays),
-            (long long)st.rays, (long long)r->samples, (long long)r->amb_records,
-            (long long)r->amb_lookups, r->wall, r->cpu);
-    trc_counts_json_by_kind(fp, &r->cnt);
+            (unsigned long long)c->o.seed, r->nsources);
+    trc_result_json(fp, r, "input_rays");
     fprintf(fp, "}\n");
 }
 
 static void report_text(FILE *fp, const Cli *c, const TrcRPResult *r)
 {
-    TrcKindCount all, st;
-    trc_counts_total(&r->cnt, &all);
-    trc_counts_total(&r->startup, &st);
     fprintf(fp, "raycost trace: %s as rtrace traces %lld input ray%s (%s), %d light source%s\n",
             c->scene, (long long)r->samples, r->samples == 1 ? "" : "s",
             c->rt.castonly ? "cast only" : c->o.irrad_point ? "irradiance, -I" : "radiance",
             r->nsources, r->nsources == 1 ? "" : "s");
-    trc_counts_text_table(fp, &r->cnt);
-    fprintf(fp, "  %lld start-up rays (shadow caches, virtual-source pretest)\n",
-            (long long)st.rays);
-    fprintf(fp, "  ambient cache: %lld records made, %lld lookups\n",
-            (long long)r->amb_records, (long long)r->amb_lookups);
-    fprintf(fp, "  %.3f s wall, %.3f s cpu\n", r->wall, r->cpu);
+    trc_result_text(fp, r, NULL);
 }
 
 /* rtrace's ray count limit: -x X -y Y rays, or Y when X <= 1 (0: none). */

@@ -487,5 +487,12 @@ int trc_usage_shown(int argc, char **argv, const char *usage);
 int trc_common_option(int argc, char **argv, int *i, int *json, uint64_t *seed, RcErr *err);
 /* "cmd: file:line: message" on stderr; returns the exit status, 1. */
 int trc_command_failed(const char *cmd, const RcErr *err);
+/* A render's counts as the commands report them (countsout.c).  JSON:
+** the members after the command's own, from ",\n \"rays\": ..." to the
+** by_kind object (no newline after), the samples under samples_key.
+** Text: the table by kind, the start-up rays (and the samples, when
+** samples_name is not NULL), the ambient cache and the time. */
+void trc_result_json(FILE *fp, const TrcRPResult *r, const char *samples_key);
+void trc_result_text(FILE *fp, const TrcRPResult *r, const char *samples_name);
 
 #endif
