@@ -76,8 +76,7 @@ static void pixel(void *ctx, int x, int y, float col[3], float *z)
         f->cost[(size_t)(f->yres - 1 - y) * f->xres + x] += (float)rp->pixcost_acc;
 }
 
-static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
-                 RcErr *err)
+void rp_scene_init(TrcRP *rp, const TrcScene *ts, const TrcROpts *o)
 {
     const OctTree *t;
     memset(rp, 0, sizeof *rp);
@@ -89,6 +88,12 @@ static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, const TrcAmb 
     memcpy(rp->cube_org, t->org, sizeof rp->cube_org);
     rp->cube_size = t->size;
     trc_rng_seed(&rp->rng, o->seed, 0);
+}
+
+static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
+                 RcErr *err)
+{
+    rp_scene_init(rp, ts, o);
     rp->price = model != NULL;
     rp->src = trc_rsrc_make(ts, o, err);      /* the pretest's rays need the list */
     if (!rp->src || (!rp->price && trc_rsrc_start(rp->src, o, &rp->cnt, pretest_ray, rp, err) < 0))

@@ -127,6 +127,10 @@ void    rp_draw_free(RpDraw *d);
 ** shared by rpict's frame and rtrace's ray list (rtframe.c). */
 int  rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err);
 void rp_teardown(TrcRP *rp);
+/* The first part of rp_setup: rp cleared, then the scene, its octree's
+** cube, the options and the seeded random numbers; nothing traced or
+** allocated (all rtrace's cast-only mode needs). */
+void rp_scene_init(TrcRP *rp, const TrcScene *ts, const TrcROpts *o);
 
 static inline double rp_smax(const double c[3])
 { return c[0] > c[1] ? (c[0] > c[2] ? c[0] : c[2]) : (c[1] > c[2] ? c[1] : c[2]); }

@@ -40,21 +40,6 @@ static double now(clockid_t c)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* Cast-only mode: no sources, no cache, no start-up: only the walk's scene. */
-static void cast_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o)
-{
-    const OctTree *t;
-    memset(rp, 0, sizeof *rp);
-    rp->ts = ts;
-    rp->root = trc_scene_root(ts);
-    rp->sc = trc_oct_scene(rp->root);
-    rp->o = *o;
-    t = trc_oct_tree(rp->root);
-    memcpy(rp->cube_org, t->org, sizeof rp->cube_org);
-    rp->cube_size = t->size;
-    trc_rng_seed(&rp->rng, o->seed, 0);
-}
-
 TrcRT *trc_rt_new(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt, RcErr *err)
 {
     TrcRT *r = rc_alloc(sizeof *r);
@@ -67,7 +52,7 @@ TrcRT *trc_rt_new(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt, Rc
     r->w0 = now(CLOCK_MONOTONIC);
     r->c0 = now(CLOCK_PROCESS_CPUTIME_ID);
     if (rt->castonly) {
-        cast_setup(&r->rp, ts, o);
+        rp_scene_init(&r->rp, ts, o);   /* no sources, no cache, no start-up */
         return r;
     }
     r->started = 1;
