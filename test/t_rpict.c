@@ -18,6 +18,7 @@
 ** are compared instead of one render each.
 */
 #include "test/tst.h"
+#include "test/tst_counts.h"
 #include "trace/trace.h"
 
 #include <math.h>
@@ -167,16 +168,6 @@ static int trace_row(Tst *t, const Row *r, double pj, TrcRPResult *res)
     return rc;
 }
 
-static void totals(const TrcCounts *c, double *rays, double *cells, double *tests)
-{
-    *rays = *cells = *tests = 0;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        *rays += (double)c->k[k].rays;
-        *cells += (double)c->k[k].cells;
-        *tests += (double)c->k[k].tests;
-    }
-}
-
 /* Rows that miss today, with why (docs/rpict-table.md has the figures). */
 static const char *known_miss(const Row *r)
 {
@@ -193,15 +184,15 @@ static int our_totals(Tst *t, const Row *r, const double *pj, int njit, double *
     memset(kind, 0, sizeof(double) * TRC_NKINDS);
     for (int i = 0; i < (njit > 0 ? njit : 1); i++) {
         TrcRPResult res;
-        double a, b, c;
+        TrcKindCount all;
         if (trace_row(t, r, njit > 0 ? pj[i] : -1, &res) < 0)
             return -1;
-        totals(&res.cnt, &a, &b, &c);
+        trc_counts_total(&res.cnt, &all);
         for (int k = 0; k < TRC_NKINDS; k++)
             kind[k] += (double)res.cnt.k[k].rays;
-        *rays += a;
-        *cells += b;
-        *tests += c;
+        *rays += (double)all.rays;
+        *cells += (double)all.cells;
+        *tests += (double)all.tests;
     }
     return 0;
 }
@@ -247,15 +238,15 @@ TEST(rpict_fixture_counts)
             r.cells = jsum[1];
             r.tests = jsum[2];
         }
-        double dr = rays / r.calls - 1, dc = (cells / rays) / (r.cells / r.calls) - 1;
-        double dt = (tests / rays) / (r.tests / r.calls) - 1;
-        int ok = fabs(dr) <= 0.10 && fabs(dc) <= 0.05 && fabs(dt) <= 0.05;
+        double d[3];
+        int ok = tst_counts_match((double[3]){ rays, cells, tests },
+                                  (double[3]){ r.calls, r.cells, r.tests }, d);
         tst_note(t, "%-8s %c %4d%s: rays %+6.1f %%, cells/ray %+6.1f %%, tests/ray %+6.1f %%%s",
-                 r.scene, r.set, r.res, njit > 0 ? " (-pj mean)" : "", 100 * dr, 100 * dc,
-                 100 * dt, ok ? "" : " MISS");
+                 r.scene, r.set, r.res, njit > 0 ? " (-pj mean)" : "", 100 * d[0], 100 * d[1],
+                 100 * d[2], ok ? "" : " MISS");
         if (!ok) {
             FAILF("%s set %c at %d: rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
-                  r.scene, r.set, r.res, 100 * dr, 100 * dc, 100 * dt);
+                  r.scene, r.set, r.res, 100 * d[0], 100 * d[1], 100 * d[2]);
         }
         if (njit == 0)
             check_kinds(t, &r, kind);

@@ -8,6 +8,7 @@
 ** above BUDGET rtrace rays are left to `RTRACE_ALL=1 build/runtests rtrace`.
 */
 #include "test/tst.h"
+#include "test/tst_counts.h"
 #include "trace/trace.h"
 
 #include <math.h>
@@ -41,6 +42,20 @@ static int read_rows(const char *path, Row *rows, int max)
     }
     free(text);
     return n;
+}
+
+/* The rows of ref/rtrace-counts.tsv (0 if unreadable), or -1 with the
+** test skipped when it or the octree oct is not there. */
+static int fixture_rows(Tst *t, const char *oct, Row *rows)
+{
+    char tsv[2048];
+    if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture(oct)) {
+        tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
+        return -1;
+    }
+    snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
+    int n = read_rows(tsv, rows, MAXROWS);
+    return n < 0 ? 0 : n;
 }
 
 static int parse_opts(Tst *t, const Row *r, TrcROpts *o, TrcRTOpts *rt)
@@ -110,16 +125,6 @@ static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
     return rc;
 }
 
-static void totals(const TrcCounts *c, double *rays, double *cells, double *tests)
-{
-    *rays = *cells = *tests = 0;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        *rays += (double)c->k[k].rays;
-        *cells += (double)c->k[k].cells;
-        *tests += (double)c->k[k].tests;
-    }
-}
-
 /* Rows that miss today, with why (docs/rtrace.md has the figures): none
 ** since ambient samples take the length through glass (office hbl). */
 static const char *known_miss(const Row *r)
@@ -131,44 +136,33 @@ static const char *known_miss(const Row *r)
 TEST(rtrace_fixture_counts)
 {
     static Row rows[MAXROWS];
-    char tsv[2048];
-    int n, ran = 0, all = getenv("RTRACE_ALL") != NULL;
-    if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture("octrees/office.oct")) {
-        tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
+    int n = fixture_rows(t, "octrees/office.oct", rows), ran = 0;
+    int all = getenv("RTRACE_ALL") != NULL;
+    if (n < 0)
         return;
-    }
-    snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
-    n = read_rows(tsv, rows, MAXROWS);
     CHECK(n >= 20);
     for (int i = 0; i < n; i++) {
         const Row *r = &rows[i];
         TrcRPResult res;
-        double rays, cells, tests;
+        TrcKindCount tot;
+        double d[3];
         if (r->calls > BUDGET && !all)
             continue;
         if (trace_row(t, r, &res) < 0)
             continue;
         ran++;
-        totals(&res.cnt, &rays, &cells, &tests);
-        double dr = 0, dc = 0, dt = 0;
-        int ok = rays == 0;                 /* rtrace traced nothing: nor may we */
-        if (r->calls > 0 && rays > 0) {
-            dr = rays / r->calls - 1;
-            dc = (cells / rays) / (r->cells / r->calls) - 1;
-            dt = (tests / rays) / (r->tests / r->calls) - 1;
-            ok = fabs(dr) <= 0.10 && fabs(dc) <= 0.05 && fabs(dt) <= 0.05;
-        } else if (r->calls > 0) {
-            dr = -1;
-            ok = 0;
-        }
+        trc_counts_total(&res.cnt, &tot);
+        int ok = tst_counts_match((double[3]){ (double)tot.rays, (double)tot.cells,
+                                               (double)tot.tests },
+                                  (double[3]){ r->calls, r->cells, r->tests }, d);
         const char *why = known_miss(r);
         tst_note(t, "%-8s %-3s %9.0f rays: %+6.1f %%, cells/ray %+6.1f %%, tests/ray %+6.1f %%%s%s%s",
-                 r->scene, r->name, r->calls, 100 * dr, 100 * dc, 100 * dt,
+                 r->scene, r->name, r->calls, 100 * d[0], 100 * d[1], 100 * d[2],
                  ok ? "" : why ? " (known: " : " MISS", ok ? "" : why ? why : "",
                  ok || !why ? "" : ")");
         if (!ok && !why)
             FAILF("%s %s (%s): rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
-                  r->scene, r->name, r->opts, 100 * dr, 100 * dc, 100 * dt);
+                  r->scene, r->name, r->opts, 100 * d[0], 100 * d[1], 100 * d[2]);
     }
     CHECK(ran >= 12);
 }
@@ -316,14 +310,9 @@ static const char *estimate_known_miss(const Row *r)
 TEST(rtrace_estimate_counts)
 {
     static Row rows[MAXROWS];
-    char tsv[2048];
-    int n, ran = 0;
-    if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture("octrees/cmds.oct")) {
-        tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
+    int n = fixture_rows(t, "octrees/cmds.oct", rows), ran = 0;
+    if (n < 0)
         return;
-    }
-    snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
-    n = read_rows(tsv, rows, MAXROWS);
     for (int i = 0; i < n; i++) {
         const Row *r = &rows[i];
         char key[64], oct[64], pts[96], cmd[8192], fo[2048], *out = NULL, *p;
