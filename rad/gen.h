@@ -30,9 +30,7 @@ int gen_count(Calc *c, const char *what, const char *expr, long max, long *n, Rc
 void gen_header(RcBuf *out, int argc, char **argv);
 
 /* Radiance's DOT and normalize as the stock (-mfma) binaries compute
-** them: fma(a2,b2, fma(a0,b0, a1*b1)); the shortcut 0.5 + 0.5*d fused. */
-double gen_dot(const double a[3], const double b[3]);
-double gen_normalize(double v[3]);
+** them: rc_fdot and rc_fnormalize (rad/rc.h). */
 
 /* The programs.  argv[0] is the name as typed; `dir` is where relative
 ** files are read from; `in` is standard input (gensurf's "-" data). */

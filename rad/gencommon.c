@@ -9,7 +9,7 @@
 #include <string.h>
 
 /* Cubic segments through the control values a1..a4 at parameter a5,
-** summed as the stock binaries sum them (see gen_dot). */
+** summed as the stock binaries sum them (see rc_fdot). */
 static double l_hermite(Calc *c, void *ud)
 {
     double t = calc_arg(c, 5), a1 = calc_arg(c, 1), s, a2, a3, a4;
@@ -48,29 +48,6 @@ static double l_bspline(Calc *c, void *ud)
     s = fma(a3, fma(t, fma(t, fma(-1. / 2., t, 1. / 2.), 1. / 2.), 1. / 6.), s);
     a4 = calc_arg(c, 4);
     return fma(a4, t6 * t * t, s);
-}
-
-double gen_dot(const double a[3], const double b[3])
-{
-    return fma(a[2], b[2], fma(a[0], b[0], a[1] * b[1]));
-}
-
-double gen_normalize(double v[3])
-{
-    double d = gen_dot(v, v), len;
-    if (d == 0.0)
-        return 0.0;
-    if (d <= 1.0 + 1e-6 && d >= 1.0 - 1e-6) {
-        len = fma(0.5, d, 0.5);
-        d = 2.0 - len;
-    } else {
-        len = sqrt(d);
-        d = 1.0 / len;
-    }
-    v[0] *= d;
-    v[1] *= d;
-    v[2] *= d;
-    return len;
 }
 
 Calc *gen_calc_new(RcErr *err)

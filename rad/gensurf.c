@@ -51,7 +51,7 @@ static void vcross(double *r, const double *a, const double *b)
 
 static double vdot(const double *a, const double *b)
 {
-    return gen_dot(a, b);
+    return rc_fdot(a, b);
 }
 
 /* Radiance's invmat4: Gauss-Jordan with partial pivoting.  In the stock
@@ -200,7 +200,7 @@ static void point_normal(const Surf *s, const SurfPoint *r0, SurfPoint *r1,
         vcross(r1->n, v2, v1);
     else
         vcross(r1->n, v1, v2);
-    gen_normalize(r1->n);
+    rc_fnormalize(r1->n);
     return;
 zero:
     r1->n[0] = r1->n[1] = r1->n[2] = 0.0;
@@ -322,7 +322,7 @@ static int face_normal(double *vc, const SurfPoint *o, const SurfPoint *a,
     vsub(v1, a->p, o->p);
     vsub(v2, b->p, o->p);
     vcross(vc, v1, v2);
-    return gen_normalize(vc) != 0.0;
+    return rc_fnormalize(vc) != 0.0;
 }
 
 static void putsquare(Surf *s, const SurfPoint *p0, const SurfPoint *p1,

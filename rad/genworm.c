@@ -28,7 +28,7 @@ static void joint(RcBuf *out, char **argv, long i, const double *lastp, double l
     d[0] = p[0] - lastp[0];     /* Radiance's dist2: squares summed in order */
     d[1] = p[1] - lastp[1];
     d[2] = p[2] - lastp[2];
-    f = (lastr - r) / gen_dot(d, d);
+    f = (lastr - r) / rc_fdot(d, d);
     /* the stock build fuses each "p + f*r*d" (fma) */
     rc_buf_printf(out, VFMT, fma(f * lastr, d[0], lastp[0]),
                   fma(f * lastr, d[1], lastp[1]), fma(f * lastr, d[2], lastp[2]));

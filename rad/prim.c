@@ -68,29 +68,8 @@ static void warn_obj(const RadObj *o, const char *what)
 ** set-up: a dot product is fma(a2,b2, fma(a0,b0, a1*b1)), a cross product
 ** component fma(a1,b2, -(a2*b1)), and normalize's shortcut fma(0.5,q,0.5).
 ** The octree depends on the last bit of the normal and offset (a tooth
-** side of the SPD gears lands in or out of a cell by it), so we do the same. */
-static double face_dot(const double a[3], const double b[3])
-{
-    return fma(a[2], b[2], fma(a[0], b[0], a[1] * b[1]));
-}
-
-static double face_normalize(double v[3])
-{
-    double q = face_dot(v, v), len, sc;
-    if (q == 0.0)
-        return 0.0;
-    if (q >= 1.0 - RC_FTINY && q <= 1.0 + RC_FTINY) {
-        len = fma(0.5, q, 0.5);
-        sc = 2.0 - len;
-    } else {
-        len = sqrt(q);
-        sc = 1.0 / len;
-    }
-    v[0] *= sc;
-    v[1] *= sc;
-    v[2] *= sc;
-    return len;
-}
+** side of the SPD gears lands in or out of a cell by it), so we do the
+** same: rc_fdot, rc_fnormalize. */
 
 static int prep_face(RadScene *sc, RadObj *o, RcErr *err)
 {
@@ -111,7 +90,7 @@ static int prep_face(RadScene *sc, RadObj *o, RcErr *err)
     if (nv > 3) {               /* closed by repeating the first vertex? */
         const double *last = v + 3 * (nv - 1);
         d[0] = last[0] - v[0]; d[1] = last[1] - v[1]; d[2] = last[2] - v[2];
-        if (face_dot(d, d) <= RC_FTINY * RC_FTINY)
+        if (rc_fdot(d, d) <= RC_FTINY * RC_FTINY)
             nv--;
     }
     f->nv = nv;
@@ -127,7 +106,7 @@ static int prep_face(RadScene *sc, RadObj *o, RcErr *err)
         n[2] += fma(e1[0], e2[1], -(e1[1] * e2[0]));
         memcpy(e1, e2, sizeof e1);
     }
-    len = face_normalize(n);
+    len = rc_fnormalize(n);
     memcpy(f->norm, n, sizeof n);
     f->area = len * 0.5;
     if (len == 0.0) {
@@ -137,9 +116,9 @@ static int prep_face(RadScene *sc, RadObj *o, RcErr *err)
         g->ok = 0;
         return 0;
     }
-    f->offset = face_dot(n, v);
+    f->offset = rc_fdot(n, v);
     for (int k = 1; k < nv; k++)
-        f->offset += face_dot(n, v + 3 * k);
+        f->offset += rc_fdot(n, v + 3 * k);
     f->offset /= nv;
     f->ax = fabs(n[1]) > fabs(n[0]) ? 1 : 0;
     if (fabs(n[2]) > fabs(n[f->ax]))

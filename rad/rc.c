@@ -410,13 +410,15 @@ int rc_is_real_word(const char *s)
     return *s == '\0';
 }
 
-double rc_normalize(double v[3])
+/* v of squared length q to unit length; near 1 Radiance takes the length
+** as `shortcut` (0.5 + 0.5 q, as the caller rounds it) to save the root. */
+static double to_unit(double v[3], double q, double shortcut)
 {
-    double q = rc_dot(v, v), len, sc;
+    double len, sc;
     if (q == 0.0)
         return 0.0;
     if (q >= 1.0 - RC_FTINY && q <= 1.0 + RC_FTINY) {
-        len = 0.5 + 0.5 * q;
+        len = shortcut;
         sc = 2.0 - len;
     } else {
         len = sqrt(q);
@@ -426,6 +428,23 @@ double rc_normalize(double v[3])
     v[1] *= sc;
     v[2] *= sc;
     return len;
+}
+
+double rc_normalize(double v[3])
+{
+    double q = rc_dot(v, v);
+    return to_unit(v, q, 0.5 + 0.5 * q);
+}
+
+double rc_fdot(const double a[3], const double b[3])
+{
+    return fma(a[2], b[2], fma(a[0], b[0], a[1] * b[1]));
+}
+
+double rc_fnormalize(double v[3])
+{
+    double q = rc_fdot(v, v);
+    return to_unit(v, q, fma(0.5, q, 0.5));
 }
 
 double rc_now(void)

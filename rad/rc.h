@@ -105,6 +105,11 @@ static inline double rc_rand_uniform(uint64_t *x)
 
 /* Radiance's normalize (spec §6.8): returns the length, 0 leaves v alone. */
 double rc_normalize(double v[3]);
+/* DOT and normalize as the stock (gcc -O3 -mfma) binaries compute them
+** where the last bit matters (face set-up, gensurf, genworm): the dot
+** fma(a2,b2, fma(a0,b0, a1*b1)), normalize's shortcut fma(0.5,q,0.5). */
+double rc_fdot(const double a[3], const double b[3]);
+double rc_fnormalize(double v[3]);
 
 /* s as a JSON string, quotes included (NULL = ""): to a buffer, to a file. */
 void rc_json_quote(RcBuf *b, const char *s);
