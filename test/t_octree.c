@@ -197,14 +197,42 @@ static void check_job(Tst *t, const char *name, const char *what, const char *re
         FAILF("%s: %s: sha256 after header differs", name, what);
 }
 
+/* Octrees to make and compare with their SHA256SIZE line, run together. */
+typedef struct Jobs {
+    char       *cmds[64], *res[64];
+    const char *names[64], *want[64];
+    int         n;
+} Jobs;
+
+/* `raycost args` in dir makes the octree name, whose hash should be want. */
+static void job_add(Jobs *j, const char *dir, const char *args, const char *name,
+                    const char *want)
+{
+    j->cmds[j->n] = malloc(16384);
+    job_command(j->cmds[j->n], 16384, dir, args);
+    j->names[j->n] = name;
+    j->want[j->n++] = want;
+}
+
+/* Runs the jobs, checks each (what: the step, for the messages), frees. */
+static void jobs_check(Tst *t, Jobs *j, const char *tag, const char *what)
+{
+    run_jobs(t, tag, j->cmds, j->n, j->res);
+    for (int i = 0; i < j->n; i++) {
+        check_job(t, j->names[i], what, j->res[i], j->want[i]);
+        free(j->cmds[i]);
+        free(j->res[i]);
+    }
+}
+
 /* ---- every SHA256SIZE octree, rebuilt ------------------------------------- */
 
 TEST(octree_sha_all)
 {
     ShaLine v[64];
-    int n = sha_lines(v, 64), nj = 0, skipped = 0;
-    char *cmds[64], *res[64], dirbuf[4096], args[512];
-    const char *names[64], *want[64];
+    int n = sha_lines(v, 64), skipped = 0;
+    char dirbuf[4096], args[512];
+    Jobs j = { .n = 0 };
     if (n < 0) {
         tst_skip(t, "fixture octrees/SHA256SIZE not found");
         return;
@@ -217,18 +245,10 @@ TEST(octree_sha_all)
             continue;
         }
         snprintf(args, sizeof args, "oconv %s %s.rad", v[i].opts, v[i].base);
-        cmds[nj] = malloc(16384);
-        job_command(cmds[nj], 16384, dir, args);
-        names[nj] = v[i].name;
-        want[nj++] = v[i].body;
+        job_add(&j, dir, args, v[i].name, v[i].body);
     }
-    run_jobs(t, "sha", cmds, nj, res);
-    for (int i = 0; i < nj; i++) {
-        check_job(t, names[i], "raycost oconv", res[i], want[i]);
-        free(cmds[i]);
-        free(res[i]);
-    }
-    tst_note(t, "%d octrees rebuilt and compared, %d skipped", nj, skipped);
+    jobs_check(t, &j, "sha", "raycost oconv");
+    tst_note(t, "%d octrees rebuilt and compared, %d skipped", j.n, skipped);
 }
 
 /* ---- every fixture octree read back and re-written -------------------------- */
@@ -238,9 +258,9 @@ TEST(octree_sha_all)
 TEST(octree_roundtrip_all)
 {
     ShaLine v[64];
-    int n = sha_lines(v, 64), nj = 0;
-    char *cmds[64], *res[64], dirbuf[4096], args[8192], rel[256];
-    const char *names[64], *want[64];
+    int n = sha_lines(v, 64);
+    char dirbuf[4096], args[8192], rel[256];
+    Jobs j = { .n = 0 };
     if (n < 0) {
         tst_skip(t, "fixture octrees/SHA256SIZE not found");
         return;
@@ -257,18 +277,10 @@ TEST(octree_roundtrip_all)
             continue;
         }
         snprintf(args, sizeof args, "oconv -w -i '%s'", octpath);
-        cmds[nj] = malloc(16384);
-        job_command(cmds[nj], 16384, dir, args);
-        names[nj] = v[i].name;
-        want[nj++] = v[i].body;
+        job_add(&j, dir, args, v[i].name, v[i].body);
     }
-    run_jobs(t, "rt", cmds, nj, res);
-    for (int i = 0; i < nj; i++) {
-        check_job(t, names[i], "read back and re-write", res[i], want[i]);
-        free(cmds[i]);
-        free(res[i]);
-    }
-    tst_note(t, "%d fixture octrees read back and re-written", nj);
+    jobs_check(t, &j, "rt", "read back and re-write");
+    tst_note(t, "%d fixture octrees read back and re-written", j.n);
 }
 
 /* The same in-process for a frozen octree: oct_read + oct_write. */
