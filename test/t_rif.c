@@ -127,6 +127,33 @@ static void first_difference(Tst *t, const char *name, const char *want, const c
           line, a, b);
 }
 
+/* The folder of test/data/rif/CASES into data (n bytes); -1 with the test
+** skipped when it is not there. */
+static int rif_data_dir(Tst *t, char *data, size_t n)
+{
+    const char *cases_path = tst_fixture("rif/CASES");
+    if (cases_path == NULL) {
+        tst_skip(t, "test/data/rif missing");
+        return -1;
+    }
+    snprintf(data, n, "%s", cases_path);
+    *strrchr(data, '/') = '\0';
+    return 0;
+}
+
+/* Into that folder, where the .rif files name their files; old receives
+** where we were.  -1 when skipped or on failure (reported). */
+static int enter_rif_data(Tst *t, char data[4096], char old[4096])
+{
+    if (rif_data_dir(t, data, 4096) < 0)
+        return -1;
+    if (getcwd(old, 4096) == NULL || chdir(data) != 0) {
+        FAILF("cannot chdir to %s", data);
+        return -1;
+    }
+    return 0;
+}
+
 /* Every case: same exit status class, and for rad's successes the same
 ** bytes on standard output. */
 TEST(rif_rad_cases)
@@ -216,14 +243,9 @@ TEST(rif_errors_file_line)
         { "bad_noscene.rif", "bad_noscene.rif: ", "scene" },
         { "bad_viewname.rif", "bad_viewname.rif:4:", "longer than 63" },
     };
-    const char *cases_path = tst_fixture("rif/CASES");
     char data[4096];
-    if (cases_path == NULL) {
-        tst_skip(t, "test/data/rif missing");
+    if (rif_data_dir(t, data, sizeof data) < 0)
         return;
-    }
-    snprintf(data, sizeof data, "%s", cases_path);
-    *strrchr(data, '/') = '\0';
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char cmd[16384], *err = NULL;
         int rc;
@@ -349,18 +371,9 @@ TEST(rif_runs_api)
         { "views.rif", 18, 0, "X" },
         { "p.rif", 1, 0, "X" },               /* the default view */
     };
-    const char *cases_path = tst_fixture("rif/CASES");
     char data[4096], old[4096];
-    if (cases_path == NULL) {
-        tst_skip(t, "test/data/rif missing");
+    if (enter_rif_data(t, data, old) < 0)
         return;
-    }
-    snprintf(data, sizeof data, "%s", cases_path);
-    *strrchr(data, '/') = '\0';
-    if (getcwd(old, sizeof old) == NULL || chdir(data) != 0) {
-        FAILF("cannot chdir to %s", data);
-        return;
-    }
     rc_set_warnings(0);
     for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
         EstRif r;
@@ -385,20 +398,11 @@ TEST(rif_runs_api)
 /* Out of memory at every point of reading full.rif: a clean error. */
 TEST(rif_out_of_memory)
 {
-    const char *cases_path = tst_fixture("rif/CASES");
     char data[4096], old[4096];
     size_t saved = rc_mem_limit();
     int nfail = 0, ok = 0;
-    if (cases_path == NULL) {
-        tst_skip(t, "test/data/rif missing");
+    if (enter_rif_data(t, data, old) < 0)
         return;
-    }
-    snprintf(data, sizeof data, "%s", cases_path);
-    *strrchr(data, '/') = '\0';
-    if (getcwd(old, sizeof old) == NULL || chdir(data) != 0) {
-        FAILF("cannot chdir to %s", data);
-        return;
-    }
     rc_set_warnings(0);
     for (size_t extra = 256; extra < (64u << 20) && !ok; extra += extra / 4) {
         EstRif r;
@@ -423,15 +427,10 @@ TEST(rif_out_of_memory)
 ** that are not priced listed by kind; -h prints the usage and exits 0. */
 TEST(rif_cli_json_and_help)
 {
-    const char *cases_path = tst_fixture("rif/CASES");
     char data[4096], cmd[16384], *out = NULL;
     int rc;
-    if (cases_path == NULL) {
-        tst_skip(t, "test/data/rif missing");
+    if (rif_data_dir(t, data, sizeof data) < 0)
         return;
-    }
-    snprintf(data, sizeof data, "%s", cases_path);
-    *strrchr(data, '/') = '\0';
     snprintf(cmd, sizeof cmd, "cd '%s' && '%s' rif --json room.rif", data, tst_raycost());
     rc = tst_run(cmd, &out, NULL, NULL);
     CHECK_EQ_INT(rc, 0);
