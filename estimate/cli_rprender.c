@@ -9,10 +9,6 @@
 
 #include "estimate/render.h"
 
-static const char *const kind_name[TRC_NKINDS] = {
-    "primary", "shadow", "diffuse", "specular", "transmitted"
-};
-
 int est_rpict_predict(EstRenderOpts *o, OctTree *t, const char *calib, RcErr *err)
 {
     TrcScene *ts;
@@ -47,7 +43,7 @@ void est_rpict_text(FILE *fp, const EstRenderOpts *o)
     fprintf(fp, "  light sources      %d (virtual ones included)\n", p->nsources);
     fprintf(fp, "  rays               %-12s %14s\n", "kind", "predicted");
     for (int k = 0; k < TRC_NKINDS; k++)
-        fprintf(fp, "                     %-12s %14.0f\n", kind_name[k], p->rays[k]);
+        fprintf(fp, "                     %-12s %14.0f\n", trc_kind_name[k], p->rays[k]);
     fprintf(fp, "                     %-12s %14.0f  (%.0f start-up, %.0f pixel samples)\n",
             "all", p->total, p->startup, p->samples);
     fprintf(fp, "  per ray            %.3f cells, %.3f tests\n", per(p->cells, p->total),
@@ -88,7 +84,7 @@ void est_rpict_render_object(RcBuf *b, const EstRenderOpts *o)
                   "\"sources\": %d, \"rays\": %.6g, \"rays_by_kind\": {", o->ro.xres, o->ro.yres,
                   p->nsources, p->total);
     for (int k = 0; k < TRC_NKINDS; k++)
-        rc_buf_printf(b, "%s\"%s\": %.6g", k ? ", " : "", kind_name[k], p->rays[k]);
+        rc_buf_printf(b, "%s\"%s\": %.6g", k ? ", " : "", trc_kind_name[k], p->rays[k]);
     rc_buf_printf(b, "}, \"startup_rays\": %.6g, \"pixel_samples\": %.6g, "
                   "\"ambient_records\": %.6g, \"record_growth\": %.4g, \"cells_per_ray\": %.6g, "
                   "\"tests_per_ray\": %.6g, \"exact\": %s, \"estimate_seconds\": %.6g, "

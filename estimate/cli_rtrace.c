@@ -25,10 +25,6 @@ static const char usage_text[] =
 "(raycost calibrate --rpict rpict; with a warning).  rtrace's options as\n"
 "for `raycost trace --rtrace -h`; -I for sensor grids.\n";
 
-static const char *const kind_name[TRC_NKINDS] = {
-    "primary", "shadow", "diffuse", "specular", "transmitted"
-};
-
 /* The time constants used and whose they are. */
 typedef struct Calib {
     CalRpictFit f;
@@ -85,7 +81,7 @@ static void report_json(FILE *fp, const Args *a, const CalRpictPred *p, const Ca
             a->rt.castonly ? "cast" : a->o.irrad_point ? "irradiance" : "radiance",
             p->samples, p->nsources, p->total);
     for (int k = 0; k < TRC_NKINDS; k++)
-        fprintf(fp, "%s\"%s\": %.6g", k ? ", " : "", kind_name[k], p->rays[k]);
+        fprintf(fp, "%s\"%s\": %.6g", k ? ", " : "", trc_kind_name[k], p->rays[k]);
     fprintf(fp, "}, \"startup_rays\": %.6g, \"ambient_records\": %.6g, \"record_growth\": %.4g, "
             "\"samples\": [%.0f, %.0f], \"cells_per_ray\": %.6g, \"tests_per_ray\": %.6g, "
             "\"exact\": %s, \"estimate_seconds\": %.6g, \"calibrated\": %s",
@@ -117,7 +113,7 @@ static void report_text(FILE *fp, const Args *a, const CalRpictPred *p, const Ca
             a->o.ab, a->o.aa, a->o.ad, a->o.as, a->o.dt, a->o.ds);
     fprintf(fp, "  light sources      %d (virtual ones included)\n", p->nsources);
     for (int k = 0; k < TRC_NKINDS; k++)
-        fprintf(fp, "  %-18s %14.0f\n", kind_name[k], p->rays[k]);
+        fprintf(fp, "  %-18s %14.0f\n", trc_kind_name[k], p->rays[k]);
     fprintf(fp, "  %-18s %14.0f  (%.0f start-up)\n", "all rays", p->total, p->startup);
     fprintf(fp, "  per ray            %.3f cells, %.3f tests\n", per(p->cells, p->total),
             per(p->tests, p->total));
