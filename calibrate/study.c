@@ -155,7 +155,7 @@ int cmd_study_main(int argc, char **argv)
     const char *out = "docs/study";
     char msg[2048];
     int i, nsrc = 0, parts = P_ALL, quick = 0, threads = 2;
-    double t0 = rc_now(), c0 = est_cpu_now();
+    double t0 = rc_now(), c0 = rc_cpu_now();
     for (i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help"))
             return usage(stdout);
@@ -206,7 +206,7 @@ int cmd_study_main(int argc, char **argv)
     study_findings(&c, &md);
     rc_buf_add(&md, body.s, body.len);
     rc_buf_printf(&md, "\n---\nThis run: %.0f s wall, %.0f s CPU, %d render thread(s).\n",
-                  rc_now() - t0, est_cpu_now() - c0, c.nthreads);
+                  rc_now() - t0, rc_cpu_now() - c0, c.nthreads);
     if (study_write_file(&c, "README.md", &md, &err) < 0)
         goto fail;
     study_log("wrote %s (%.0f s)", c.outdir, rc_now() - t0);

@@ -201,8 +201,6 @@ int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
                   const EstOptions *o, EstResult *r, RcErr *err);
 /* Estimate tree t whose objects are in t->scene (boxes computed here). */
 int est_run(OctTree *t, const EstOptions *o, EstResult *r, RcErr *err);
-/* CPU seconds used by this process so far. */
-double est_cpu_now(void);
 /* Fill machine-dependent figures (Cray) once r->machine is set. */
 void est_apply_machine(EstResult *r);
 

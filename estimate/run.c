@@ -10,7 +10,6 @@
 #include <math.h>
 #include <pthread.h>
 #include <string.h>
-#include <time.h>
 
 #include "estimate/estimate.h"
 
@@ -200,14 +199,6 @@ static int finish(Acc *a, RcErr *err)
     return 0;
 }
 
-double est_cpu_now(void)
-{
-    struct timespec ts;
-    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0)
-        return 0.0;
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
 void est_options_default(EstOptions *o)
 {
     memset(o, 0, sizeof *o);
@@ -323,7 +314,7 @@ static Rec *recs_new(int32_t n, RcErr *err)
 int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
                   const EstOptions *o, EstResult *r, RcErr *err)
 {
-    double t0 = rc_now(), c0 = est_cpu_now();
+    double t0 = rc_now(), c0 = rc_cpu_now();
     Rec *rec = recs_new(nbox, err);
     int rc;
     if (rec == NULL)
@@ -333,7 +324,7 @@ int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
     rc = run_core(t, rec, nbox, o, r, err);
     rc_free(rec);
     r->seconds = rc_now() - t0;
-    r->cpu_seconds = est_cpu_now() - c0;
+    r->cpu_seconds = rc_cpu_now() - c0;
     return rc;
 }
 
@@ -347,7 +338,7 @@ int est_run_boxes(OctTree *t, const EstBox *boxes, int32_t nbox,
 int est_run(OctTree *t, const EstOptions *o, EstResult *r, RcErr *err)
 {
     int32_t n = t->scene ? t->scene->nobj : 0;
-    double t0 = rc_now(), c0 = est_cpu_now();
+    double t0 = rc_now(), c0 = rc_cpu_now();
     int rc = -1, want_surf;
     Rec *rec;
 
@@ -368,7 +359,7 @@ int est_run(OctTree *t, const EstOptions *o, EstResult *r, RcErr *err)
     }
     rc = run_core(t, rec, n, o, r, err);
     r->seconds = rc_now() - t0;
-    r->cpu_seconds = est_cpu_now() - c0;
+    r->cpu_seconds = rc_cpu_now() - c0;
 done:
     rc_free(rec);
     return rc;

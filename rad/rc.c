@@ -454,6 +454,14 @@ double rc_now(void)
     return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
+double rc_cpu_now(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0)
+        return 0.0;
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 int rc_json_number(const char *text, const char *key, double *v)
 {
     char pat[80];

@@ -121,5 +121,7 @@ int rc_json_number(const char *text, const char *key, double *v);
 
 /* Wall-clock seconds (monotonic), for reports and benchmarks. */
 double rc_now(void);
+/* CPU seconds of the process, all threads (0 if the clock is missing). */
+double rc_cpu_now(void);
 
 #endif

@@ -18,7 +18,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 enum { TAG_REQ = 1, TAG_ROW = 2, TAG_DEAL = 3 };
 #define INFLIGHT 2          /* open requests per worker */
@@ -26,13 +25,6 @@ enum { TAG_REQ = 1, TAG_ROW = 2, TAG_DEAL = 3 };
 static int under_mpirun(void)
 {
     return getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMIX_RANK") || getenv("PMI_RANK");
-}
-
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
 /* A row message: the row number, then its pixels. */
@@ -151,7 +143,7 @@ static int render_mpi(const TrcStage *st, const TrcRenderParams *p, TrcImage *im
                       TrcRenderResult *res, int rank, int size, RcErr *err)
 {
     TrcShader sh;
-    double t0 = rc_now(), c0 = cpu_now(), cpu;
+    double t0 = rc_now(), c0 = rc_cpu_now(), cpu;
     int64_t sum[sizeof(TrcCounts) / sizeof(int64_t)];
     memset(&sh, 0, sizeof sh);
     sh.st = st;
@@ -180,7 +172,7 @@ static int render_mpi(const TrcStage *st, const TrcRenderParams *p, TrcImage *im
     /* integer sums: the same whatever the order */
     MPI_Reduce(&sh.cnt, sum, (int)(sizeof sum / sizeof sum[0]), MPI_INT64_T, MPI_SUM, 0,
                MPI_COMM_WORLD);
-    cpu = cpu_now() - c0;
+    cpu = rc_cpu_now() - c0;
     MPI_Reduce(rank == 0 ? MPI_IN_PLACE : &cpu, &cpu, 1, MPI_DOUBLE, MPI_SUM, 0,
                MPI_COMM_WORLD);
     if (rank == 0) {

@@ -147,13 +147,6 @@ static void *work(void *arg)
     return NULL;
 }
 
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
 static void progress(Job *job, double t0, int final)
 {
     int done = atomic_load(&job->rows_done), n = job->img->yres;
@@ -182,7 +175,7 @@ int trc_render(const TrcStage *st, const TrcRenderParams *p, TrcImage *img,
     Job job;
     Worker *w;
     int nt = thread_count(p->nthreads), started = 0, shown = 0;
-    double t0 = rc_now(), c0 = cpu_now();
+    double t0 = rc_now(), c0 = rc_cpu_now();
     memset(res, 0, sizeof *res);
     if (p->xres < 1 || p->yres < 1 || (size_t)p->xres * p->yres > ((size_t)1 << 28))
         return rc_fail(err, NULL, 0, "image size %d x %d out of range", p->xres, p->yres);
@@ -225,7 +218,7 @@ int trc_render(const TrcStage *st, const TrcRenderParams *p, TrcImage *img,
     for (int i = 0; i < (started ? started : 1); i++)
         trc_counts_add(&res->cnt, &w[i].sh.cnt);
     res->wall = rc_now() - t0;
-    res->cpu = cpu_now() - c0;
+    res->cpu = rc_cpu_now() - c0;
     res->nthreads = started ? started : 1;
     if (shown)
         progress(&job, t0, 1);

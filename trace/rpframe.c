@@ -14,14 +14,6 @@
 #include "trace/pixsamp.h"
 
 #include <string.h>
-#include <time.h>
-
-static double now(clockid_t c)
-{
-    struct timespec t;
-    clock_gettime(c, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* The pretest's shadow rays (virtual sources, at start-up). */
 static int pretest_ray(void *ctx, int src, const double org[3], const double dir[3],
@@ -120,7 +112,7 @@ static int frame(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *co
                  TrcRPResult *res, const TrcAmb *model, TrcAmb **keep, RcErr *err)
 {
     TrcRP *rp = rc_alloc(sizeof *rp);
-    double w0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID);
+    double w0 = rc_now(), c0 = rc_cpu_now();
     int rc = -1;
     memset(res, 0, sizeof *res);
     memset(img, 0, sizeof *img);
@@ -169,8 +161,8 @@ static int frame(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *co
 done:
     teardown(rp);
     rc_free(rp);
-    res->wall = now(CLOCK_MONOTONIC) - w0;
-    res->cpu = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
+    res->wall = rc_now() - w0;
+    res->cpu = rc_cpu_now() - c0;
     if (rc < 0)
         trc_image_free(img);
     return rc;

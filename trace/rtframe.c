@@ -16,7 +16,6 @@
 
 #include <math.h>
 #include <string.h>
-#include <time.h>
 
 #define PI 3.14159265358979323846
 
@@ -33,13 +32,6 @@ struct TrcRT {
 static const RadObj lambertian = { RAD_PLASTIC, RAD_VOID, "Lambertian", 0, NULL, 5,
                                    (double[]){ PI, PI, PI, 0, 0 }, "", 0, NULL };
 
-static double now(clockid_t c)
-{
-    struct timespec t;
-    clock_gettime(c, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
 TrcRT *trc_rt_new(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt, RcErr *err)
 {
     TrcRT *r = rc_alloc(sizeof *r);
@@ -49,8 +41,8 @@ TrcRT *trc_rt_new(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt, Rc
     }
     memset(r, 0, sizeof *r);
     r->rt = *rt;
-    r->w0 = now(CLOCK_MONOTONIC);
-    r->c0 = now(CLOCK_PROCESS_CPUTIME_ID);
+    r->w0 = rc_now();
+    r->c0 = rc_cpu_now();
     if (rt->castonly) {
         rp_scene_init(&r->rp, ts, o);   /* no sources, no cache, no start-up */
         return r;
@@ -134,8 +126,8 @@ void trc_rt_result(const TrcRT *rt, TrcRPResult *res)
         res->amb_lookups = as.lookups;
     }
     res->nsources = rt->rp.src ? trc_rsrc_count(rt->rp.src) : 0;
-    res->wall = now(CLOCK_MONOTONIC) - rt->w0;
-    res->cpu = now(CLOCK_PROCESS_CPUTIME_ID) - rt->c0;
+    res->wall = rc_now() - rt->w0;
+    res->cpu = rc_cpu_now() - rt->c0;
 }
 
 int trc_rt_free(TrcRT *rt, RcErr *err)
