@@ -62,8 +62,7 @@ static void out_str(Out *o, const char *s)
     out_byte(o, 0);
 }
 
-/* 5-byte real of §3.2. */
-static void out_real(Out *o, double x)
+void oct_real_encode(double x, long *mant, int *expo)
 {
     int e;
     double m;
@@ -83,6 +82,23 @@ static void out_real(Out *o, double x)
         M = 0;
         e = 0;
     }
+    *mant = M;
+    *expo = e;
+}
+
+double oct_real_decode(long mant, int expo)
+{
+    if (mant == 0)
+        return 0.0;
+    return ldexp(((double)mant + (mant < 0 ? -0.5 : 0.5)) * (1.0 / 2147483647.0), expo);
+}
+
+/* 5-byte real of §3.2. */
+static void out_real(Out *o, double x)
+{
+    long M;
+    int e;
+    oct_real_encode(x, &M, &e);
     out_int(o, M, 4);
     out_int(o, e, 1);
 }
@@ -263,10 +279,7 @@ static int in_real(In *in, double *x)
     int64_t m, e;
     if (in_int(in, 4, &m) < 0 || in_int(in, 1, &e) < 0)
         return -1;
-    if (m == 0)
-        *x = 0.0;
-    else
-        *x = ldexp(((double)m + (m < 0 ? -0.5 : 0.5)) * (1.0 / 2147483647.0), (int)e);
+    *x = oct_real_decode((long)m, (int)e);
     return 0;
 }
 

@@ -58,6 +58,14 @@ int  oct_write(const OctTree *t, FILE *fp, const char *cmdline, RcErr *err);
 int  oct_read(OctTree **out, const char *path, int load, const RadOptions *opt, RcErr *err);
 void oct_free(OctTree *t);
 
+/* Radiance's portable 5-byte real (§3.2; also in .rtm meshes and ambient
+** files): a 4-byte mantissa scaled by 2^31-1 and a 1-byte exponent,
+** clamped to the exponent's range; NaN is written as 0, infinities as
+** the largest value.  Decoding rounds to the middle of the mantissa's
+** step, as Radiance's getflt does. */
+void   oct_real_encode(double x, long *mant, int *expo);
+double oct_real_decode(long mant, int expo);
+
 /* Visit every leaf: its depth (root = 0), cube and set (n = 0 for EMPTY).
 ** Stops early when fn returns non-zero (and returns that). */
 typedef int (*OctLeafFn)(void *ctx, int depth, const double org[3], double size,

@@ -30,12 +30,9 @@ static void put_str(FILE *fp, const char *s)
 /* Radiance's 5-byte real (R§3.2). */
 static void put_real(FILE *fp, double x)
 {
+    long M;
     int e;
-    double m = frexp(x, &e);
-    long long M = (long long)(m * 2147483647.0);
-    if (x == 0.0 || !isfinite(x)) { M = 0; e = 0; }
-    if (e > 127) { M = M < 0 ? -2147483647LL : 2147483647LL; e = 127; }
-    else if (e < -128) { M = 0; e = 0; }
+    oct_real_encode(isfinite(x) ? x : 0.0, &M, &e);    /* not finite: 0 */
     put_int(fp, M, 4);
     put_int(fp, e, 1);
 }
@@ -195,8 +192,7 @@ static double get_real(RtmIn *in)
 {
     long long M = get_int(in, 4);
     int e = (int)get_int(in, 1);
-    if (M == 0) return 0.0;
-    return ldexp(((double)M + 0.5 - (M < 0)) * (1.0/2147483647), e);
+    return oct_real_decode((long)M, e);
 }
 
 static int read_header(RtmIn *in, RcErr *err)

@@ -115,9 +115,7 @@ static double get_flt(Reader *r)
 {
     long m = get_int(r, 4);
     int e = (int)get_int(r, 1);
-    if (m == 0)
-        return 0.0;
-    return ldexp((m + .5 - (m < 0)) * (1./0x7fffffff), e);
+    return oct_real_decode(m, e);
 }
 
 static int atoi_len(const char *s, size_t n)
@@ -294,15 +292,9 @@ static void put_int(FILE *fp, long v, int size)
 
 static void put_flt(FILE *fp, double f)
 {
+    long m;
     int e;
-    long m = (long)(frexp(f, &e) * 0x7fffffff);
-    if (e > 127) {
-        m = m > 0 ? 0x7fffffffL : -0x7fffffffL;
-        e = 127;
-    } else if (e < -128) {
-        m = 0;
-        e = 0;
-    }
+    oct_real_encode(f, &m, &e);
     put_int(fp, m, 4);
     put_int(fp, e, 1);
 }
