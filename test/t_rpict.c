@@ -46,25 +46,18 @@ static const char *const set_options[] = {
     "-ab 0 -ps 1 -dt 0 -ds 0 -dr 0",
 };
 
-static int read_rows(const char *path, Row *rows, int max)
+/* A line of rpict-counts.tsv: 1 when it is a row of sets a..e. */
+static int parse_row(const char *line, void *row)
 {
-    char *text = tst_slurp(path, NULL), *save = NULL, *line;
-    int n = 0;
-    if (!text)
-        return -1;
-    for (line = strtok_r(text, "\n", &save); line && n < max; line = strtok_r(NULL, "\n", &save)) {
-        Row *r = &rows[n];
-        char set[8];
-        if (sscanf(line, "%31s %7s %d %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", r->scene, set,
-                   &r->res, &r->calls, &r->cells, &r->fullcells, &r->tests, &r->kind[0],
-                   &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4], &r->kind[5]) == 13 &&
-            set[0] >= 'a' && set[0] <= 'e' && !set[1]) {
-            r->set = set[0];
-            n++;
-        }
-    }
-    free(text);
-    return n;
+    Row *r = row;
+    char set[8];
+    if (sscanf(line, "%31s %7s %d %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", r->scene, set,
+               &r->res, &r->calls, &r->cells, &r->fullcells, &r->tests, &r->kind[0],
+               &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4], &r->kind[5]) != 13 ||
+        set[0] < 'a' || set[0] > 'e' || set[1])
+        return 0;
+    r->set = set[0];
+    return 1;
 }
 
 /* The view of a fixture scene from views.txt, as argument words. */
@@ -221,7 +214,7 @@ TEST(rpict_fixture_counts)
         return;
     }
     snprintf(path, sizeof path, "%s", tst_fixture("rpict-counts.tsv"));
-    n = read_rows(path, rows, MAXROWS);
+    n = tst_table_rows(path, rows, sizeof *rows, MAXROWS, parse_row);
     CHECK(n >= 20);
     char *jit = tst_slurp(JITTER, NULL);
     for (int i = 0; i < n; i++) {

@@ -26,22 +26,14 @@ typedef struct Row {
     double kind[6];             /* primary shadow ambient specular trans other */
 } Row;
 
-static int read_rows(const char *path, Row *rows, int max)
+/* A line of rtrace-counts.tsv: 1 when it is a row. */
+static int parse_row(const char *line, void *row)
 {
-    char *text = tst_slurp(path, NULL), *save = NULL, *line;
-    int n = 0;
-    if (!text)
-        return -1;
-    for (line = strtok_r(text, "\n", &save); line && n < max; line = strtok_r(NULL, "\n", &save)) {
-        Row *r = &rows[n];
-        if (sscanf(line, "%15[^\t]\t%31[^\t]\t%255[^\t]\t%31[^\t]\t%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf",
-                   r->name, r->scene, r->opts, r->input, &r->calls, &r->cells, &r->fullcells,
-                   &r->tests, &r->kind[0], &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4],
-                   &r->kind[5]) == 14)
-            n++;
-    }
-    free(text);
-    return n;
+    Row *r = row;
+    return sscanf(line, "%15[^\t]\t%31[^\t]\t%255[^\t]\t%31[^\t]\t%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf",
+                  r->name, r->scene, r->opts, r->input, &r->calls, &r->cells, &r->fullcells,
+                  &r->tests, &r->kind[0], &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4],
+                  &r->kind[5]) == 14;
 }
 
 /* The rows of ref/rtrace-counts.tsv (0 if unreadable), or -1 with the
@@ -54,7 +46,7 @@ static int fixture_rows(Tst *t, const char *oct, Row *rows)
         return -1;
     }
     snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
-    int n = read_rows(tsv, rows, MAXROWS);
+    int n = tst_table_rows(tsv, rows, sizeof *rows, MAXROWS, parse_row);
     return n < 0 ? 0 : n;
 }
 

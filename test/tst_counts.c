@@ -1,10 +1,14 @@
 /*
-** tst_counts.c — our walk totals against a counting Radiance's
-** (tst_counts.h).
+** tst_counts.c — our walk totals against a counting Radiance's, and
+** its tables read (tst_counts.h).
 */
 #include "test/tst_counts.h"
 
+#include "test/tst.h"
+
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 int tst_counts_match(const double ours[3], const double theirs[3], double d[3])
 {
@@ -21,4 +25,17 @@ int tst_counts_match(const double ours[3], const double theirs[3], double d[3])
         return 0;
     }
     return rays == 0;
+}
+
+int tst_table_rows(const char *path, void *rows, size_t size, int max,
+                   int (*parse)(const char *line, void *row))
+{
+    char *text = tst_slurp(path, NULL), *save = NULL, *line;
+    int n = 0;
+    if (!text)
+        return -1;
+    for (line = strtok_r(text, "\n", &save); line && n < max; line = strtok_r(NULL, "\n", &save))
+        n += parse(line, (char *)rows + (size_t)n * size) == 1;
+    free(text);
+    return n;
 }
