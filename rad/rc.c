@@ -373,15 +373,22 @@ int rc_buf_read_file(RcBuf *b, const char *path, RcErr *err)
 
 /* ---- numbers ----------------------------------------------------------- */
 
-int rc_is_int_word(const char *s)
+/* Past an optional sign and one or more digits; NULL if there are none. */
+static const char *skip_int(const char *s)
 {
     if (*s == '+' || *s == '-')
         s++;
     if (!isdigit((unsigned char)*s))
-        return 0;
+        return NULL;
     while (isdigit((unsigned char)*s))
         s++;
-    return *s == '\0';
+    return s;
+}
+
+int rc_is_int_word(const char *s)
+{
+    s = skip_int(s);
+    return s && *s == '\0';
 }
 
 int rc_is_real_word(const char *s)
@@ -398,15 +405,8 @@ int rc_is_real_word(const char *s)
     }
     if (!digits)
         return 0;
-    if (*s == 'e' || *s == 'E') {
-        s++;
-        if (*s == '+' || *s == '-')
-            s++;
-        if (!isdigit((unsigned char)*s))
-            return 0;
-        while (isdigit((unsigned char)*s))
-            s++;
-    }
+    if ((*s == 'e' || *s == 'E') && !(s = skip_int(s + 1)))
+        return 0;
     return *s == '\0';
 }
 
