@@ -164,6 +164,15 @@ char *tst_slurp(const char *path, size_t *len)
     return buf;
 }
 
+int tst_write_file(const char *path, const char *text)
+{
+    FILE *fp = fopen(path, "wb");
+    if (!fp)
+        return -1;
+    fputs(text, fp);
+    return fclose(fp);
+}
+
 int tst_run(const char *cmd, char **out, size_t *outlen, char **err)
 {
     char full[16384], ofile[512], efile[512];

@@ -87,15 +87,6 @@ static const char *scratch(const char *name)
     return p[k];
 }
 
-static int write_file(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "w");
-    if (!fp)
-        return -1;
-    fputs(text, fp);
-    return fclose(fp);
-}
-
 /* A small frozen octree (and the rays used on every octree) in the
 ** scratch directory; NULL if it cannot be made. */
 static const char *tiny_oct(Tst *t)
@@ -108,11 +99,11 @@ static const char *tiny_oct(Tst *t)
         done = 1;
         snprintf(rad, sizeof rad, "%s", scratch("tiny.rad"));
         snprintf(oct, sizeof oct, "%s", scratch("tiny.oct"));
-        write_file(rad, "void plastic red 0 0 5 .8 .2 .2 0 0\n"
+        tst_write_file(rad, "void plastic red 0 0 5 .8 .2 .2 0 0\n"
                         "red sphere s 0 0 4 0 0 0 1\n"
                         "red polygon p 0 0 12 -5 -5 -1 5 -5 -1 5 5 -1 -5 5 -1\n"
                         "void light l 0 0 3 100 100 100\nl sphere lamp 0 0 4 0 0 4 .5\n");
-        write_file(scratch("cube.rays"), "0 0 10 0 0 -1\n-10 0 0 1 .01 .02\n"
+        tst_write_file(scratch("cube.rays"), "0 0 10 0 0 -1\n-10 0 0 1 .01 .02\n"
                    "0 0 0 1 1 1\n1e10 1e10 1e10 -1 -1 -1\n3 3 3 -1 -1 -1\n");
         char *argv[] = { (char *)tst_raycost(), "oconv", "-f", rad, NULL };
         if (run_argv(argv, NULL, oct, NULL, &err) != 0)
@@ -215,7 +206,7 @@ static void replay_rtm(Tst *t, const char *path)
         return;
     snprintf(text, sizeof text, "void plastic m 0 0 5 .5 .5 .5 0 0\n"
              "m mesh me 1 %s 0 0\n", abs);
-    write_file(rad, text);
+    tst_write_file(rad, text);
     char *oc[] = { (char *)tst_raycost(), "oconv", (char *)rad, NULL };
     st = run_argv(oc, NULL, oct, NULL, &err);
     check_run(t, path, st, err, strrchr(path, '/') + 1);
@@ -276,7 +267,7 @@ static void expect_fail(Tst *t, const char *name, const char *text, const char *
     const char *path = scratch(name);
     char *err = NULL;
     int st;
-    write_file(path, text);
+    tst_write_file(path, text);
     char *argv[] = { (char *)tst_raycost(), (char *)cmd, (char *)path, NULL };
     st = run_argv(argv, NULL, NULL, NULL, &err);
     check_run(t, name, st, err, name);
@@ -332,7 +323,7 @@ TEST(hardening_instances)
     /* cycle: a.oct instancing a.oct (oconv reads only the cube of an instance) */
     snprintf(cur, sizeof cur, "%s", scratch("cyc.oct"));
     snprintf(text, sizeof text, "void instance i 1 %s 0 0\n", cur);
-    write_file(scratch("cyc.rad"), text);
+    tst_write_file(scratch("cyc.rad"), text);
     {
         char buf[1200];
         snprintf(buf, sizeof buf, "cp '%s' '%s' && cd '%s' && '%s' oconv -f cyc.rad > cyc2.oct"
@@ -352,7 +343,7 @@ TEST(hardening_instances)
         snprintf(cur, sizeof cur, "%s/%s.oct", tst_tmpdir(), name);
         snprintf(text, sizeof text, "void instance i%d 1 %s 0 0\n", i, prev);
         snprintf(buf, sizeof buf, "%s/%s.rad", tst_tmpdir(), name);
-        write_file(buf, text);
+        tst_write_file(buf, text);
         char *oc[] = { (char *)tst_raycost(), "oconv", "-f", buf, NULL };
         if (run_argv(oc, NULL, cur, NULL, NULL) != 0) {
             FAILF("oconv of instance chain level %d failed", i);
@@ -375,7 +366,7 @@ TEST(hardening_ray_lines)
     if (!oct)
         return;
     char *argv[] = { (char *)tst_raycost(), "rays", (char *)oct, NULL };
-    write_file(in, "0 0 10 0 0 -1\n0 0 10 0 0 x\n");
+    tst_write_file(in, "0 0 10 0 0 -1\n0 0 10 0 0 x\n");
     st = run_argv(argv, in, NULL, NULL, &err);
     check_run(t, "bad ray", st, err, "stdin:2");
     CHECK(st != 0);
@@ -383,24 +374,24 @@ TEST(hardening_ray_lines)
     line = calloc(1, 5000);
     memset(line, '1', 4998);
     line[4998] = '\n';
-    write_file(in, line);
+    tst_write_file(in, line);
     free(line);
     st = run_argv(argv, in, NULL, NULL, &err);
     check_run(t, "long ray line", st, err, "stdin:1");
     CHECK(st != 0 && err && strstr(err, "too long"));
     free(err);
     /* nan and inf are refused (they would give nonsense, not an error) */
-    write_file(in, "0 0 10 0 0 -1\nnan 0 0 1 0 0\n");
+    tst_write_file(in, "0 0 10 0 0 -1\nnan 0 0 1 0 0\n");
     st = run_argv(argv, in, NULL, NULL, &err);
     check_run(t, "nan ray", st, err, "stdin:2");
     CHECK(st != 0 && err && strstr(err, "finite"));
     free(err);
-    write_file(in, "0 0 0 -inf 0 0\n");
+    tst_write_file(in, "0 0 0 -inf 0 0\n");
     st = run_argv(argv, in, NULL, NULL, &err);
     CHECK(st != 0 && err && strstr(err, "stdin:1"));
     free(err);
     /* huge, zero and overflowing directions: misses, with a warning */
-    write_file(in, "1e308 1e308 1e308 -1 -1 -1\n0 0 0 0 0 0\n0 0 0 1e200 1e200 0\n"
+    tst_write_file(in, "1e308 1e308 1e308 -1 -1 -1\n0 0 0 0 0 0\n0 0 0 1e200 1e200 0\n"
                "0x10 0 0 -1 0 0\n");
     st = run_argv(argv, in, NULL, NULL, &err);
     check_run(t, "odd numbers", st, err, "stdin");
@@ -477,7 +468,7 @@ TEST(hardening_memory_limit)
         return;
     }
     const char *rays = scratch("prims.rays");
-    write_file(rays, "0 0 10 0 0 -1\n");
+    tst_write_file(rays, "0 0 10 0 0 -1\n");
     struct { const char *argv[12]; const char *in; } cases[] = {
         { { "-M", "2k", "check", prims }, NULL },
         { { "oconv", "-M", "2k", prims }, NULL },

@@ -323,15 +323,6 @@ TEST(octree_roundtrip_api)
 
 /* ---- spec §3.6 worked example, §3.2 reals -------------------------------------- */
 
-static int write_text(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "wb");
-    if (fp == NULL)
-        return -1;
-    fputs(text, fp);
-    return fclose(fp);
-}
-
 static char *run_oconv(Tst *t, const char *dir, const char *args, size_t *len, int *status)
 {
     char cmd[4096], *out = NULL, *err = NULL;
@@ -363,7 +354,7 @@ TEST(octree_worked_example)
         '-','1','.','0','0','0','0','1',0, '2','.','0','0','0','0','2',0,
         't','1','.','r','a','d',0, 0, 0,0,0,2, 1, 0,0,0,1, 0,0,0,1 };
     snprintf(path, sizeof path, "%s/t1.rad", d);
-    write_text(path, "void plastic red 0 0 5 .5 .1 .1 0 0\nred sphere s1 0 0 4 0 0 0 1\n");
+    tst_write_file(path, "void plastic red 0 0 5 .5 .1 .1 0 0\nred sphere s1 0 0 4 0 0 0 1\n");
     char *out = run_oconv(t, d, "t1.rad", &len, &st);
     CHECK_EQ_INT(st, 0);
     CHECK_EQ_INT(len, 106);
@@ -398,7 +389,7 @@ TEST(octree_real_encoding)
         0x4c,0xcc,0xcc,0xcc,0xff,  0xc0,0x00,0x00,0x01,0x00,  0xa0,0x00,0x00,0x01,0x02,
         0,0,0,0,0,  0,0,0,0,0,  0,0,0,0,0,  0x7f,0xff,0xff,0xff,0x7f };
     snprintf(path, sizeof path, "%s/reals.rad", d);
-    write_text(path, "void plastic m 0 0 10 0.5 1.0 0.1 0.3 -0.5 -3 0 -0 -1e-40 1e40\n"
+    tst_write_file(path, "void plastic m 0 0 10 0.5 1.0 0.1 0.3 -0.5 -3 0 -0 -1e-40 1e40\n"
                      "m sphere s 0 0 4 0 0 0 1\n");
     char *out = run_oconv(t, d, "-f reals.rad", &len, &st);
     CHECK_EQ_INT(st, 0);
@@ -432,7 +423,7 @@ TEST(octree_bcube)
     size_t len;
     int st;
     snprintf(path, sizeof path, "%s/unit.rad", d);
-    write_text(path, "void plastic w 0 0 5 .5 .5 .5 0 0\nw sphere s 0 0 4 0 0 0 1\n");
+    tst_write_file(path, "void plastic w 0 0 5 .5 .5 .5 0 0\nw sphere s 0 0 4 0 0 0 1\n");
     free(run_oconv(t, d, "-b -1 -1 -1 2 unit.rad", &len, &st));
     CHECK_EQ_INT(st, 0);
     char *out = run_oconv(t, d, "-b -0.99 -1 -1 2 unit.rad 2>&1", &len, &st);
@@ -480,7 +471,7 @@ TEST(octree_modifiers_only)
     size_t len, blen;
     int st;
     snprintf(path, sizeof path, "%s/mods.rad", d);
-    write_text(path, "void plastic w 0 0 5 .5 .5 .5 0 0\n");
+    tst_write_file(path, "void plastic w 0 0 5 .5 .5 .5 0 0\n");
     char *out = run_oconv(t, d, "mods.rad", &len, &st);
     static const unsigned char want[] = { 1, 0x1f, '0',0,'0',0,'0',0,'0',0,
         'm','o','d','s','.','r','a','d',0, 0, 0,0,0,1, 0 };
@@ -497,9 +488,9 @@ TEST(octree_include_old)
     size_t len, blen;
     int st;
     snprintf(path, sizeof path, "%s/i1.rad", d);
-    write_text(path, "void plastic red 0 0 5 .5 .1 .1 0 0\nred sphere s1 0 0 4 0 0 0 1\n");
+    tst_write_file(path, "void plastic red 0 0 5 .5 .1 .1 0 0\nred sphere s1 0 0 4 0 0 0 1\n");
     snprintf(path, sizeof path, "%s/i2.rad", d);
-    write_text(path, "red sphere s2 0 0 4 0.5 0 0 0.25\n");
+    tst_write_file(path, "red sphere s2 0 0 4 0.5 0 0 0.25\n");
     free(run_oconv(t, d, "i1.rad > i1u.oct", &len, &st));
     CHECK_EQ_INT(st, 0);
     char *out = run_oconv(t, d, "-i i1u.oct i2.rad", &len, &st);
@@ -523,7 +514,7 @@ TEST(octree_header_quoting)
     size_t len;
     int st;
     snprintf(path, sizeof path, "%s/a b.rad", d);
-    write_text(path, "void plastic w 0 0 5 .5 .5 .5 0 0\n");
+    tst_write_file(path, "void plastic w 0 0 5 .5 .5 .5 0 0\n");
     char *out = run_oconv(t, d, "'a b.rad'", &len, &st);
     CHECK_EQ_INT(st, 0);
     CHECK(out && !strncmp(out, "#?RADIANCE\noconv \"a b.rad\"\n", 27));
@@ -830,11 +821,11 @@ TEST(octree_missing_instance)
     size_t len;
     int st;
     snprintf(path, sizeof path, "%s/noinst.rad", d);
-    write_text(path, "void instance i1 1 nowhere.oct 0 0\n");
+    tst_write_file(path, "void instance i1 1 nowhere.oct 0 0\n");
     char *out = run_oconv(t, d, "noinst.rad 2>&1", &len, &st);
     CHECK(st != 0 && out && strstr(out, "cannot find octree file"));
     free(out);
-    write_text(path, "void instance i1 3 nowhere.oct -rx zz 0 0\n");
+    tst_write_file(path, "void instance i1 3 nowhere.oct -rx zz 0 0\n");
     out = run_oconv(t, d, "noinst.rad 2>&1", &len, &st);
     CHECK(st != 0 && out && strstr(out, "bad transform"));
     free(out);
@@ -894,7 +885,7 @@ TEST(octree_prepare_rewrites)
     OctTree *tr;
     RcErr err;
     snprintf(path, sizeof path, "%s/rew.rad", d);
-    write_text(path,
+    tst_write_file(path,
         "void sphere s1 0 0 4 0 0 0 -1\n"                  /* -> bubble, r 1 */
         "void bubble b1 0 0 4 3 0 0 -0.5\n"                /* -> sphere, r .5 */
         "void cone c1 0 0 8 0 0 0 0 0 1 -1 -1\n"           /* -> cup -> tube, 7 reals */
@@ -946,7 +937,7 @@ TEST(octree_stdin_and_limits)
     size_t len, blen;
     int st;
     snprintf(path, sizeof path, "%s/st.rad", d);
-    write_text(path, "void plastic red 0 0 5 .5 .1 .1 0 0\nred sphere s1 0 0 4 0 0 0 1\n");
+    tst_write_file(path, "void plastic red 0 0 5 .5 .1 .1 0 0\nred sphere s1 0 0 4 0 0 0 1\n");
     /* '-' reads standard input and freezes the output: no names, type table */
     char *out = run_oconv(t, d, "- < st.rad", &len, &st);
     CHECK_EQ_INT(st, 0);

@@ -797,13 +797,8 @@ TEST(rad_scene_chairpart)
 static void write_file(const char *dir, const char *name, const char *text)
 {
     char path[1024];
-    FILE *fp;
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    fp = fopen(path, "w");
-    if (fp) {
-        fputs(text, fp);
-        fclose(fp);
-    }
+    tst_write_file(path, text);
 }
 
 /* Run `raycost check [opts] name` in dir; return status, stderr in *err. */

@@ -260,15 +260,6 @@ TEST(rif_errors_file_line)
     }
 }
 
-static int write_file(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "w");
-    if (fp == NULL)
-        return -1;
-    fputs(text, fp);
-    return fclose(fp);
-}
-
 /* What rad would cut into two lines is refused, with its line number;
 ** a backslash continuation counts the lines it spans. */
 TEST(rif_long_line_and_continuation)
@@ -284,7 +275,7 @@ TEST(rif_long_line_and_continuation)
     strcpy(text, "# a\nscene= \\\n x.rad\nrender= ");
     memset(text + strlen(text), 'a', 600);
     strcat(text, "\n");
-    CHECK(write_file(path, text) == 0);
+    CHECK(tst_write_file(path, text) == 0);
     if (est_rif_read(path, NULL, &r, &err) == 0) {
         FAILF("a 600-character line was accepted");
         est_rif_free(&r);
@@ -294,7 +285,7 @@ TEST(rif_long_line_and_continuation)
     }
     /* the scene file is missing: the error is at the continued line's start */
     snprintf(text, sizeof text, "# a\nscene= %s \\\n x.rad\n", path);
-    CHECK(write_file(path, text) == 0);
+    CHECK(tst_write_file(path, text) == 0);
     if (est_rif_read(path, NULL, &r, &err) == 0) {
         FAILF("a missing scene file was accepted");
         est_rif_free(&r);
@@ -304,7 +295,7 @@ TEST(rif_long_line_and_continuation)
     }
     /* a continuation right after '=' leaves rad's escape mark in the value */
     strcpy(text, "# a\nscene= \\\n x.rad\n");
-    CHECK(write_file(path, text) == 0);
+    CHECK(tst_write_file(path, text) == 0);
     if (est_rif_read(path, NULL, &r, &err) == 0) {
         FAILF("an escape mark as a file name was accepted");
         est_rif_free(&r);

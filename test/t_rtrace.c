@@ -180,14 +180,9 @@ static const char *write_rays(const char *name, const char *text)
 {
     static char path[4][1024];
     static int k;
-    FILE *fp;
     char *p = path[k++ & 3];
     snprintf(p, 1024, "%s/%s", tst_tmpdir(), name);
-    if (!(fp = fopen(p, "w")))
-        return NULL;
-    fputs(text, fp);
-    fclose(fp);
-    return p;
+    return tst_write_file(p, text) == 0 ? p : NULL;
 }
 
 /* The interface the checks rely on, and rtrace's input rules: a zero

@@ -297,21 +297,12 @@ static int run(const char *cmd, char **out, char **err)
     return tst_run(cmd, out, NULL, err);
 }
 
-static void write_file(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "w");
-    if (fp) {
-        fputs(text, fp);
-        fclose(fp);
-    }
-}
-
 TEST(xform_spec_samples)
 {
     char cmd[4096], *out = NULL;
     const char *d = tst_tmpdir();
     snprintf(cmd, sizeof cmd, "%s/xs.rad", d);
-    write_file(cmd, "void glow g 0 0 4 1 1 1 2\nvoid dielectric w 0 0 5 .9 .9 .9 1.33 0\n");
+    tst_write_file(cmd, "void glow g 0 0 4 1 1 1 2\nvoid dielectric w 0 0 5 .9 .9 .9 1.33 0\n");
     snprintf(cmd, sizeof cmd, "cd '%s' && '%s' xform -s 2 -rz 90 xs.rad", d, tst_raycost());
     CHECK_EQ_INT(run(cmd, &out, NULL), 0);
     CHECK(out && strstr(out, "4                  1                  1                  1"
@@ -326,7 +317,7 @@ TEST(xform_invert_and_names)
     char cmd[4096], *out = NULL;
     const char *d = tst_tmpdir();
     snprintf(cmd, sizeof cmd, "%s/xi.rad", d);
-    write_file(cmd, "m sphere s 0 0 4 0 0 0 1\nm cone c 0 0 8 0 0 0 0 0 1 1 0\n"
+    tst_write_file(cmd, "m sphere s 0 0 4 0 0 0 1\nm cone c 0 0 8 0 0 0 0 0 1 1 0\n"
                     "m polygon p 0 0 9 0 0 0 1 0 0 0 1 0\nm ring r 0 0 8 0 0 0 0 0 1 0 1\n"
                     "void plastic m 0 0 5 .5 .5 .5 0 0\n");
     snprintf(cmd, sizeof cmd, "cd '%s' && '%s' xform -I -n pre -m 'new mod' xi.rad", d, tst_raycost());
@@ -346,7 +337,7 @@ TEST(xform_copy_commands)
     char cmd[4096], *out = NULL;
     const char *d = tst_tmpdir();
     snprintf(cmd, sizeof cmd, "%s/xc.rad", d);
-    write_file(cmd, "!genbox a b 1 1 1\n");
+    tst_write_file(cmd, "!genbox a b 1 1 1\n");
     snprintf(cmd, sizeof cmd, "cd '%s' && '%s' xform -c -rz 90 xc.rad", d, tst_raycost());
     CHECK_EQ_INT(run(cmd, &out, NULL), 0);
     CHECK(out && !strcmp(out, "# xform -c -rz 90\n\n!genbox a b 1 1 1 | xform -e -rz 90\n"));
@@ -358,7 +349,7 @@ TEST(xform_argfile_and_stdin)
     char cmd[4096], *out = NULL;
     const char *d = tst_tmpdir();
     snprintf(cmd, sizeof cmd, "%s/xf.txt", d);
-    write_file(cmd, "# two copies\n-t 1 0 0\n!xform -rz 90\n");
+    tst_write_file(cmd, "# two copies\n-t 1 0 0\n!xform -rz 90\n");
     snprintf(cmd, sizeof cmd, "cd '%s' && echo 'void plastic m 0 0 0 m sphere s 0 0 4 0 0 0 1' | "
              "'%s' xform -f xf.txt", d, tst_raycost());
     CHECK_EQ_INT(run(cmd, &out, NULL), 0);
@@ -376,7 +367,7 @@ TEST(xform_raypath)
     snprintf(cmd, sizeof cmd, "mkdir -p '%s/lib' '%s/elsewhere'", d, d);
     CHECK_EQ_INT(run(cmd, NULL, NULL), 0);
     snprintf(cmd, sizeof cmd, "%s/lib/found.rad", d);
-    write_file(cmd, "m sphere s 0 0 4 0 0 0 1\n");
+    tst_write_file(cmd, "m sphere s 0 0 4 0 0 0 1\n");
     snprintf(cmd, sizeof cmd, "cd '%s/elsewhere' && RAYPATH=/nonexistent:'%s/lib' '%s' xform found.rad",
              d, d, tst_raycost());
     CHECK_EQ_INT(run(cmd, &out, NULL), 0);
@@ -400,7 +391,7 @@ static void expect_error(Tst *t, const char *args, const char *text, const char 
     const char *d = tst_tmpdir();
     int st;
     snprintf(cmd, sizeof cmd, "%s/bad.rad", d);
-    write_file(cmd, text);
+    tst_write_file(cmd, text);
     snprintf(cmd, sizeof cmd, "cd '%s' && '%s' xform %s", d, tst_raycost(), args);
     st = run(cmd, &out, &err);
     if (st == 0 || !err || !strstr(err, want))
@@ -482,7 +473,7 @@ TEST(xform_shell_commands)
     char cmd[4096], *out = NULL, *err = NULL;
     const char *d = tst_tmpdir();
     snprintf(cmd, sizeof cmd, "%s/xsh.rad", d);
-    write_file(cmd, "!echo void plastic m 0 0 0\n");
+    tst_write_file(cmd, "!echo void plastic m 0 0 0\n");
     snprintf(cmd, sizeof cmd, "cd '%s' && '%s' xform --allow-commands -n p xsh.rad", d, tst_raycost());
     CHECK_EQ_INT(run(cmd, &out, NULL), 0);
     CHECK(out && !strcmp(out, "# xform -n p\n\nvoid plastic m\n0\n0\n0\n"));

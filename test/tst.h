@@ -50,6 +50,8 @@ int tst_run(const char *cmd, char **out, size_t *outlen, char **err);
 
 /* Whole file into memory (malloc'ed); NULL if unreadable. */
 char *tst_slurp(const char *path, size_t *len);
+/* text as the whole of the file at path; 0, or -1 if it cannot be written. */
+int tst_write_file(const char *path, const char *text);
 
 /* Scratch directory for this run (created once, removed at exit). */
 const char *tst_tmpdir(void);
