@@ -367,6 +367,20 @@ static int pretest(Virt *V, int flags, int32_t op, const double oc[3], double or
 
 /* ---- making a virtual source (Radiance's makevsrc) ---------------------- */
 
+/* The relay disk narrowed to the one of squared radius d2 about v that
+** the source's beam or spot leaves: 0 when nothing is left; else the
+** narrower of it and (oc, r2) kept in (oc, r2). */
+static int narrowed(double d2, const double v[3], double oc[3], double *r2)
+{
+    if (d2 <= RC_FTINY)
+        return 0;
+    if (d2 < *r2) {
+        *r2 = d2;
+        memcpy(oc, v, 3 * sizeof *v);
+    }
+    return 1;
+}
+
 /* The image of a distant source sn: its beam through the relay disk. */
 static int distant_image(Virt *V, int sn, int32_t op, Mat4 pm, double oc[3], double *r2,
                          double nsloc[3], RsSpot *ours)
@@ -394,14 +408,9 @@ static int distant_image(Virt *V, int sn, int32_t op, Mat4 pm, double oc[3], dou
         if (!commonbeam(ours, &theirs, nsloc))
             return 0;
         if (ours->siz < d - RC_FTINY) {
-            double v[3];
-            d = beamdisk(L, v, op, ours, nsloc);
-            if (d <= RC_FTINY)
+            double v[3], d2 = beamdisk(L, v, op, ours, nsloc);
+            if (!narrowed(d2, v, oc, r2))
                 return 0;
-            if (d < *r2) {
-                *r2 = d;
-                memcpy(oc, v, sizeof v);
-            }
         }
     }
     return 1;
@@ -442,14 +451,9 @@ static int local_image(Virt *V, int sn, int32_t op, Mat4 pm, double oc[3], doubl
             d = 2.0 * ours->siz;
         }
         if (ours->siz < d - RC_FTINY) {
-            double v[3];
-            d = spotdisk(L, v, op, ours, nsloc);
-            if (d <= RC_FTINY)
+            double v[3], d2 = spotdisk(L, v, op, ours, nsloc);
+            if (!narrowed(d2, v, oc, r2))
                 return 0;
-            if (d < *r2) {
-                *r2 = d;
-                memcpy(oc, v, sizeof v);
-            }
         }
     }
     if (s->shape == TRC_RS_FLAT) {
