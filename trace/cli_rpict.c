@@ -58,30 +58,16 @@ static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
     return 1;
 }
 
+static int own_cb(void *ctx, int argc, char **argv, int *i, RcErr *err)
+{
+    return own_option(ctx, argc, argv, i, err);
+}
+
 static int parse(Cli *c, int argc, char **argv, RcErr *err)
 {
     memset(c, 0, sizeof *c);
-    trc_ropts_default(&c->o, TRC_RPICT);
-    for (int i = 1; i < argc; i++) {
-        int k;
-        if (argv[i][0] != '-' || !argv[i][1]) {
-            if (c->scene)
-                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", c->scene, argv[i]);
-            c->scene = argv[i];
-            continue;
-        }
-        if ((k = own_option(c, argc, argv, &i, err)) < 0)
-            return -1;
-        if (k > 0)
-            continue;
-        if ((k = trc_ropts_option(&c->o, argc - i, argv + i, err)) < 0)
-            return -1;
-        if (k == 0)
-            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
-        i += k - 1;
-    }
-    if (!c->scene)
-        return rc_fail(err, NULL, 0, "no scene given (try -h)");
+    if (trc_render_words(&c->o, NULL, &c->scene, argc, argv, own_cb, c, err) < 0)
+        return -1;
     if (c->out && !trc_image_type_known(c->out))
         return rc_fail(err, c->out, 0, "unknown image type (use .hdr, .pic, .unf, .ppm or .png)");
     return trc_ropts_finish(&c->o, err);

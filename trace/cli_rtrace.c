@@ -60,30 +60,8 @@ static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
 int trc_rtrace_args(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, char **argv,
                     TrcOwnOptFn own, void *ctx, RcErr *err)
 {
-    trc_ropts_default(o, TRC_RTRACE);
-    trc_rtopts_default(rt);
-    *scene = NULL;
-    for (int i = 1; i < argc; i++) {
-        int k;
-        if (argv[i][0] != '-' || !argv[i][1]) {
-            if (*scene)
-                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", *scene, argv[i]);
-            *scene = argv[i];
-            continue;
-        }
-        if ((k = own(ctx, argc, argv, &i, err)) < 0)
-            return -1;
-        if (k > 0)
-            continue;
-        if ((k = trc_rtrace_option(o, rt, argc - i, argv + i, err)) < 0)
-            return -1;
-        if (k == 0)
-            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
-        i += k - 1;
-    }
-    if (!*scene)
-        return rc_fail(err, NULL, 0, "no scene given (try -h)");
-    if (trc_rtopts_finish(rt, o, err) < 0)
+    if (trc_render_words(o, rt, scene, argc, argv, own, ctx, err) < 0 ||
+        trc_rtopts_finish(rt, o, err) < 0)
         return -1;
     return trc_ropts_finish(o, err);
 }

@@ -2,7 +2,8 @@
 ** cmdline.c — what the commands that take rpict's or rtrace's options
 ** (raycost trace, trace --rtrace, estimate --rtrace) share on their
 ** command lines: when -h asks for the usage, raycost's own options
-** common to them, and how a failed run is reported.
+** common to them, the scan of the words, and how a failed run is
+** reported.
 */
 #include "trace/trace.h"
 
@@ -38,6 +39,38 @@ int trc_common_option(int argc, char **argv, int *i, int *json, uint64_t *seed, 
         return 0;
     }
     return 1;
+}
+
+int trc_render_words(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, char **argv,
+                     TrcOwnOptFn own, void *ctx, RcErr *err)
+{
+    trc_ropts_default(o, rt ? TRC_RTRACE : TRC_RPICT);
+    if (rt)
+        trc_rtopts_default(rt);
+    *scene = NULL;
+    for (int i = 1; i < argc; i++) {
+        int k;
+        if (argv[i][0] != '-' || !argv[i][1]) {
+            if (*scene)
+                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", *scene, argv[i]);
+            *scene = argv[i];
+            continue;
+        }
+        if ((k = own(ctx, argc, argv, &i, err)) < 0)
+            return -1;
+        if (k > 0)
+            continue;
+        k = rt ? trc_rtrace_option(o, rt, argc - i, argv + i, err)
+               : trc_ropts_option(o, argc - i, argv + i, err);
+        if (k < 0)
+            return -1;
+        if (k == 0)
+            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
+        i += k - 1;
+    }
+    if (!*scene)
+        return rc_fail(err, NULL, 0, "no scene given (try -h)");
+    return 0;
 }
 
 int trc_command_failed(const char *cmd, const RcErr *err)

@@ -485,6 +485,11 @@ int trc_usage_shown(int argc, char **argv, const char *usage);
 ** (sets *json), -q (no warnings), -s N (the seed; moves *i past N).
 ** 1 taken, 0 not one of them, -1 bad (err). */
 int trc_common_option(int argc, char **argv, int *i, int *json, uint64_t *seed, RcErr *err);
+/* A renderer's command line, not yet finished: its defaults (rt NULL:
+** rpict's, else rtrace's), one scene, each option tried as the command's
+** own first (own), then as the renderer's.  0, or -1 with err. */
+int trc_render_words(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, char **argv,
+                     TrcOwnOptFn own, void *ctx, RcErr *err);
 /* "cmd: file:line: message" on stderr; returns the exit status, 1. */
 int trc_command_failed(const char *cmd, const RcErr *err);
 /* A render's counts as the commands report them (countsout.c).  JSON:
