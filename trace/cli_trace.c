@@ -380,15 +380,12 @@ int trc_mini_main(int argc, char **argv)
 {
     Opts o;
     RcErr err = { 0 };
-    char buf[2048];
     for (int i = 1; i < argc; i++)
         if (!strcmp(argv[i], "-h") || !strcmp(argv[i], "--help")) {
             fputs(usage_text, stdout);
             return 0;
         }
-    if (parse(&o, argc, argv, &err) < 0 || run(&o, argc, argv, &err) < 0) {
-        fprintf(stderr, "raycost: %s\n", rc_err_text(&err, buf, sizeof buf));
-        return 1;
-    }
+    if (parse(&o, argc, argv, &err) < 0 || run(&o, argc, argv, &err) < 0)
+        return trc_command_failed("raycost", &err);
     return 0;
 }
