@@ -25,10 +25,6 @@ static const char usage_text[] =
 "(raycost calibrate --rpict rpict; with a warning).  rtrace's options as\n"
 "for `raycost trace --rtrace -h`; -I for sensor grids.\n";
 
-static const char *const kind_name[TRC_NKINDS] = {
-    "primary", "shadow", "diffuse", "specular", "transmitted"
-};
-
 /* The time constants used and whose they are. */
 typedef struct Calib {
     CalRpictFit f;
@@ -46,18 +42,11 @@ typedef struct Args {
 static int own_option(Args *a, int argc, char **argv, int *i, RcErr *err)
 {
     const char *s = argv[*i];
-    if (!strcmp(s, "--json")) {
-        a->json = 1;
-    } else if (!strcmp(s, "--rtrace")) {
+    int k = trc_common_option(argc, argv, i, &a->json, &a->o.seed, err);
+    if (k != 0)
+        return k;
+    if (!strcmp(s, "--rtrace")) {
         /* the mode */
-    } else if (!strcmp(s, "-q")) {
-        rc_set_warnings(0);
-    } else if (!strcmp(s, "-s")) {
-        int v;
-        if (rc_int_option("-s", *i + 1 < argc ? argv[*i + 1] : NULL, 0, 2147483647, &v, err) < 0)
-            return -1;
-        a->o.seed = (uint64_t)v;
-        ++*i;
     } else if (!strcmp(s, "--points") || !strcmp(s, "-c")) {
         if (*i + 1 >= argc)
             return rc_fail(err, NULL, 0, "%s needs a file name", s);
@@ -92,7 +81,7 @@ static void report_json(FILE *fp, const Args *a, const CalRpictPred *p, const Ca
             a->rt.castonly ? "cast" : a->o.irrad_point ? "irradiance" : "radiance",
             p->samples, p->nsources, p->total);
     for (int k = 0; k < TRC_NKINDS; k++)
-        fprintf(fp, "%s\"%s\": %.6g", k ? ", " : "", kind_name[k], p->rays[k]);
+        fprintf(fp, "%s\"%s\": %.6g", k ? ", " : "", trc_kind_name[k], p->rays[k]);
     fprintf(fp, "}, \"startup_rays\": %.6g, \"ambient_records\": %.6g, \"record_growth\": %.4g, "
             "\"samples\": [%.0f, %.0f], \"cells_per_ray\": %.6g, \"tests_per_ray\": %.6g, "
             "\"exact\": %s, \"estimate_seconds\": %.6g, \"calibrated\": %s",
@@ -124,7 +113,7 @@ static void report_text(FILE *fp, const Args *a, const CalRpictPred *p, const Ca
             a->o.ab, a->o.aa, a->o.ad, a->o.as, a->o.dt, a->o.ds);
     fprintf(fp, "  light sources      %d (virtual ones included)\n", p->nsources);
     for (int k = 0; k < TRC_NKINDS; k++)
-        fprintf(fp, "  %-18s %14.0f\n", kind_name[k], p->rays[k]);
+        fprintf(fp, "  %-18s %14.0f\n", trc_kind_name[k], p->rays[k]);
     fprintf(fp, "  %-18s %14.0f  (%.0f start-up)\n", "all rays", p->total, p->startup);
     fprintf(fp, "  per ray            %.3f cells, %.3f tests\n", per(p->cells, p->total),
             per(p->tests, p->total));
@@ -204,15 +193,9 @@ int est_rtrace_main(int argc, char **argv)
 {
     Args a;
     RcErr err = { 0 };
-    char buf[2048];
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
-            fputs(usage_text, stdout);
-            return 0;
-        }
-    if (parse(&a, argc, argv, &err) < 0 || run(&a, &err) < 0) {
-        fprintf(stderr, "raycost estimate: %s\n", rc_err_text(&err, buf, sizeof buf));
-        return 1;
-    }
+    if (trc_usage_shown(argc, argv, usage_text))
+        return 0;
+    if (parse(&a, argc, argv, &err) < 0 || run(&a, &err) < 0)
+        return trc_command_failed("raycost estimate", &err);
     return 0;
 }

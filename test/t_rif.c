@@ -127,6 +127,33 @@ static void first_difference(Tst *t, const char *name, const char *want, const c
           line, a, b);
 }
 
+/* The folder of test/data/rif/CASES into data (n bytes); -1 with the test
+** skipped when it is not there. */
+static int rif_data_dir(Tst *t, char *data, size_t n)
+{
+    const char *cases_path = tst_fixture("rif/CASES");
+    if (cases_path == NULL) {
+        tst_skip(t, "test/data/rif missing");
+        return -1;
+    }
+    snprintf(data, n, "%s", cases_path);
+    *strrchr(data, '/') = '\0';
+    return 0;
+}
+
+/* Into that folder, where the .rif files name their files; old receives
+** where we were.  -1 when skipped or on failure (reported). */
+static int enter_rif_data(Tst *t, char data[4096], char old[4096])
+{
+    if (rif_data_dir(t, data, 4096) < 0)
+        return -1;
+    if (getcwd(old, 4096) == NULL || chdir(data) != 0) {
+        FAILF("cannot chdir to %s", data);
+        return -1;
+    }
+    return 0;
+}
+
 /* Every case: same exit status class, and for rad's successes the same
 ** bytes on standard output. */
 TEST(rif_rad_cases)
@@ -216,14 +243,9 @@ TEST(rif_errors_file_line)
         { "bad_noscene.rif", "bad_noscene.rif: ", "scene" },
         { "bad_viewname.rif", "bad_viewname.rif:4:", "longer than 63" },
     };
-    const char *cases_path = tst_fixture("rif/CASES");
     char data[4096];
-    if (cases_path == NULL) {
-        tst_skip(t, "test/data/rif missing");
+    if (rif_data_dir(t, data, sizeof data) < 0)
         return;
-    }
-    snprintf(data, sizeof data, "%s", cases_path);
-    *strrchr(data, '/') = '\0';
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         char cmd[16384], *err = NULL;
         int rc;
@@ -236,15 +258,6 @@ TEST(rif_errors_file_line)
                   bad[i].what, err ? err : "");
         free(err);
     }
-}
-
-static int write_file(const char *path, const char *text)
-{
-    FILE *fp = fopen(path, "w");
-    if (fp == NULL)
-        return -1;
-    fputs(text, fp);
-    return fclose(fp);
 }
 
 /* What rad would cut into two lines is refused, with its line number;
@@ -262,7 +275,7 @@ TEST(rif_long_line_and_continuation)
     strcpy(text, "# a\nscene= \\\n x.rad\nrender= ");
     memset(text + strlen(text), 'a', 600);
     strcat(text, "\n");
-    CHECK(write_file(path, text) == 0);
+    CHECK(tst_write_file(path, text) == 0);
     if (est_rif_read(path, NULL, &r, &err) == 0) {
         FAILF("a 600-character line was accepted");
         est_rif_free(&r);
@@ -272,7 +285,7 @@ TEST(rif_long_line_and_continuation)
     }
     /* the scene file is missing: the error is at the continued line's start */
     snprintf(text, sizeof text, "# a\nscene= %s \\\n x.rad\n", path);
-    CHECK(write_file(path, text) == 0);
+    CHECK(tst_write_file(path, text) == 0);
     if (est_rif_read(path, NULL, &r, &err) == 0) {
         FAILF("a missing scene file was accepted");
         est_rif_free(&r);
@@ -282,7 +295,7 @@ TEST(rif_long_line_and_continuation)
     }
     /* a continuation right after '=' leaves rad's escape mark in the value */
     strcpy(text, "# a\nscene= \\\n x.rad\n");
-    CHECK(write_file(path, text) == 0);
+    CHECK(tst_write_file(path, text) == 0);
     if (est_rif_read(path, NULL, &r, &err) == 0) {
         FAILF("an escape mark as a file name was accepted");
         est_rif_free(&r);
@@ -349,18 +362,9 @@ TEST(rif_runs_api)
         { "views.rif", 18, 0, "X" },
         { "p.rif", 1, 0, "X" },               /* the default view */
     };
-    const char *cases_path = tst_fixture("rif/CASES");
     char data[4096], old[4096];
-    if (cases_path == NULL) {
-        tst_skip(t, "test/data/rif missing");
+    if (enter_rif_data(t, data, old) < 0)
         return;
-    }
-    snprintf(data, sizeof data, "%s", cases_path);
-    *strrchr(data, '/') = '\0';
-    if (getcwd(old, sizeof old) == NULL || chdir(data) != 0) {
-        FAILF("cannot chdir to %s", data);
-        return;
-    }
     rc_set_warnings(0);
     for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
         EstRif r;
@@ -385,20 +389,11 @@ TEST(rif_runs_api)
 /* Out of memory at every point of reading full.rif: a clean error. */
 TEST(rif_out_of_memory)
 {
-    const char *cases_path = tst_fixture("rif/CASES");
     char data[4096], old[4096];
     size_t saved = rc_mem_limit();
     int nfail = 0, ok = 0;
-    if (cases_path == NULL) {
-        tst_skip(t, "test/data/rif missing");
+    if (enter_rif_data(t, data, old) < 0)
         return;
-    }
-    snprintf(data, sizeof data, "%s", cases_path);
-    *strrchr(data, '/') = '\0';
-    if (getcwd(old, sizeof old) == NULL || chdir(data) != 0) {
-        FAILF("cannot chdir to %s", data);
-        return;
-    }
     rc_set_warnings(0);
     for (size_t extra = 256; extra < (64u << 20) && !ok; extra += extra / 4) {
         EstRif r;
@@ -423,15 +418,10 @@ TEST(rif_out_of_memory)
 ** that are not priced listed by kind; -h prints the usage and exits 0. */
 TEST(rif_cli_json_and_help)
 {
-    const char *cases_path = tst_fixture("rif/CASES");
     char data[4096], cmd[16384], *out = NULL;
     int rc;
-    if (cases_path == NULL) {
-        tst_skip(t, "test/data/rif missing");
+    if (rif_data_dir(t, data, sizeof data) < 0)
         return;
-    }
-    snprintf(data, sizeof data, "%s", cases_path);
-    *strrchr(data, '/') = '\0';
     snprintf(cmd, sizeof cmd, "cd '%s' && '%s' rif --json room.rif", data, tst_raycost());
     rc = tst_run(cmd, &out, NULL, NULL);
     CHECK_EQ_INT(rc, 0);

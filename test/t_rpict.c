@@ -18,6 +18,7 @@
 ** are compared instead of one render each.
 */
 #include "test/tst.h"
+#include "test/tst_counts.h"
 #include "trace/trace.h"
 
 #include <math.h>
@@ -45,25 +46,18 @@ static const char *const set_options[] = {
     "-ab 0 -ps 1 -dt 0 -ds 0 -dr 0",
 };
 
-static int read_rows(const char *path, Row *rows, int max)
+/* A line of rpict-counts.tsv: 1 when it is a row of sets a..e. */
+static int parse_row(const char *line, void *row)
 {
-    char *text = tst_slurp(path, NULL), *save = NULL, *line;
-    int n = 0;
-    if (!text)
-        return -1;
-    for (line = strtok_r(text, "\n", &save); line && n < max; line = strtok_r(NULL, "\n", &save)) {
-        Row *r = &rows[n];
-        char set[8];
-        if (sscanf(line, "%31s %7s %d %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", r->scene, set,
-                   &r->res, &r->calls, &r->cells, &r->fullcells, &r->tests, &r->kind[0],
-                   &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4], &r->kind[5]) == 13 &&
-            set[0] >= 'a' && set[0] <= 'e' && !set[1]) {
-            r->set = set[0];
-            n++;
-        }
-    }
-    free(text);
-    return n;
+    Row *r = row;
+    char set[8];
+    if (sscanf(line, "%31s %7s %d %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", r->scene, set,
+               &r->res, &r->calls, &r->cells, &r->fullcells, &r->tests, &r->kind[0],
+               &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4], &r->kind[5]) != 13 ||
+        set[0] < 'a' || set[0] > 'e' || set[1])
+        return 0;
+    r->set = set[0];
+    return 1;
 }
 
 /* The view of a fixture scene from views.txt, as argument words. */
@@ -167,16 +161,6 @@ static int trace_row(Tst *t, const Row *r, double pj, TrcRPResult *res)
     return rc;
 }
 
-static void totals(const TrcCounts *c, double *rays, double *cells, double *tests)
-{
-    *rays = *cells = *tests = 0;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        *rays += (double)c->k[k].rays;
-        *cells += (double)c->k[k].cells;
-        *tests += (double)c->k[k].tests;
-    }
-}
-
 /* Rows that miss today, with why (docs/rpict-table.md has the figures). */
 static const char *known_miss(const Row *r)
 {
@@ -193,15 +177,15 @@ static int our_totals(Tst *t, const Row *r, const double *pj, int njit, double *
     memset(kind, 0, sizeof(double) * TRC_NKINDS);
     for (int i = 0; i < (njit > 0 ? njit : 1); i++) {
         TrcRPResult res;
-        double a, b, c;
+        TrcKindCount all;
         if (trace_row(t, r, njit > 0 ? pj[i] : -1, &res) < 0)
             return -1;
-        totals(&res.cnt, &a, &b, &c);
+        trc_counts_total(&res.cnt, &all);
         for (int k = 0; k < TRC_NKINDS; k++)
             kind[k] += (double)res.cnt.k[k].rays;
-        *rays += a;
-        *cells += b;
-        *tests += c;
+        *rays += (double)all.rays;
+        *cells += (double)all.cells;
+        *tests += (double)all.tests;
     }
     return 0;
 }
@@ -230,7 +214,7 @@ TEST(rpict_fixture_counts)
         return;
     }
     snprintf(path, sizeof path, "%s", tst_fixture("rpict-counts.tsv"));
-    n = read_rows(path, rows, MAXROWS);
+    n = tst_table_rows(path, rows, sizeof *rows, MAXROWS, parse_row);
     CHECK(n >= 20);
     char *jit = tst_slurp(JITTER, NULL);
     for (int i = 0; i < n; i++) {
@@ -247,15 +231,15 @@ TEST(rpict_fixture_counts)
             r.cells = jsum[1];
             r.tests = jsum[2];
         }
-        double dr = rays / r.calls - 1, dc = (cells / rays) / (r.cells / r.calls) - 1;
-        double dt = (tests / rays) / (r.tests / r.calls) - 1;
-        int ok = fabs(dr) <= 0.10 && fabs(dc) <= 0.05 && fabs(dt) <= 0.05;
+        double d[3];
+        int ok = tst_counts_match((double[3]){ rays, cells, tests },
+                                  (double[3]){ r.calls, r.cells, r.tests }, d);
         tst_note(t, "%-8s %c %4d%s: rays %+6.1f %%, cells/ray %+6.1f %%, tests/ray %+6.1f %%%s",
-                 r.scene, r.set, r.res, njit > 0 ? " (-pj mean)" : "", 100 * dr, 100 * dc,
-                 100 * dt, ok ? "" : " MISS");
+                 r.scene, r.set, r.res, njit > 0 ? " (-pj mean)" : "", 100 * d[0], 100 * d[1],
+                 100 * d[2], ok ? "" : " MISS");
         if (!ok) {
             FAILF("%s set %c at %d: rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
-                  r.scene, r.set, r.res, 100 * dr, 100 * dc, 100 * dt);
+                  r.scene, r.set, r.res, 100 * d[0], 100 * d[1], 100 * d[2]);
         }
         if (njit == 0)
             check_kinds(t, &r, kind);

@@ -45,17 +45,10 @@ typedef struct Cli {
 static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
 {
     const char *a = argv[*i];
-    if (!strcmp(a, "--json")) {
-        c->json = 1;
-    } else if (!strcmp(a, "-q")) {
-        rc_set_warnings(0);
-    } else if (!strcmp(a, "-s")) {
-        int v;
-        if (rc_int_option("-s", *i + 1 < argc ? argv[*i + 1] : NULL, 0, 2147483647, &v, err) < 0)
-            return -1;
-        c->o.seed = (uint64_t)v;
-        ++*i;
-    } else if (!strcmp(a, "-o") || !strcmp(a, "--cost-image")) {
+    int k = trc_common_option(argc, argv, i, &c->json, &c->o.seed, err);
+    if (k != 0)
+        return k;
+    if (!strcmp(a, "-o") || !strcmp(a, "--cost-image")) {
         if (*i + 1 >= argc)
             return rc_fail(err, NULL, 0, "%s needs a file name", a);
         *(!strcmp(a, "-o") ? &c->out : &c->costimg) = argv[++*i];
@@ -65,55 +58,28 @@ static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
     return 1;
 }
 
+static int own_cb(void *ctx, int argc, char **argv, int *i, RcErr *err)
+{
+    return own_option(ctx, argc, argv, i, err);
+}
+
 static int parse(Cli *c, int argc, char **argv, RcErr *err)
 {
     memset(c, 0, sizeof *c);
-    trc_ropts_default(&c->o, TRC_RPICT);
-    for (int i = 1; i < argc; i++) {
-        int k;
-        if (argv[i][0] != '-' || !argv[i][1]) {
-            if (c->scene)
-                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", c->scene, argv[i]);
-            c->scene = argv[i];
-            continue;
-        }
-        if ((k = own_option(c, argc, argv, &i, err)) < 0)
-            return -1;
-        if (k > 0)
-            continue;
-        if ((k = trc_ropts_option(&c->o, argc - i, argv + i, err)) < 0)
-            return -1;
-        if (k == 0)
-            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
-        i += k - 1;
-    }
-    if (!c->scene)
-        return rc_fail(err, NULL, 0, "no scene given (try -h)");
+    if (trc_render_words(&c->o, NULL, &c->scene, argc, argv, own_cb, c, err) < 0)
+        return -1;
     if (c->out && !trc_image_type_known(c->out))
         return rc_fail(err, c->out, 0, "unknown image type (use .hdr, .pic, .unf, .ppm or .png)");
     return trc_ropts_finish(&c->o, err);
 }
 
-static double per(int64_t a, int64_t n) { return n ? (double)a / (double)n : 0.0; }
-
 static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r, const TrcCostScale *cs)
 {
-    TrcKindCount all, st;
-    trc_counts_total(&r->cnt, &all);
-    trc_counts_total(&r->startup, &st);
     fprintf(fp, "{\"scene\": ");
     rc_json_fquote(fp, c->scene);
     fprintf(fp, ", \"renderer\": \"rpict\", \"xres\": %d, \"yres\": %d, \"seed\": %llu, "
-            "\"sources\": %d,\n \"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, "
-            "\"tests\": %lld, \"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f,\n"
-            " \"startup_rays\": %lld, \"pixel_samples\": %lld, \"ambient_records\": %lld, "
-            "\"ambient_lookups\": %lld, \"seconds\": %.6f, \"cpu_seconds\": %.6f,\n ",
-            c->o.xres, c->o.yres, (unsigned long long)c->o.seed, r->nsources,
-            (long long)all.rays, (long long)all.cells, (long long)all.fullcells,
-            (long long)all.tests, per(all.cells, all.rays), per(all.tests, all.rays),
-            (long long)st.rays, (long long)r->samples, (long long)r->amb_records,
-            (long long)r->amb_lookups, r->wall, r->cpu);
-    trc_counts_json_by_kind(fp, &r->cnt);
+            "\"sources\": %d", c->o.xres, c->o.yres, (unsigned long long)c->o.seed, r->nsources);
+    trc_result_json(fp, r, "pixel_samples");
     if (cs) {
         RcBuf b = { 0 };
         trc_cost_scale_json(&b, cs);
@@ -125,17 +91,9 @@ static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r, const TrcC
 
 static void report_text(FILE *fp, const Cli *c, const TrcRPResult *r)
 {
-    TrcKindCount all, st;
-    trc_counts_total(&r->cnt, &all);
-    trc_counts_total(&r->startup, &st);
     fprintf(fp, "raycost trace: %s as rpict renders it, %d x %d pixels, %d light source%s\n",
             c->scene, c->o.xres, c->o.yres, r->nsources, r->nsources == 1 ? "" : "s");
-    trc_counts_text_table(fp, &r->cnt);
-    fprintf(fp, "  %lld start-up rays (shadow caches, virtual-source pretest), "
-            "%lld pixel samples\n", (long long)st.rays, (long long)r->samples);
-    fprintf(fp, "  ambient cache: %lld records made, %lld lookups\n",
-            (long long)r->amb_records, (long long)r->amb_lookups);
-    fprintf(fp, "  %.3f s wall, %.3f s cpu\n", r->wall, r->cpu);
+    trc_result_text(fp, r, "pixel samples");
 }
 
 static int run(const Cli *c, int argc, char **argv, RcErr *err)
@@ -193,25 +151,19 @@ int cmd_trace_main(int argc, char **argv)
 {
     Cli c;
     RcErr err = { 0 };
-    char buf[2048];
     for (int i = 1; i < argc; i++)
         if (!strcmp(argv[i], "--mini"))
             return trc_mini_main(argc, argv);
         else if (!strcmp(argv[i], "--rtrace"))
             return trc_rtrace_main(argc, argv);     /* cli_rtrace.c */
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
-            fputs(usage_text, stdout);
-            return 0;
-        }
+    if (trc_usage_shown(argc, argv, usage_text))
+        return 0;
     if (trc_mpi_render) {       /* rpict's policy is sequential: nothing to share out */
         fprintf(stderr, "raycost trace: the MPI build renders with the mini tracer only "
                 "(add --mini)\n");
         return 1;
     }
-    if (parse(&c, argc, argv, &err) < 0 || run(&c, argc, argv, &err) < 0) {
-        fprintf(stderr, "raycost trace: %s\n", rc_err_text(&err, buf, sizeof buf));
-        return 1;
-    }
+    if (parse(&c, argc, argv, &err) < 0 || run(&c, argc, argv, &err) < 0)
+        return trc_command_failed("raycost trace", &err);
     return 0;
 }

@@ -488,4 +488,28 @@ int trc_rtrace_args(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, ch
 /* `raycost trace --rtrace ...` (cli_rtrace.c). */
 int    trc_rtrace_main(int argc, char **argv);
 
+/* ---- what the renderers' commands share on their command lines (cmdline.c) */
+
+/* The usage printed on stdout when the command line asks for it (--help,
+** or -h as the last word: elsewhere -h is an rtrace option); 1 if it did. */
+int trc_usage_shown(int argc, char **argv, const char *usage);
+/* raycost's own options at argv[*i] that these commands share: --json
+** (sets *json), -q (no warnings), -s N (the seed; moves *i past N).
+** 1 taken, 0 not one of them, -1 bad (err). */
+int trc_common_option(int argc, char **argv, int *i, int *json, uint64_t *seed, RcErr *err);
+/* A renderer's command line, not yet finished: its defaults (rt NULL:
+** rpict's, else rtrace's), one scene, each option tried as the command's
+** own first (own), then as the renderer's.  0, or -1 with err. */
+int trc_render_words(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, char **argv,
+                     TrcOwnOptFn own, void *ctx, RcErr *err);
+/* "cmd: file:line: message" on stderr; returns the exit status, 1. */
+int trc_command_failed(const char *cmd, const RcErr *err);
+/* A render's counts as the commands report them (countsout.c).  JSON:
+** the members after the command's own, from ",\n \"rays\": ..." to the
+** by_kind object (no newline after), the samples under samples_key.
+** Text: the table by kind, the start-up rays (and the samples, when
+** samples_name is not NULL), the ambient cache and the time. */
+void trc_result_json(FILE *fp, const TrcRPResult *r, const char *samples_key);
+void trc_result_text(FILE *fp, const TrcRPResult *r, const char *samples_name);
+
 #endif
