@@ -76,6 +76,21 @@ def main():
     write(out, runs, counts, key, fit)
 
 
+def by_group(runs, fit, key):
+    """The CPU errors' median by scene and by option set: where they go."""
+    groups = {}
+    for r, p in zip(runs, fit["runs"]):
+        dt = p["predicted_seconds"] / float(r["cpu_s"]) - 1
+        groups.setdefault(("scene", r["source"] + " " + r["scene"]), []).append(dt)
+        groups.setdefault(("set", r["set"]), []).append(dt)
+    text = "| by | group | runs | median CPU error | within 25 % |\n|---|---|---|---|---|\n"
+    for (by, name), v in sorted(groups.items()):
+        v.sort()
+        text += "| %s | %s | %d | %+.1f %% | %d |\n" % (by, name, len(v), 100 * v[len(v) // 2],
+                                                      sum(1 for x in v if abs(x) <= 0.25))
+    return text + "\n"
+
+
 def write(out, runs, counts, key, fit):
     rows, nr, nt, errs, big = [], 0, 0, [], []
     for r, p in zip(runs, fit["runs"]):
@@ -111,11 +126,17 @@ def write(out, runs, counts, key, fit):
         f.write("Rays within 15 %%: %d of %d; CPU seconds within 25 %%: %d of %d; median CPU "
                 "error %.1f %%. Fit on all runs: CPU s = %.3g + %.3g/primary + %.3g/shadow + "
                 "%.3g/diffuse + %.3g/other ray + %.3g/cell + %.3g/test + %.3g/record + "
-                "%.3g/potential + %.3g/scene word + %.3g/pixel sample + %.3g/lookup.\n\n"
+                "%.3g/potential + %.3g/scene word + %.3g/pixel sample + %.3g/lookup + "
+                "%.3g/instance entered.\n\n"
                 % (nr, len(rows), nt, len(rows), 100 * med, fit["c0"], fit["c_primary"],
                    fit["c_shadow"], fit["c_diffuse"], fit["c_other"], fit["c_cell"], fit["c_test"],
                    fit["c_record"], fit["c_potential"], fit.get("c_word", 0),
-                   fit.get("c_input", 0), fit.get("c_lookup", 0)))
+                   fit.get("c_input", 0), fit.get("c_lookup", 0), fit.get("c_instance", 0)))
+        f.write("rpict's CPU seconds are the least of every timing of the run on record: the "
+                "first (test/data/ref/rpict-runs.tsv) and the later ones of "
+                "test/data/ref/rpict-retime.tsv (test/ref/retime.py), made because timings "
+                "beside other jobs ran up to 1.7 times the quiet figure.\n\n")
+        f.write(by_group(runs, fit, key))
         big.sort()
         if big:
             f.write("The estimate's own time (the last two columns: seconds, and their share of "
