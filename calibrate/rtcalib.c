@@ -29,11 +29,18 @@
 #define VIEW       48
 #define VIEW_QUICK 32
 
-/* Option sets and the input each is run on; --quick runs the first of each. */
+/* Option sets and the input each is run on; --quick runs the first of each.
+** The fourth has Honeybee's direct settings (-dt .5 -dc .25 -ds .5): many
+** source samples, few of them tested with a shadow ray.  In the other sets
+** the two come in about one ratio, so the fit could not tell their costs
+** apart, and left the source samples of the fixture office's Honeybee-like
+** job (52.9 M samples, 2.3 M shadow rays; 60 % of its time in direct()
+** apart from the shadow rays' walks) priced at a tenth of their cost. */
 static const struct { const char *opts, *input; int quick; } option_sets[] = {
     { "-I -ab 0", "grid", 1 },
     { "-I -ab 1", "grid", 1 },
     { "-I -ab 2 -ad 256 -as 64", "grid", 0 },
+    { "-I -ab 1 -dt 0.5 -dc 0.25 -ds 0.5", "grid", 0 },
     { "-ab 0", "view", 1 },
     { "-ab 1 -ad 256 -as 64", "view", 0 },
 };

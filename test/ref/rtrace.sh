@@ -17,12 +17,13 @@
 #         status (done or skipped), user_s, sys_s, cpu_s, wall_s, command.
 #         A case whose counting run took more than CPU_MAX (default 120)
 #         seconds is skipped and listed as such; runs under 2 s are run
-#         three times and the least CPU kept;
+#         three times, longer ones LONG_TRIES (default 2), the least CPU kept;
 # models: `raycost calibrate --rtrace` with the stock rtrace on the built-in
 #         models (their sensor grids and view rays, written by `raycost
 #         calibrate --rtrace rtrace --inputs DIR`), under nice -n 19, into
 #         test/data/ref/rtrace-cpu-models.tsv: model, options, input,
-#         input_rays, cpu_s, command.
+#         input_rays, cpu_s, command; MODEL_PASSES (default 2) calibrations,
+#         each run's least CPU kept.
 # Run from the top of the worktree; FIXTURES defaults to ../shared/fixtures.
 set -eu
 FIX=${FIXTURES:-../shared/fixtures}
@@ -130,7 +131,9 @@ run_cpu() {
             if [ -z "$best" ] || awk -v a="$cpu" -v b="$(echo "$best" | cut -f3)" 'BEGIN { exit !(a < b) }'; then
                 best=$t
             fi
-            awk -v a="$cpu" 'BEGIN { exit !(a >= 2) }' && break
+            # runs of 2 s and more: LONG_TRIES of them (the least kept): one run
+            # on a shared machine read up to 25 % high (terrain I2 6.6 s, then 4.8 s)
+            awk -v a="$cpu" -v t="$try" -v n="${LONG_TRIES:-2}" 'BEGIN { exit !(a >= 2 && t >= n) }' && break
         done
         printf '%s\t%s\t%s\t%s\tdone\t%s\t%s\n' "$name" "$s" "$opts" "$input" "$best" "$cmd" | tee -a $CPUTSV
     done
@@ -140,13 +143,26 @@ run_cpu() {
 # The built-in models' calibration runs, timed by raycost calibrate itself.
 run_models() {
     tmp=$(mktemp -d "${TMPDIR:-/tmp}/rtrace-models.XXXXXX")
-    nice -n 19 "${RAYCOST:-./raycost}" calibrate --rtrace "$RADBIN/rtrace" --json -o "$tmp/calib.json" |
-        python3 -c 'import json, sys
+    # MODEL_PASSES whole calibrations, each run's least CPU kept (as for the cpu table)
+    pass=1
+    while [ $pass -le "${MODEL_PASSES:-2}" ]; do
+        nice -n 19 "${RAYCOST:-./raycost}" calibrate --rtrace "$RADBIN/rtrace" --json \
+            -o "$tmp/calib.json" > "$tmp/pass$pass.json"
+        pass=$((pass + 1))
+    done
+    python3 -c 'import glob, json, sys
+best = {}
+for f in sorted(glob.glob(sys.argv[1] + "/pass*.json")):
+    for r in json.load(open(f))["runs"]:
+        k = (r["model"], r["options"], r["input"])
+        if k not in best:
+            best[k] = r
+        best[k]["cpu_seconds"] = min(best[k]["cpu_seconds"], r["cpu_seconds"])
 print("model\toptions\tinput\tinput_rays\tcpu_s\tcommand")
-for r in json.load(sys.stdin)["runs"]:
+for r in best.values():
     print("%s\t%s\t%s\t%d\t%.6f\trtrace -h %s %s.oct < %s.%s.pts" % (r["model"], r["options"],
           r["input"], r["input_rays"], r["cpu_seconds"], r["options"], r["model"], r["model"],
-          r["input"]))' > test/data/ref/rtrace-cpu-models.tsv
+          r["input"]))' "$tmp" > test/data/ref/rtrace-cpu-models.tsv
     rm -rf "$tmp"
 }
 
