@@ -144,6 +144,7 @@ typedef struct CalRpictPred {
                                         ** arguments (the start-up reads them) */
     double lookups;                     /* ambient cache lookups */
     double otests[TRC_NOTESTS];         /* the tests by object kind */
+    double pixels;                      /* rpict: the picture's (0: rtrace) */
 } CalRpictPred;
 
 int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err);
@@ -169,7 +170,22 @@ typedef struct CalRpictFit {
     double c_lookup;                    /* rtrace only: per ambient cache lookup */
     double c_instance;                  /* per instance or mesh entered, beyond
                                         ** its test (its ray's transform) */
+    double c_pixel;                     /* rpict: per pixel of the picture */
+    double c_record_ray;                /* rpict: per hemisphere ray of a record
+                                        ** (c_kind[2] prices diffuse rays without
+                                        ** a cache) */
 } CalRpictFit;
+
+/* The terms of the time fit, in this order: 1, rays of the four kinds,
+** cells, tests, records, potentials, scene words, pixel samples or input
+** rays, lookups, instances entered, pixels, record rays, then the tests of
+** polygons, spheres, cones, rings (counted, not fitted). */
+#define CAL_NTERMS 19
+/* A prediction's terms (x) and a fit's constants in the same order (c):
+** CPU seconds = c . x. */
+void cal_rpict_terms(const CalRpictPred *p, double x[CAL_NTERMS]);
+void cal_fit_vector(const CalRpictFit *f, double c[CAL_NTERMS]);
+void cal_fit_from_vector(CalRpictFit *f, const double c[CAL_NTERMS]);
 
 /* The kinds of c_kind, and a prediction's rays split that way. */
 extern const char *const cal_rpict_kind[4];

@@ -9,7 +9,7 @@
 #include <math.h>
 #include <string.h>
 
-#define MAXP 17        /* RCAL_NPARAM */
+#define MAXP CAL_NTERMS
 
 /* Solve the normal equations restricted to the columns in `set` (p
 ** unknowns, the others 0) by Gaussian elimination with pivoting. */

@@ -136,20 +136,7 @@ int rcal_split_words(char *s, char **w, int max)
 
 void rcal_set_counts(RcalRun *r, const CalRpictPred *p)
 {
-    r->x[0] = 1;
-    cal_rpict_kind_rays(p, r->x + 1);
-    r->x[5] = p->cells;
-    r->x[6] = p->tests;
-    r->x[7] = p->records;
-    r->x[8] = p->potentials;
-    r->x[9] = p->scene_words;
-    r->x[10] = p->samples;
-    r->x[11] = p->lookups;
-    /* instances and meshes entered first: rpict's fit takes that term only
-    ** (a test of another kind costs much like any test: docs/calibration.md) */
-    r->x[12] = p->otests[TRC_OT_INSTANCE];
-    for (int o = 0; o < TRC_OT_INSTANCE; o++)
-        r->x[13 + o] = p->otests[o];
+    cal_rpict_terms(p, r->x);
     r->rays = p->total;
     r->estimate_seconds = p->estimate_seconds;
 }
@@ -332,17 +319,7 @@ static int fit(RcalRun *runs, int n, int p, CalRpictFit *f)
     double c[RCAL_NPARAM], sum = 0;
     if (fit_without(runs, n, p, NULL, c) < 0)
         return -1;
-    f->c0 = c[0];
-    for (int k = 0; k < 4; k++)
-        f->c_kind[k] = c[1 + k];
-    f->c_cell = c[5];
-    f->c_test = c[6];
-    f->c_record = c[7];
-    f->c_potential = c[8];
-    f->c_word = c[9];
-    f->c_input = c[10];
-    f->c_lookup = c[11];
-    f->c_instance = c[12];
+    cal_fit_from_vector(f, c);
     f->nruns = n;
     for (int i = 0; i < n; i++) {
         double cl[RCAL_NPARAM];
@@ -381,7 +358,7 @@ static void json_run(const RcalRenderer *R, const RcalRun *r)
     static const char *const kind[TRC_NOTESTS] = { "instance", "polygon", "sphere", "cone",
                                                     "ring" };
     for (int o = 0; o < TRC_NOTESTS; o++)
-        printf("%s\"%s\": %.6g", o ? ", " : "", kind[o], r->x[12 + o]);
+        printf("%s\"%s\": %.6g", o ? ", " : "", kind[o], r->x[o ? 14 + o : 12]);
     printf("}}");
 }
 
@@ -408,7 +385,8 @@ static void print_json(const RcalRenderer *R, const RcalRun *r, int n, const Cal
         printf("\"c_word\": %.6g, \"c_input\": %.6g, \"c_lookup\": %.6g, ", f->c_word,
                f->c_input, f->c_lookup);
     if (R->nterms > 12)
-        printf("\"c_instance\": %.6g, ", f->c_instance);
+        printf("\"c_instance\": %.6g, \"c_pixel\": %.6g, \"c_record_ray\": %.6g, ",
+               f->c_instance, f->c_pixel, f->c_record_ray);
     printf("\"saved\": ");
     if (saved)
         rc_json_fquote(stdout, saved);
@@ -435,7 +413,8 @@ static void print_text(const RcalRenderer *R, const RcalRun *r, int n, const Cal
         printf("          + %.4g/scene word + %.4g/%s + %.4g/lookup\n", f->c_word,
                f->c_input, R->picture ? "pixel sample" : "input ray", f->c_lookup);
     if (R->nterms > 12)
-        printf("          + %.4g/instance entered\n", f->c_instance);
+        printf("          + %.4g/instance entered + %.4g/pixel + %.4g/record's hemisphere ray\n",
+               f->c_instance, f->c_pixel, f->c_record_ray);
     printf("  %-10s %-34s %9s %12s %9s %9s %7s\n", "model", "options",
            R->picture ? "size" : "input", "rays", "cpu s", "loo s", "error");
     for (int i = 0; i < n; i++) {

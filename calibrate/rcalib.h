@@ -13,7 +13,7 @@
 #include "calibrate/calibrate.h"
 
 #define RCAL_MAXRUNS  512
-#define RCAL_NPARAM   17        /* c0, rays of 4 kinds, cells, tests, records, potentials,
+#define RCAL_NPARAM   CAL_NTERMS        /* c0, rays of 4 kinds, cells, tests, records, potentials,
                                 ** scene words, input rays, ambient lookups,
                                 ** instances entered, tests of polygons,
                                 ** spheres, cones, rings */

@@ -95,7 +95,7 @@ static int line_run(char **w, int nw, RcalRun *r, RcErr *err)
 }
 
 const RcalRenderer rcal_rpict = {
-    "rpict", 1, 13, "CPU-seconds rpict [options] octree", model_runs, line_run
+    "rpict", 1, 15, "CPU-seconds rpict [options] octree", model_runs, line_run
 };
 
 int cal_rpict_main(int argc, char **argv)

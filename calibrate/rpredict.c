@@ -104,7 +104,17 @@ static int fixed_samples(const TrcScene *ts, const TrcROpts *o, double pp, CalRp
     return 0;
 }
 
+static int predict_counts(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err);
+
 int cal_rpict_predict(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err)
+{
+    if (predict_counts(ts, o, p, err) < 0)
+        return -1;
+    p->pixels = (double)o->xres * o->yres;
+    return 0;
+}
+
+static int predict_counts(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p, RcErr *err)
 {
     double t0 = rc_now(), pixels = (double)o->xres * o->yres;
     const char *env = getenv("RAYCOST_PASS_PIXELS");     /* for experiments */

@@ -89,8 +89,14 @@ int cal_renderer_load(const char *path, const char *name, CalRpictFit *f, RcErr 
     if (rc_json_number(b.s, key, &v) && v >= 0) f->c_input = v;
     snprintf(key, sizeof key, "%s_c_lookup", name);
     if (rc_json_number(b.s, key, &v) && v >= 0) f->c_lookup = v;
-    snprintf(key, sizeof key, "%s_c_instance", name);
-    if (rc_json_number(b.s, key, &v) && v >= 0) f->c_instance = v;
+    f->c_record_ray = f->c_kind[2];     /* a file from before the term: one price */
+    static const char *const extra[3] = { "instance", "pixel", "record_ray" };
+    double *xval[3] = { &f->c_instance, &f->c_pixel, &f->c_record_ray };
+    for (int k = 0; k < 3; k++) {
+        snprintf(key, sizeof key, "%s_c_%s", name, extra[k]);
+        if (rc_json_number(b.s, key, &v) && v >= 0)
+            *xval[k] = v;
+    }
     snprintf(key, sizeof key, "%s_loo_mape", name);
     if (rc_json_number(b.s, key, &v)) f->loo_mape = v;
     snprintf(key, sizeof key, "%s_runs", name);
@@ -187,8 +193,10 @@ int cal_renderer_save(const char *path, const char *name, const CalRpictFit *f, 
     for (int k = 0; k < 4; k++)
         rc_buf_printf(&out, "  \"%sc_%s\": %.9g,\n", prefix, cal_rpict_kind[k], f->c_kind[k]);
     rc_buf_printf(&out, "  \"%sc_word\": %.9g,\n  \"%sc_input\": %.9g,\n"
-                  "  \"%sc_lookup\": %.9g,\n  \"%sc_instance\": %.9g,\n", prefix, f->c_word,
-                  prefix, f->c_input, prefix, f->c_lookup, prefix, f->c_instance);
+                  "  \"%sc_lookup\": %.9g,\n  \"%sc_instance\": %.9g,\n"
+                  "  \"%sc_pixel\": %.9g,\n  \"%sc_record_ray\": %.9g,\n", prefix, f->c_word,
+                  prefix, f->c_input, prefix, f->c_lookup, prefix, f->c_instance, prefix,
+                  f->c_pixel, prefix, f->c_record_ray);
     rc_buf_printf(&out, "  \"%sc_cell\": %.9g,\n  \"%sc_test\": %.9g,\n"
                   "  \"%sc_record\": %.9g,\n  \"%sc_potential\": %.9g,\n"
                   "  \"%sloo_mape\": %.4f,\n  \"%sruns\": %d\n}\n", prefix, f->c_cell,
@@ -222,16 +230,61 @@ int cal_rpict_save(const char *path, const CalRpictFit *f, RcErr *err)
     return cal_renderer_save(path, "rpict", f, err);
 }
 
+void cal_rpict_terms(const CalRpictPred *p, double x[CAL_NTERMS])
+{
+    x[0] = 1;
+    cal_rpict_kind_rays(p, x + 1);
+    x[5] = p->cells;
+    x[6] = p->tests;
+    x[7] = p->records;
+    x[8] = p->potentials;
+    x[9] = p->scene_words;
+    x[10] = p->samples;
+    x[11] = p->lookups;
+    x[12] = p->otests[TRC_OT_INSTANCE];
+    x[13] = p->pixels;
+    x[14] = 0;
+    /* A picture's records sample their hemispheres with the cache's
+    ** gradients and super-samples: rpict's fit prices those rays apart from
+    ** diffuse rays without a cache.  (rtrace's runs without a cache are
+    ** too few to tell the two apart: its diffuse rays stay one term.) */
+    if (p->pixels > 0 && p->records > 0) {
+        x[14] = x[3];
+        x[3] = 0;
+    }
+    for (int o = 0; o < TRC_OT_INSTANCE; o++)
+        x[15 + o] = p->otests[o];
+}
+
+void cal_fit_vector(const CalRpictFit *f, double c[CAL_NTERMS])
+{
+    const double v[15] = { f->c0, f->c_kind[0], f->c_kind[1], f->c_kind[2], f->c_kind[3],
+                           f->c_cell, f->c_test, f->c_record, f->c_potential, f->c_word,
+                           f->c_input, f->c_lookup, f->c_instance, f->c_pixel,
+                           f->c_record_ray };
+    for (int k = 0; k < CAL_NTERMS; k++)
+        c[k] = k < 15 ? v[k] : 0;
+}
+
+void cal_fit_from_vector(CalRpictFit *f, const double c[CAL_NTERMS])
+{
+    double *v[15] = { &f->c0, &f->c_kind[0], &f->c_kind[1], &f->c_kind[2], &f->c_kind[3],
+                      &f->c_cell, &f->c_test, &f->c_record, &f->c_potential, &f->c_word,
+                      &f->c_input, &f->c_lookup, &f->c_instance, &f->c_pixel,
+                      &f->c_record_ray };
+    for (int k = 0; k < 15; k++)
+        *v[k] = c[k];
+}
+
 void cal_rpict_seconds(const CalRpictFit *f, const CalRpictPred *p, double *cpu, double range[2])
 {
     double e = f->loo_mape > 0.05 ? f->loo_mape : 0.05;
-    double rays[4];
-    cal_rpict_kind_rays(p, rays);
-    *cpu = f->c0 + f->c_cell * p->cells + f->c_test * p->tests + f->c_record * p->records +
-           f->c_potential * p->potentials + f->c_word * p->scene_words + f->c_input * p->samples +
-           f->c_lookup * p->lookups + f->c_instance * p->otests[TRC_OT_INSTANCE];
-    for (int k = 0; k < 4; k++)
-        *cpu += f->c_kind[k] * rays[k];
+    double x[CAL_NTERMS], c[CAL_NTERMS];
+    cal_rpict_terms(p, x);
+    cal_fit_vector(f, c);
+    *cpu = 0;
+    for (int k = 0; k < CAL_NTERMS; k++)
+        *cpu += c[k] * x[k];
     range[0] = *cpu * (1 - e);
     range[1] = *cpu * (1 + e);
 }
