@@ -117,9 +117,7 @@ static const RealOpt color_opts[] = {
     { "-av", OFF(av) }, { "-me", OFF(me) }, { "-ma", OFF(ma) },
 };
 
-/* Options that change no ray, with their value types: accepted, dropped.
-** -ai/-ae/-aI/-aE (ambient include/exclude lists) do change rays; they
-** are refused by trc_ropts_option until they are modelled. */
+/* Options that change no ray, with their value types: accepted, dropped. */
 static const struct { const char *name, *fmt; int renderer; } ignored[] = {
     { "-o", "s", TRC_RPICT }, { "-r", "s", TRC_RPICT }, { "-ro", "s", TRC_RPICT },
     { "-e", "s", -1 }, { "-f", "s", -1 }, { "-S", "i", TRC_RPICT },
@@ -222,9 +220,8 @@ int trc_ropts_option(TrcROpts *o, int argc, char **argv, RcErr *err)
         if (ignored[i].renderer < 0 || ignored[i].renderer == o->renderer)
             if ((k = takes(argc, argv, ignored[i].name, ignored[i].fmt, err)) != 0)
                 return k;
-    if (!strncmp(argv[0], "-a", 2) && strchr("ieIE", argv[0][2]) && argv[0][2] && !argv[0][3])
-        return rc_fail(err, NULL, 0, "%s: ambient include/exclude lists are not modelled "
-                       "(they change which surfaces compute indirect light)", argv[0]);
+    if ((k = trc_amblist_option(&o->amblist, argc, argv, err)) != 0)
+        return k;               /* -ai -ae -aI -aE (ambset.c) */
     if (!is_rpict(o) && argv[0][1] == 'o')      /* rtrace output spec: no ray */
         return 1;
     if (!is_rpict(o) && argv[0][1] == 'f' && argv[0][2] && strchr("adf", argv[0][2]))

@@ -55,11 +55,27 @@ static int leak_ray(void *ctx, const double org[3], const double dir[3], double 
     return 0;
 }
 
+/* The -ai/-ae list's verdict on r's hit, tested as rpict tests it: on
+** the modifier the hit record names (for an instance with a modifier,
+** the instance's), if the list knows it (ambnotify.c). */
+static int computes_ambient(const TrcRP *rp, const RpRay *r)
+{
+    int mode = rp->o.amblist.mode;
+    if (mode == TRC_AMB_ALL || !r->w.ro.oct)
+        return 1;
+    int32_t m = trc_oct_scene(r->w.ro.oct)->obj[r->w.ro.idx].mod;
+    return rp_amb_listed(rp, r->w.ro.oct, m) == (mode == TRC_AMB_INCLUDE);
+}
+
 void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3], int back)
 {
     AmbCtx a = { rp, r };
     if (!rp->amb)
         return;
+    if (!computes_ambient(rp, r)) {     /* -av, no lookup, no record */
+        trc_amb_constant(rp->amb, coef, r->col);
+        return;
+    }
     trc_amb_multambient_side(rp->amb, &rp->rng, coef, r->w.rop, n, back, r->rweight,
                              ambient_ray, leak_ray, &a, r->col);
 }

@@ -116,6 +116,9 @@ void rp_direct_free(TrcRP *rp);
 /* rpamb.c: ambient from one side of r's hit (Radiance's multambient);
 ** back != 0 for the far side (diffuse transmission), n then pointing there. */
 void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3], int back);
+/* ambnotify.c: is modifier mod of octree oct in rpict's -ai/-ae list
+** (listed by name, and known to the list)?  0 for RAD_VOID. */
+int  rp_amb_listed(const TrcRP *rp, const TrcOct *oct, int32_t mod);
 
 /* rpdraw.c: rpict's small-source touch-up (§3.7) for an xres x yres
 ** picture.  rp_draw_new lists the sources narrower than -ps pixels (NULL

@@ -313,6 +313,29 @@ void trc_color_from_rgbe(const unsigned char rgbe[4], float c[3]);
 ** sampling; rtrace traces the rays it is given. */
 enum { TRC_RPICT, TRC_RTRACE };
 
+/* The -ai/-ae/-aI/-aE list (ambset.c): surfaces whose modifier -- the
+** one their record names, Radiance's ro->omod -- is listed alone compute
+** indirect light (include), or are the ones that never do (exclude);
+** the others take -av.  Giving the other kind starts a new list. */
+enum { TRC_AMB_ALL, TRC_AMB_INCLUDE, TRC_AMB_EXCLUDE };
+#define TRC_AMBLIST_MAX  512            /* names, as many as Radiance's list */
+#define TRC_AMBLIST_TEXT 16384          /* bytes of names, NULs included */
+typedef struct TrcAmbList {
+    int     mode;                       /* TRC_AMB_* */
+    int     n;                          /* names held */
+    int32_t used;                       /* bytes of text used */
+    int32_t sorted[TRC_AMBLIST_MAX];    /* offsets into text, in strcmp order */
+    char    text[TRC_AMBLIST_TEXT];
+} TrcAmbList;
+
+/* -ai NAME, -ae NAME, -aI FILE, -aE FILE at argv[0] (a file's names are
+** separated by white space, found as rpict finds it: as given when it
+** starts with '/' or '.', else along RAYPATH).  Returns the words
+** consumed, 0 if argv[0] is none of them, -1 with err. */
+int trc_amblist_option(TrcAmbList *l, int argc, char **argv, RcErr *err);
+/* Is name in l's list? */
+int trc_amblist_has(const TrcAmbList *l, const char *name);
+
 /* Every rpict/rtrace option that changes which rays are traced, with the
 ** renderer's default (spec rpict.md §2.3, §11.1).  Options that change no
 ** ray are accepted by trc_ropts_option() and dropped. */
@@ -337,6 +360,7 @@ typedef struct TrcROpts {
     int     bv;                     /* -bv back faces visible */
     double  me[3], ma[3], mg, ms;   /* -me -ma -mg -ms */
     char    af[1024];               /* -af ambient file, "" = none */
+    TrcAmbList amblist;             /* -ai -ae -aI -aE */
     int     zbuf;                   /* -z given: depth joins the -pt test */
     int     nthreads;               /* -t (rtrace -n); rays do not depend on it */
     uint64_t seed;                  /* our random seed (raycost's -s) */
