@@ -9,6 +9,8 @@
 ** renders without the lists; most list rows trace far fewer rays than
 ** their base in rpict, so a policy that dropped the lists would fail.
 **
+** The same for rtrace on a sensor grid (rtrace-counts-ambset.tsv).
+**
 ** inst-ae-fabric is the odd one: chair.oct's fabric repeats the main
 ** scene's definition, so rpict's list never hears of it and -ae fabric
 ** excludes nothing (and -ai fabric includes nothing).
@@ -201,6 +203,63 @@ TEST(ambset_rpict_counts)
     }
     if (ran == 0 && n > 0)
         tst_skip(t, "fixture octrees not found (octrees/*.oct)");
+}
+
+/* ---- rtrace ------------------------------------------------------------- */
+
+#define RTTABLE "test/data/ref/rtrace-counts-ambset.tsv"
+
+/* rtrace-counts-ambset.tsv (test/ref/rtrace-ambset.sh): cmds' sensor grid
+** at -I -ab 2, where the lists decide where the first bounce's samples
+** compute the second.  Ours through the command, rays +-10 %, cells and
+** tests per ray +-5 %; every list row stands over 20 % from the base. */
+TEST(ambset_rtrace_counts)
+{
+    char *text = tst_slurp(RTTABLE, NULL), *save = NULL, *line;
+    const char *oct = tst_fixture("octrees/cmds.oct");
+    double base = 0;
+    int rows = 0;
+    if (!text) {
+        FAILF("%s unreadable", RTTABLE);
+        return;
+    }
+    for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        char name[32], scene[32], opts[256], input[32], cmd[3000], *out = NULL;
+        double calls, cells, full, tests, rays = 0, oc = 0, ot = 0;
+        if (!strncmp(line, "case\t", 5))
+            continue;
+        if (sscanf(line, "%31[^\t]\t%31[^\t]\t%255[^\t]\t%31[^\t]\t%lf\t%lf\t%lf\t%lf",
+                   name, scene, opts, input, &calls, &cells, &full, &tests) != 8 || calls <= 0) {
+            FAILF("%s: bad line: %.60s", RTTABLE, line);
+            continue;
+        }
+        rows++;
+        if (!strcmp(name, "base"))
+            base = calls;
+        else if (base > 0 && fabs(pct(calls, base)) < 20)
+            FAILF("%s: rtrace's %s is within 20 %% of its base: a test that cannot fail", RTTABLE, name);
+        if (!oct)
+            continue;
+        snprintf(cmd, sizeof cmd, "'%s' trace --rtrace --json -q %s --points test/data/rtrace/%s.%s '%s'",
+                 tst_raycost(), opts, scene, input, oct);
+        if (tst_run(cmd, &out, NULL, NULL) != 0 || !out || !rc_json_number(out, "rays", &rays) ||
+            !rc_json_number(out, "cells", &oc) || !rc_json_number(out, "tests", &ot) || rays <= 0) {
+            FAILF("%s: %s failed", name, cmd);
+        } else {
+            double dr = pct(rays, calls), dc = pct(oc / rays, cells / calls);
+            double dt = pct(ot / rays, tests / calls);
+            tst_note(t, "rtrace %s: rays %.0f (rtrace %.0f, %+.1f %%), cells/ray %+.1f %%, "
+                     "tests/ray %+.1f %%", name, rays, calls, dr, dc, dt);
+            if (fabs(dr) > 10 || fabs(dc) > 5 || fabs(dt) > 5)
+                FAILF("rtrace %s: rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
+                      name, dr, dc, dt);
+        }
+        free(out);
+    }
+    free(text);
+    CHECK(rows >= 4 && base > 0);
+    if (!oct)
+        tst_skip(t, "octrees/cmds.oct not found");
 }
 
 /* ---- reading the options ------------------------------------------------ */

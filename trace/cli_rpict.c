@@ -26,6 +26,7 @@ static const char usage_text[] =
 "  image  -x 512 -y 512 -pa 1   -ps 4 -pt .05 -pj .67   -z file (depth test)\n"
 "  direct -dt .05 -dc .5 -dj 0 -ds .25 -dr 1 -dp 512 -dv+\n"
 "  ambient -ab 0 -aa .2 -ar 64 -ad 512 -as 128 -av 0 0 0 -aw 0 -af file\n"
+"          -ai mod -ae mod -aI file -aE file (only / never these modifiers)\n"
 "  rays   -lr 7 -lw 1e-4 -st .15 -ss 1 -i- -u- -bv+ -me/-ma 0 0 0 -mg 0 -ms 0\n"
 "Options that change no ray (-t -e -o -r -ro -w -S -P -pR -pX -pc ...) are\n"
 "accepted and ignored.  raycost's own:\n"

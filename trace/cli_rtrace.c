@@ -22,6 +22,7 @@ static const char usage_text[] =
 "one rtrace process.  rtrace's options and defaults:\n"
 "  direct -dt .03 -dc .75 -dj 0 -ds .2 -dr 2 -dp 512 -dv+\n"
 "  ambient -ab 0 -aa .1 -ar 256 -ad 1024 -as 512 -av 0 0 0 -aw 0 -af file\n"
+"          -ai mod -ae mod -aI file -aE file (only / never these modifiers)\n"
 "  rays   -lr -10 -lw 1e-4 -st .15 -ss 1 -i- -I- -u+ -bv+ -ld- -me/-ma/-mg/-ms\n"
 "  input  -fa -ff -fd   -x N -y N (stop after N x N rays)\n"
 "  -I  irradiance at each point (no walk for the input ray: one direct and\n"
