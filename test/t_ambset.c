@@ -11,6 +11,12 @@
 **
 ** The same for rtrace on a sensor grid (rtrace-counts-ambset.tsv).
 **
+** alias-*: a scene of the reference folder whose walls name their
+** material through an alias: the list is tested on the name a surface
+** gives (the alias, or the material whose pattern it is), so -ae wall,
+** which a test on the material behind the name would make exclude the
+** walls, takes only a cube (and -ae dots, a pattern, nothing).
+**
 ** inst-ae-fabric is the odd one: chair.oct's fabric repeats the main
 ** scene's definition, so rpict's list never hears of it and -ae fabric
 ** excludes nothing (and -ai fabric includes nothing).
@@ -93,10 +99,11 @@ static int row_options(Tst *t, const Row *c, TrcROpts *o)
     return rc;
 }
 
-/* Render row c in the fixture scenes' folder (chair.oct is named from
-** there); 0 with *res and the picture's size. */
-static int render_row(Tst *t, const Row *c, const char *octpath, TrcRPResult *res,
-                      int *xres, int *yres)
+/* Render row c in folder dir (the fixture scenes', where chair.oct is
+** named from, or the reference folder for its own scene); 0 with *res and
+** the picture's size. */
+static int render_row(Tst *t, const Row *c, const char *dir, const char *octpath,
+                      TrcRPResult *res, int *xres, int *yres)
 {
     TrcROpts o;
     RcErr err;
@@ -107,11 +114,11 @@ static int render_row(Tst *t, const Row *c, const char *octpath, TrcRPResult *re
     int rc = -1;
     if (row_options(t, c, &o) < 0 || !getcwd(here, sizeof here))
         return -1;
-    if (chdir(tst_fixture_dir("scenes")) != 0) {
-        FAILF("%s: no scenes folder", c->name);
+    if (chdir(dir) != 0) {
+        FAILF("%s: no folder %s", c->name, dir);
         return -1;
     }
-    if (oct_read(&tree, octpath, 2, NULL, &err) == 0 && (ts = trc_scene_new(tree, &err)) &&
+    if ((tree = trc_load_octree(octpath, &err)) && (ts = trc_scene_new(tree, &err)) &&
         trc_rpict_render(ts, &o, &img, NULL, res, &err) == 0) {
         *xres = img.xres;
         *yres = img.yres;
@@ -184,19 +191,28 @@ TEST(ambset_rpict_counts)
             FAILF("%s: bad line: %.60s", TABLE, line);
     }
     free(text);
-    CHECK(n >= 8);
-    CHECK(telling_rows(rows, n) >= 5);
+    CHECK(n >= 13);
+    CHECK(telling_rows(rows, n) >= 6);
     for (int i = 0; i < n; i++) {
-        char rel[64], octpath[2100], here[1024];
+        char rel[64], octpath[2100], here[1024], dir[1100];
         TrcRPResult res;
         int xres = 0, yres = 0;
-        snprintf(rel, sizeof rel, "octrees/%s.oct", rows[i].scene);
-        const char *fx = tst_fixture(rel);
-        if (!fx || !getcwd(here, sizeof here))
+        if (!getcwd(here, sizeof here))
             continue;
-        snprintf(octpath, sizeof octpath, "%s%s%s", fx[0] == '/' ? "" : here,
-                 fx[0] == '/' ? "" : "/", fx);
-        if (render_row(t, &rows[i], octpath, &res, &xres, &yres) == 0) {
+        snprintf(rel, sizeof rel, "%s/%s.rad", REFDIR, rows[i].scene);
+        if (access(rel, R_OK) == 0) {       /* a scene of the reference folder */
+            snprintf(dir, sizeof dir, "%s/%s", here, REFDIR);
+            snprintf(octpath, sizeof octpath, "%s/%s", here, rel);
+        } else {
+            snprintf(rel, sizeof rel, "octrees/%s.oct", rows[i].scene);
+            const char *fx = tst_fixture(rel);      /* tst_fixture_dir reuses its buffer */
+            if (!fx)
+                continue;
+            snprintf(octpath, sizeof octpath, "%s%s%s", fx[0] == '/' ? "" : here,
+                     fx[0] == '/' ? "" : "/", fx);
+            snprintf(dir, sizeof dir, "%s", tst_fixture_dir("scenes"));
+        }
+        if (render_row(t, &rows[i], dir, octpath, &res, &xres, &yres) == 0) {
             check_row(t, &rows[i], &res, xres, yres);
             ran++;
         }
