@@ -397,3 +397,41 @@ TEST(ambset_cli)
     free(out);
     free(errs);
 }
+
+/* raycost estimate reads the lists too: rpict's inst-ai-fabric and
+** inst-ae-wall rows, predicted (a render this small is priced exactly). */
+TEST(ambset_estimate)
+{
+    char *text = tst_slurp(TABLE, NULL), *save = NULL, *line;
+    int done = 0;
+    if (!text) {
+        FAILF("%s unreadable", TABLE);
+        return;
+    }
+    if (!tst_fixture("octrees/inst.oct")) {
+        free(text);
+        tst_skip(t, "octrees/inst.oct not found");
+        return;
+    }
+    for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        Row c;
+        char cmd[2400], *out = NULL;
+        double rays = 0;
+        if (!parse_row(line, &c) || (strcmp(c.name, "inst-ai-fabric") && strcmp(c.name, "inst-ae-wall")))
+            continue;
+        snprintf(cmd, sizeof cmd, "cd '%s' && '%s' estimate --json %s ../octrees/inst.oct",
+                 tst_fixture_dir("scenes"), tst_raycost(), c.options);
+        if (tst_run(cmd, &out, NULL, NULL) != 0 || !out || !rc_json_number(out, "rays", &rays)) {
+            FAILF("%s: %s failed", c.name, cmd);
+        } else {
+            tst_note(t, "estimate %s: %.0f rays (rpict %.0f, %+.1f %%)", c.name, rays, c.calls,
+                     pct(rays, c.calls));
+            if (fabs(pct(rays, c.calls)) > 10)
+                FAILF("estimate %s: %.0f rays, rpict %.0f", c.name, rays, c.calls);
+        }
+        free(out);
+        done++;
+    }
+    free(text);
+    CHECK_EQ_INT(done, 2);
+}
