@@ -5,24 +5,23 @@
 # test can tell that the options were obeyed.  Rows:
 #
 #   inst-*    fixture inst (chairs instanced from chair.oct), its view at
-#             128x128, -ab 1: excluding the walls, including only the
-#             chairs' fabric (a material inside the instanced octree:
-#             nothing is included, see inst-ae-fabric),
-#             -ae then -ai (the second kind starts the list again, so this
-#             is -ai fabric alone), excluding the fabric (which excludes
-#             nothing: chair.oct's fabric repeats the main scene's, so
-#             rpict's list never hears of it), and -aE of a file of names
-#             (rpict-ambset-exclude.txt, found along RAYPATH: floor,
-#             fabric, black, steel) on top of -ae wall.
-#   office-*  fixture office at 64x64, -ab 1 -ad 128 -as 32 (fewer
-#             ambient samples, so that a test renders it in about a
-#             second): -ae wall and -ai fabric.
+#             128x128 -ab 1: -ae wall; -ai fabric (the chairs' material,
+#             inside the instanced octree: it includes nothing, see
+#             inst-ae-fabric); -ae fabric, which excludes nothing, since
+#             chair.oct's fabric repeats the main scene's definition and
+#             rpict's list never hears of it; -ae wall -ai fabric (the
+#             second kind starts the list again: -ai fabric alone); and
+#             -ae wall -aE rpict-ambset-exclude.txt (a file of names found
+#             along RAYPATH: floor, fabric, black, steel).
+#   office-*  fixture office at 64x64 -ab 1 -ad 128 -as 32 (fewer ambient
+#             samples, so that a test renders it in about a second):
+#             -ae wall and -ai fabric.
 #   alias-*   ambset-alias.rad (in test/data/ref, frozen by the stock
-#             oconv) at 64x64 -ab 1 -ad 128 -as 32: the list is tested on
-#             the name the surface gives, so -ae wall leaves the room's walls (wall2,
-#             an alias of wall) and takes the cube only, -ae wall2 takes
-#             the walls, -ae dotted the block, and -ae dots (the pattern
-#             of dotted, not named by any surface) nothing.
+#             oconv) at 64x64 -ab 1 -ad 128 -as 32.  The list is tested
+#             on the name a surface gives: -ae wall takes the cube only
+#             (the room's walls name wall2, an alias of wall), -ae wall2
+#             the walls, -ae dotted the block, and -ae dots (dotted's
+#             pattern, which no surface names) nothing.
 #
 # Usage: RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin RADLIB=.../rad/build/lib \
 #        test/ref/rpict-ambset.sh [fixtures] > test/data/ref/rpict-counts-ambset.tsv

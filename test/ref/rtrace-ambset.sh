@@ -6,6 +6,8 @@
 # are no surface, so the lists decide only where the first bounce's
 # samples land: "base" without a list, then -ae wall, -ai floor and
 # -ai black (little of it in sight: about the first bounce alone).
+# rtrace's default -u+ draws its samples at random, so a second run gives
+# counts a few per cent apart (base 481 327 against the table's 475 627).
 #
 # Usage: RADCBIN=.../radc/build/bin RADLIB=.../rad/build/lib \
 #        test/ref/rtrace-ambset.sh [fixtures] > test/data/ref/rtrace-counts-ambset.tsv
