@@ -127,11 +127,12 @@ def write(out, runs, counts, key, fit):
                 "error %.1f %%. Fit on all runs: CPU s = %.3g + %.3g/primary + %.3g/shadow + "
                 "%.3g/diffuse + %.3g/other ray + %.3g/cell + %.3g/test + %.3g/record + "
                 "%.3g/potential + %.3g/scene word + %.3g/pixel sample + %.3g/lookup + "
-                "%.3g/instance entered.\n\n"
+                "%.3g/instance entered + %.3g/pixel + %.3g/record's hemisphere ray.\n\n"
                 % (nr, len(rows), nt, len(rows), 100 * med, fit["c0"], fit["c_primary"],
                    fit["c_shadow"], fit["c_diffuse"], fit["c_other"], fit["c_cell"], fit["c_test"],
                    fit["c_record"], fit["c_potential"], fit.get("c_word", 0),
-                   fit.get("c_input", 0), fit.get("c_lookup", 0), fit.get("c_instance", 0)))
+                   fit.get("c_input", 0), fit.get("c_lookup", 0), fit.get("c_instance", 0),
+                   fit.get("c_pixel", 0), fit.get("c_record_ray", 0)))
         f.write("rpict's CPU seconds are the least of every timing of the run on record: the "
                 "first (test/data/ref/rpict-runs.tsv) and the later ones of "
                 "test/data/ref/rpict-retime.tsv (test/ref/retime.py), made because timings "
