@@ -21,8 +21,7 @@
 ** scene's definition, so rpict's list never hears of it and -ae fabric
 ** excludes nothing (and -ai fabric includes nothing).
 */
-#include "test/tst.h"
-#include "trace/trace.h"
+#include "test/tst_rprow.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -33,27 +32,6 @@
 #define REFDIR  "test/data/ref"
 #define MAXWORD 64
 #define MAXROWS 32
-
-typedef struct Row {
-    char   name[32], scene[32];
-    double calls, cells, tests, kind[6];    /* primary shadow ambient specular trans other */
-    int    xres, yres;
-    char   options[512];
-} Row;
-
-static int parse_row(const char *line, Row *c)
-{
-    double fullcells;
-    int n = 0;
-    memset(c, 0, sizeof *c);
-    if (sscanf(line, "%31[^\t]\t%31[^\t]\t%lf\t%lf\t%lf\t%lf\t%lf\t%lf\t%lf\t%lf\t%lf\t%lf\t%d\t%d\t%n",
-               c->name, c->scene, &c->calls, &c->cells, &fullcells, &c->tests, &c->kind[0],
-               &c->kind[1], &c->kind[2], &c->kind[3], &c->kind[4], &c->kind[5], &c->xres,
-               &c->yres, &n) != 14 || n <= 0)
-        return 0;
-    snprintf(c->options, sizeof c->options, "%s", line + n);
-    return c->options[0] != '\0' && c->calls > 0;
-}
 
 /* Options in words into o (rpict's defaults first); 0, or -1 with err. */
 static int parse_words(TrcROpts *o, int renderer, int nw, char **w, RcErr *err)
@@ -72,7 +50,7 @@ static int parse_words(TrcROpts *o, int renderer, int nw, char **w, RcErr *err)
 
 /* Row c's options, read with RAYPATH = ".:<the reference folder>" as the
 ** script ran rpict (the -aE file is found there). */
-static int row_options(Tst *t, const Row *c, TrcROpts *o)
+static int row_options(Tst *t, const TstRpRow *c, TrcROpts *o)
 {
     char buf[sizeof c->options], *w[MAXWORD], *save = NULL, here[1024], rp[1100];
     const char *old = getenv("RAYPATH");
@@ -99,73 +77,11 @@ static int row_options(Tst *t, const Row *c, TrcROpts *o)
     return rc;
 }
 
-/* Render row c in folder dir (the fixture scenes', where chair.oct is
-** named from, or the reference folder for its own scene); 0 with *res and
-** the picture's size. */
-static int render_row(Tst *t, const Row *c, const char *dir, const char *octpath,
-                      TrcRPResult *res, int *xres, int *yres)
-{
-    TrcROpts o;
-    RcErr err;
-    OctTree *tree = NULL;
-    TrcScene *ts = NULL;
-    TrcImage img;
-    char here[1024];
-    int rc = -1;
-    if (row_options(t, c, &o) < 0 || !getcwd(here, sizeof here))
-        return -1;
-    if (chdir(dir) != 0) {
-        FAILF("%s: no folder %s", c->name, dir);
-        return -1;
-    }
-    if ((tree = trc_load_octree(octpath, &err)) && (ts = trc_scene_new(tree, &err)) &&
-        trc_rpict_render(ts, &o, &img, NULL, res, &err) == 0) {
-        *xres = img.xres;
-        *yres = img.yres;
-        trc_image_free(&img);
-        rc = 0;
-    } else {
-        FAILF("%s: %s", c->name, err.msg);
-    }
-    trc_scene_free(ts);
-    oct_free(tree);
-    if (chdir(here) != 0)
-        FAILF("cannot return to %s", here);
-    return rc;
-}
-
 static double pct(double ours, double theirs) { return 100 * (ours / theirs - 1); }
-
-static void check_row(Tst *t, const Row *c, const TrcRPResult *res, int xres, int yres)
-{
-    static const char *const names[TRC_NKINDS] = { "primary", "shadow", "ambient",
-                                                   "specular", "trans" };
-    double rays = 0, cells = 0, tests = 0;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        rays += (double)res->cnt.k[k].rays;
-        cells += (double)res->cnt.k[k].cells;
-        tests += (double)res->cnt.k[k].tests;
-    }
-    CHECK_EQ_INT(xres, c->xres);
-    CHECK_EQ_INT(yres, c->yres);
-    double dr = pct(rays, c->calls);
-    double dc = pct(cells / rays, c->cells / c->calls), dt = pct(tests / rays, c->tests / c->calls);
-    tst_note(t, "%s: rays %.0f (rpict %.0f, %+.1f %%), cells/ray %+.1f %%, tests/ray %+.1f %%",
-             c->name, rays, c->calls, dr, dc, dt);
-    if (fabs(dr) > 10 || fabs(dc) > 5 || fabs(dt) > 5)
-        FAILF("%s: rays %+.1f %% (%.0f, rpict %.0f), cells/ray %+.1f %%, tests/ray %+.1f %%",
-              c->name, dr, rays, c->calls, dc, dt);
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        double ours = (double)res->cnt.k[k].rays, want = c->kind[k];
-        if (want >= 0.05 * c->calls && fabs(pct(ours, want)) > 10)
-            FAILF("%s: %s walks %+.1f %% (%.0f, rpict %.0f)", c->name, names[k],
-                  pct(ours, want), ours, want);
-    }
-}
 
 /* The rows whose rpict counts stand far (over 30 %) from their scene's
 ** base row: the ones a policy ignoring the lists would fail. */
-static int telling_rows(const Row *rows, int n)
+static int telling_rows(const TstRpRow *rows, int n)
 {
     int telling = 0;
     for (int i = 0; i < n; i++)
@@ -180,14 +96,14 @@ static int telling_rows(const Row *rows, int n)
 TEST(ambset_rpict_counts)
 {
     char *text = tst_slurp(TABLE, NULL), *save = NULL, *line;
-    static Row rows[MAXROWS];
+    static TstRpRow rows[MAXROWS];
     int ran = 0, n = 0;
     if (!text) {
         FAILF("%s unreadable", TABLE);
         return;
     }
     for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
-        if (strncmp(line, "name\t", 5) && n < MAXROWS && !parse_row(line, &rows[n++]))
+        if (strncmp(line, "name\t", 5) && n < MAXROWS && !tst_rprow_parse(line, &rows[n++]))
             FAILF("%s: bad line: %.60s", TABLE, line);
     }
     free(text);
@@ -212,8 +128,10 @@ TEST(ambset_rpict_counts)
                      fx[0] == '/' ? "" : "/", fx);
             snprintf(dir, sizeof dir, "%s", tst_fixture_dir("scenes"));
         }
-        if (render_row(t, &rows[i], dir, octpath, &res, &xres, &yres) == 0) {
-            check_row(t, &rows[i], &res, xres, yres);
+        TrcROpts o;
+        if (row_options(t, &rows[i], &o) == 0 &&
+            tst_rprow_render(t, &rows[i], &o, dir, octpath, &res, &xres, &yres) == 0) {
+            tst_rprow_check(t, &rows[i], &res, xres, yres);
             ran++;
         }
     }
@@ -414,10 +332,10 @@ TEST(ambset_estimate)
         return;
     }
     for (line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
-        Row c;
+        TstRpRow c;
         char cmd[2400], *out = NULL;
         double rays = 0;
-        if (!parse_row(line, &c) || (strcmp(c.name, "inst-ai-fabric") && strcmp(c.name, "inst-ae-wall")))
+        if (!tst_rprow_parse(line, &c) || (strcmp(c.name, "inst-ai-fabric") && strcmp(c.name, "inst-ae-wall")))
             continue;
         snprintf(cmd, sizeof cmd, "cd '%s' && '%s' estimate --json %s ../octrees/inst.oct",
                  tst_fixture_dir("scenes"), tst_raycost(), c.options);
