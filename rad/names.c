@@ -103,8 +103,7 @@ int32_t rad_lookup_before(const RadScene *sc, const char *name, int32_t before)
     return k >= 0 ? k : RAD_VOID;
 }
 
-/* Does string i of an object of this type name a modifier? */
-static int names_modifier(int type, int i, int nsargs)
+int rad_string_names_modifier(int type, int i, int nsargs)
 {
     switch (type) {
     case RAD_ALIAS: case RAD_ILLUM: case RAD_MIRROR:
@@ -118,7 +117,7 @@ static int names_modifier(int type, int i, int nsargs)
     }
 }
 
-static int reals_match(double a, double b)
+int rad_reals_match(double a, double b)
 {
     if (b == 0.0)
         return fabs(a) <= 1e-6;
@@ -140,10 +139,10 @@ static int equivalent(const RadScene *sc, int32_t a, int32_t b, int depth, long 
         if (oa->type != ob->type || oa->nsargs != ob->nsargs || oa->nfargs != ob->nfargs)
             return 0;
         for (i = 0; i < oa->nfargs; i++)
-            if (!reals_match(oa->fargs[i], ob->fargs[i]))
+            if (!rad_reals_match(oa->fargs[i], ob->fargs[i]))
                 return 0;
         for (i = 0; i < oa->nsargs; i++) {
-            if (!names_modifier(oa->type, i, oa->nsargs)) {
+            if (!rad_string_names_modifier(oa->type, i, oa->nsargs)) {
                 if (strcmp(oa->sargs[i], ob->sargs[i]) != 0)
                     return 0;
             } else if (depth >= EQUIV_MAX_DEPTH

@@ -109,6 +109,11 @@ int32_t rad_add_object(RadScene *sc, int type, int32_t mod, const char *id,
 int32_t rad_lookup(const RadScene *sc, const char *name);
 /* The latest modifier definition of `name` with index < before (spec §6.1.1). */
 int32_t rad_lookup_before(const RadScene *sc, const char *name, int32_t before);
+/* The parts of the equivalence rule of spec §1.5 (names.c): does string
+** argument i of an object of this type (with nsargs strings) name a
+** modifier; do two real arguments match (to 1e-6, relative). */
+int rad_string_names_modifier(int type, int i, int nsargs);
+int rad_reals_match(double a, double b);
 
 /* The material of an object (spec §6.1.1), RAD_VOID if none. */
 int32_t rad_material(const RadScene *sc, int32_t obj);

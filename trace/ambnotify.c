@@ -23,28 +23,6 @@
 
 #define EQUIV_MAX_STEPS 1000        /* hostile chains are taken as different */
 
-static int reals_match(double a, double b)
-{
-    if (b == 0.0)
-        return fabs(a) <= 1e-6;
-    return fabs(a / b - 1.0) <= 1e-6;
-}
-
-/* Does string i of a modifier of this type name another modifier? */
-static int names_modifier(int type, int i, int nsargs)
-{
-    switch (type) {
-    case RAD_ALIAS: case RAD_ILLUM: case RAD_MIRROR:
-        return i == 0;
-    case RAD_MIXFUNC: case RAD_MIXDATA: case RAD_MIXTEXT: case RAD_MIXPICT:
-        return i < 2 && nsargs >= 2;
-    case RAD_ANTIMATTER:
-        return 1;
-    default:
-        return 0;
-    }
-}
-
 /* Object a of scene sa (the instanced copy) against b of sb (the main
 ** scene's definition): the §1.5 rule across two object lists. */
 static int same_definition(const RadScene *sa, int32_t a, const RadScene *sb, int32_t b,
@@ -59,10 +37,10 @@ static int same_definition(const RadScene *sa, int32_t a, const RadScene *sb, in
         if (oa->type != ob->type || oa->nsargs != ob->nsargs || oa->nfargs != ob->nfargs)
             return 0;
         for (int i = 0; i < oa->nfargs; i++)
-            if (!reals_match(oa->fargs[i], ob->fargs[i]))
+            if (!rad_reals_match(oa->fargs[i], ob->fargs[i]))
                 return 0;
         for (int i = 0; i < oa->nsargs; i++) {
-            if (!names_modifier(oa->type, i, oa->nsargs)) {
+            if (!rad_string_names_modifier(oa->type, i, oa->nsargs)) {
                 if (strcmp(oa->sargs[i], ob->sargs[i]))
                     return 0;
             } else if (!same_definition(sa, rad_lookup_before(sa, oa->sargs[i], a),
