@@ -83,7 +83,9 @@ def main():
     if not os.path.isdir(os.path.join(FIX, "octrees")):
         sys.exit("rtrace_study.py: ../shared/fixtures/octrees not found")
     cpu = {(c["case"], c["scene"]): c for c in table("rtrace-cpu.tsv")}
-    rows = table("rtrace-counts.tsv")
+    # the fixture scenes' rows only: a built-in model's (conference) has no
+    # fixture octree, and the fit leaves whole fixture scenes out
+    rows = [r for r in table("rtrace-counts.tsv") if os.path.exists(job(r)[1])]
     timed = [(r, cpu[(r["case"], r["scene"])]) for r in rows
              if cpu.get((r["case"], r["scene"]), {}).get("status") == "done"
              and float(cpu[(r["case"], r["scene"])]["cpu_s"]) > 0]

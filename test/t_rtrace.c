@@ -5,7 +5,11 @@
 ** (-I) or a view's rays (test/data/rtrace/), their cells and tests, and
 ** the walks by ray type.  `raycost trace --rtrace` must trace within
 ** +-10 % as many rays, with cells and tests per ray within +-5 %.  Rows
-** above BUDGET rtrace rays are left to `RTRACE_ALL=1 build/runtests rtrace`.
+** above BUDGET rtrace rays are left to `RTRACE_ALL=1 build/runtests rtrace`
+** (RTRACE_SCENE=NAME: that scene's rows only).
+** The conference rows are of the built-in model, whose octree is made here
+** (`raycost model conference`, `raycost oconv -f`: byte for byte the real
+** oconv's, test/data/ref/models.tsv; test/t_refdata.c checks the text).
 */
 #include "test/tst.h"
 #include "trace/trace.h"
@@ -68,6 +72,29 @@ static int parse_opts(Tst *t, const Row *r, TrcROpts *o, TrcRTOpts *rt)
     return 0;
 }
 
+/* Scenes of the table that are built-in models, not fixtures. */
+static int is_model(const char *scene)
+{
+    return !strcmp(scene, "conference");
+}
+
+/* The octree of a built-in model, made once in the temporary folder; NULL
+** when it could not be made. */
+static const char *model_octree(const char *scene)
+{
+    static char oct[1024];
+    static int made;
+    char cmd[4096];
+    snprintf(oct, sizeof oct, "%s/rtrace-%s.oct", tst_tmpdir(), scene);
+    if (!made) {
+        snprintf(cmd, sizeof cmd, "'%s' model %s -o '%s/rtrace-%s.rad' && '%s' oconv -f "
+                 "'%s/rtrace-%s.rad' > '%s'", tst_raycost(), scene, tst_tmpdir(), scene,
+                 tst_raycost(), tst_tmpdir(), scene, oct);
+        made = tst_run(cmd, NULL, NULL, NULL) == 0 ? 1 : -1;
+    }
+    return made > 0 ? oct : NULL;
+}
+
 /* Trace one row's input; 0 with *res filled. */
 static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
 {
@@ -85,9 +112,14 @@ static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
     snprintf(oct, sizeof oct, "octrees/%s.oct", r->scene);
     snprintf(pts, sizeof pts, "rtrace/%s.%s", r->scene, r->input);
     char fo[2048], fp_path[2048];           /* tst_fixture's buffer is reused */
-    if (!tst_fixture(oct) || !tst_fixture(pts) || parse_opts(t, r, &o, &rt) < 0)
+    const char *model = is_model(r->scene) ? model_octree(r->scene) : NULL;
+    if (is_model(r->scene) && !model) {
+        FAILF("%s %s: could not make the model's octree", r->scene, r->name);
         return -1;
-    snprintf(fo, sizeof fo, "%s", tst_fixture(oct));
+    }
+    if ((!model && !tst_fixture(oct)) || !tst_fixture(pts) || parse_opts(t, r, &o, &rt) < 0)
+        return -1;
+    snprintf(fo, sizeof fo, "%s", model ? model : tst_fixture(oct));
     snprintf(fp_path, sizeof fp_path, "%s", tst_fixture(pts));
     if (!(fp = fopen(fp_path, "r")))
         return -1;
@@ -133,18 +165,19 @@ TEST(rtrace_fixture_counts)
     static Row rows[MAXROWS];
     char tsv[2048];
     int n, ran = 0, all = getenv("RTRACE_ALL") != NULL;
+    const char *only = getenv("RTRACE_SCENE");     /* one scene's rows, by hand */
     if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture("octrees/office.oct")) {
         tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
         return;
     }
     snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
     n = read_rows(tsv, rows, MAXROWS);
-    CHECK(n >= 20);
+    CHECK(n >= 27);
     for (int i = 0; i < n; i++) {
         const Row *r = &rows[i];
         TrcRPResult res;
         double rays, cells, tests;
-        if (r->calls > BUDGET && !all)
+        if ((r->calls > BUDGET && !all) || (only && strcmp(r->scene, only)))
             continue;
         if (trace_row(t, r, &res) < 0)
             continue;
@@ -170,7 +203,7 @@ TEST(rtrace_fixture_counts)
             FAILF("%s %s (%s): rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
                   r->scene, r->name, r->opts, 100 * dr, 100 * dc, 100 * dt);
     }
-    CHECK(ran >= 12);
+    CHECK(ran >= (only ? 1 : 14));
 }
 
 /* A run of raycost trace --rtrace on chair (small, no light sources) with

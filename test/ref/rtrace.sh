@@ -1,13 +1,15 @@
 #!/bin/sh
 # rtrace.sh — reference counts for `raycost trace --rtrace`: sensor grids
-# on fixture scenes traced by a counting build of Radiance's rtrace.
+# on fixture scenes and the built-in conference model traced by a counting
+# build of Radiance's rtrace.
 #
-#   RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin test/ref/rtrace.sh [grids|counts|cpu|models|all]
+#   RADBIN=.../rad/build/bin RADCBIN=.../radc/build/bin test/ref/rtrace.sh [grids|counts|cpu|models|conference|all]
 #
 # grids:  writes test/data/rtrace/<scene>.pts (ox oy oz dx dy dz, one line a
 #         point) from fixed rules (awk only, except terrain: its ground
 #         height comes from the stock rtrace -op straight down) and
-#         test/data/rtrace/<scene>.view.pts (vwrays of views.txt's view);
+#         test/data/rtrace/<scene>.view.pts (vwrays of views.txt's view;
+#         for conference, of models.tsv's view);
 # counts: runs every case of cases() below with the counting rtrace and writes
 #         test/data/ref/rtrace-counts.tsv: case, scene, options, input, then
 #         RCOUNT's calls cells fullcells tests and calls by kind;
@@ -23,6 +25,13 @@
 #         calibrate --rtrace rtrace --inputs DIR`), under nice -n 19, into
 #         test/data/ref/rtrace-cpu-models.tsv: model, options, input,
 #         input_rays, cpu_s, command.
+# conference: the rows of the built-in conference model only (its grids,
+#         counts and cpu), leaving every other row as it is.
+# counts and cpu keep the rows already in their tables (remove a table to
+# remake it whole; SCENES="cmds terrain" limits a run to those scenes).
+# The model scenes (MODEL_SCENES) are traced in octrees made anew in
+# MODELWORK: `raycost model NAME` (RAYCOST, default ./build/raycost; its text
+# must hash as test/data/ref/models.tsv says) and the stock `oconv -f`.
 # Run from the top of the worktree; FIXTURES defaults to ../shared/fixtures.
 set -eu
 FIX=${FIXTURES:-../shared/fixtures}
@@ -31,7 +40,47 @@ FIX=${FIXTURES:-../shared/fixtures}
 export RAYPATH=".:${RADBIN%/bin}/lib"
 OUT=test/data/rtrace
 TSV=test/data/ref/rtrace-counts.tsv
+MODEL_SCENES=conference
+MWORK=${MODELWORK:-${TMPDIR:-/tmp}/rtrace-ref-models}
 what=${1:-all}
+
+is_model() {
+    case " $MODEL_SCENES " in *" $1 "*) return 0 ;; esac
+    return 1
+}
+
+# the octree a scene is traced in
+octree() {
+    if is_model "$1"; then echo "$MWORK/$1.oct"; else echo "$FIX/octrees/$1.oct"; fi
+}
+
+# column $2 of models.tsv's row for model $1
+model_ref() {
+    awk -F'\t' -v m="$1" -v c="$2" '$1 == m { print $c }' test/data/ref/models.tsv
+}
+
+# A model's scene text and its octree from the stock oconv, in MWORK, once a
+# run; both checked against models.tsv (the tables hold for that model only).
+made=" "
+make_model_octree() {
+    case $made in *" $1 "*) return 0 ;; esac
+    mkdir -p "$MWORK"
+    "${RAYCOST:-./build/raycost}" model "$1" -o "$MWORK/$1.rad"
+    sum=$(sha256sum < "$MWORK/$1.rad" | cut -d' ' -f1)
+    if [ "$sum" != "$(model_ref "$1" 2)" ]; then
+        echo "rtrace.sh: model $1: text differs from test/data/ref/models.tsv's" >&2
+        exit 1
+    fi
+    (cd "$MWORK" && "$RADBIN/oconv" -f "$1.rad" > "$1.oct")
+    sum=$(python3 -c 'import hashlib, sys
+d = open(sys.argv[1], "rb").read()
+print(hashlib.sha256(d[d.index(b"\n\n") + 2:]).hexdigest())' "$MWORK/$1.oct")
+    if [ "$sum" != "$(model_ref "$1" 3)" ]; then
+        echo "rtrace.sh: model $1: octree differs from test/data/ref/models.tsv's" >&2
+        exit 1
+    fi
+    made="$made$1 "
+}
 
 # grid X0 X1 NX Y0 Y1 NY Z: an NX x NY grid of points at height Z facing up
 grid() {
@@ -53,8 +102,27 @@ make_grids() {
         awk '{printf "%.4f %.4f %.4f 0 0 1\n", $1, $2, $3 + 0.1}' > $OUT/terrain.pts   # 2 025
     for s in office cmds balls terrain; do
         v=$(awk -v s=$s '$1 == s { $1 = ""; print }' "$FIX/views.txt")
-        "$RADBIN/vwrays" $v -x 48 -y 48 | awk '{ printf "%.6g %.6g %.6g %.6g %.6g %.6g\n", $1, $2, $3, $4, $5, $6 }' > $OUT/$s.view.pts
+        view_rays $v > $OUT/$s.view.pts
     done
+    make_conference_grids
+}
+
+view_rays() {
+    "$RADBIN/vwrays" "$@" -x 48 -y 48 | awk '{ printf "%.6g %.6g %.6g %.6g %.6g %.6g\n", $1, $2, $3, $4, $5, $6 }'
+}
+
+# The conference hall (models/conference.c at -s 1: 22.0 x 35.8 m, the stage's
+# front at y 29.8, seat rows every 0.95 m from y 25.8 south): 44 x 31 points
+# 0.75 m above the floor over the seating floor, x 0.25-21.75 every 0.5 m,
+# one row of points over each row of seats (y 0.15 + 0.95 j, over the
+# cushions and clear of the backrests, which stand 0.22-0.3 m behind) (1 364).
+make_conference_grids() {
+    awk 'BEGIN { for (j = 0; j < 31; j++) for (i = 0; i < 44; i++)
+        printf "%.4f %.4f %.4f 0 0 1\n", 0.25 + 0.5 * i, 0.15 + 0.95 * j, 0.75 }' > $OUT/conference.pts
+    head -88 $OUT/conference.pts > $OUT/conference.first88.pts   # its first two rows
+    # the view is models.tsv's word list
+    # shellcheck disable=SC2046
+    view_rays $(model_ref conference 6) > $OUT/conference.view.pts
 }
 
 HB="-ab 2 -ad 1000 -as 128 -ar 300 -aa 0.1 -lr 4 -lw 0.05 -dt 0.5 -dc 0.25 -ds 0.5 -dp 64 -dr 0 -st 0.85"
@@ -69,6 +137,10 @@ cases() {
         echo "I2|-I -ab 2 -ad 128 -as 32|pts"
         echo "hbl|-I $HBL|pts"
         echo "hbs|-I $HBL|first300.pts"     # small enough for make test
+    elif [ "$1" = conference ]; then       # 77 lamps: lighter hemispheres as office
+        echo "I2|-I -ab 2 -ad 256 -as 64|pts"
+        echo "hbl|-I $HBL|pts"
+        echo "hbs|-I $HBL|first88.pts"      # small enough for make test
     else
         echo "I2|-I -ab 2 -ad 512 -as 128|pts"
         echo "hb|-I $HB|pts"
@@ -89,14 +161,15 @@ counts() {
 run_counts() {
     [ -s $TSV ] || printf 'case\tscene\toptions\tinput\tcalls\tcells\tfullcells\ttests\tprimary\tshadow\tambient\tspecular\ttrans\tother\tcpu_seconds\n' > $TSV
     err=${TMPDIR:-/tmp}/rtrace-ref.$$
-    for s in ${SCENES:-cmds terrain balls office}; do
+    for s in ${SCENES:-cmds terrain balls office $MODEL_SCENES}; do
+        if is_model $s; then make_model_octree $s; fi
         cases $s | while IFS='|' read -r name opts input; do
             if awk -F'\t' -v n="$name" -v s="$s" '$1 == n && $2 == s { f = 1 } END { exit !f }' $TSV; then
                 continue
             fi
             # one process (no -n), one ambient cache (no -af): what raycost traces;
             # the CPU time is the counting build's, a rough guide only
-            /usr/bin/time -f '%U' -o $err.t "$RADCBIN/rtrace" -h $opts "$FIX/octrees/$s.oct" \
+            /usr/bin/time -f '%U' -o $err.t "$RADCBIN/rtrace" -h $opts "$(octree $s)" \
                 < $OUT/$s.$input > /dev/null 2> $err
             printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$name" "$s" "$opts" "$input" \
                 "$(counts '^RCOUNT calls' $err 4)" "$(counts '^RCOUNT_KIND' $err 6)" "$(cat $err.t)" | tee -a $TSV
@@ -105,14 +178,21 @@ run_counts() {
     rm -f $err $err.t
 }
 
-# The stock rtrace's CPU seconds for every row of the counts table.
+# The stock rtrace's CPU seconds for every row of the counts table (rows
+# already timed are kept, as in run_counts).
 CPUTSV=test/data/ref/rtrace-cpu.tsv
 run_cpu() {
     tmp=$(mktemp -d "${TMPDIR:-/tmp}/rtrace-cpu.XXXXXX")
     cc -O2 -std=c11 -o "$tmp/cputime" test/ref/cputime.c
-    printf 'case\tscene\toptions\tinput\tstatus\tuser_s\tsys_s\tcpu_s\twall_s\tcommand\n' > $CPUTSV
+    [ -s $CPUTSV ] || printf 'case\tscene\toptions\tinput\tstatus\tuser_s\tsys_s\tcpu_s\twall_s\tcommand\n' > $CPUTSV
     tail -n +2 $TSV | while IFS='	' read -r name s opts input calls rest; do
-        cmd="rtrace -h $opts octrees/$s.oct < rtrace/$s.$input"
+        case " ${SCENES:-$s} " in *" $s "*) ;; *) continue ;; esac
+        if awk -F'\t' -v n="$name" -v s="$s" '$1 == n && $2 == s { f = 1 } END { exit !f }' $CPUTSV; then
+            continue
+        fi
+        oct=octrees/$s.oct
+        if is_model $s; then make_model_octree $s; oct=$s.oct; fi
+        cmd="rtrace -h $opts $oct < rtrace/$s.$input"
         slow=$(awk -F'\t' -v n="$name" -v s="$s" -v max="${CPU_MAX:-120}" \
             '$1 == n && $2 == s { print ($15 > max) }' $TSV)
         if [ "$slow" = 1 ]; then
@@ -123,7 +203,7 @@ run_cpu() {
         for try in 1 2 3; do
             # opts is a word list on purpose
             # shellcheck disable=SC2086
-            nice -n 19 "$tmp/cputime" "$tmp/t" "$RADBIN/rtrace" -h $opts "$FIX/octrees/$s.oct" \
+            nice -n 19 "$tmp/cputime" "$tmp/t" "$RADBIN/rtrace" -h $opts "$(octree $s)" \
                 < $OUT/$s.$input > /dev/null
             t=$(awk '{ printf "%.6f\t%.6f\t%.6f\t%.3f", $1, $2, $1 + $2, $3 }' "$tmp/t")
             cpu=$(echo "$t" | cut -f3)
@@ -155,6 +235,7 @@ grids) make_grids ;;
 models) run_models ;;
 counts) run_counts ;;
 cpu) run_cpu ;;
+conference) make_conference_grids; SCENES=conference run_counts; SCENES=conference run_cpu ;;
 all) make_grids; run_counts; run_cpu; run_models ;;
-*) echo "usage: rtrace.sh [grids|counts|cpu|models|all]" >&2; exit 2 ;;
+*) echo "usage: rtrace.sh [grids|counts|cpu|models|conference|all]" >&2; exit 2 ;;
 esac
