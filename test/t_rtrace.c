@@ -195,8 +195,9 @@ TEST(rtrace_fixture_counts)
             ok = 0;
         }
         const char *why = known_miss(r);
-        tst_note(t, "%-8s %-3s %9.0f rays: %+6.1f %%, cells/ray %+6.1f %%, tests/ray %+6.1f %%%s%s%s",
-                 r->scene, r->name, r->calls, 100 * dr, 100 * dc, 100 * dt,
+        tst_note(t, "%-8s %-3s %9.0f rays (ours %9.0f): %+6.1f %%, cells/ray %+6.1f %%, "
+                 "tests/ray %+6.1f %%%s%s%s", r->scene, r->name, r->calls, rays, 100 * dr,
+                 100 * dc, 100 * dt,
                  ok ? "" : why ? " (known: " : " MISS", ok ? "" : why ? why : "",
                  ok || !why ? "" : ")");
         if (!ok && !why)

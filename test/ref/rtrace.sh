@@ -30,7 +30,7 @@
 # counts and cpu keep the rows already in their tables (remove a table to
 # remake it whole; SCENES="cmds terrain" limits a run to those scenes).
 # The model scenes (MODEL_SCENES) are traced in octrees made anew in
-# MODELWORK: `raycost model NAME` (RAYCOST, default ./build/raycost; its text
+# MODELWORK: `raycost model NAME` (RAYCOST, default ./raycost; its text
 # must hash as test/data/ref/models.tsv says) and the stock `oconv -f`.
 # Run from the top of the worktree; FIXTURES defaults to ../shared/fixtures.
 set -eu
@@ -65,7 +65,7 @@ made=" "
 make_model_octree() {
     case $made in *" $1 "*) return 0 ;; esac
     mkdir -p "$MWORK"
-    "${RAYCOST:-./build/raycost}" model "$1" -o "$MWORK/$1.rad"
+    "${RAYCOST:-./raycost}" model "$1" -o "$MWORK/$1.rad"
     sum=$(sha256sum < "$MWORK/$1.rad" | cut -d' ' -f1)
     if [ "$sum" != "$(model_ref "$1" 2)" ]; then
         echo "rtrace.sh: model $1: text differs from test/data/ref/models.tsv's" >&2
@@ -141,6 +141,7 @@ cases() {
         echo "I2|-I -ab 2 -ad 256 -as 64|pts"
         echo "hbl|-I $HBL|pts"
         echo "hbs|-I $HBL|first88.pts"      # small enough for make test
+        echo "hb|-I $HB|pts"                # the full set: 194 s (CPU_MAX=300 to time it)
     else
         echo "I2|-I -ab 2 -ad 512 -as 128|pts"
         echo "hb|-I $HB|pts"
