@@ -373,15 +373,22 @@ int rc_buf_read_file(RcBuf *b, const char *path, RcErr *err)
 
 /* ---- numbers ----------------------------------------------------------- */
 
-int rc_is_int_word(const char *s)
+/* Past an optional sign and one or more digits; NULL if there are none. */
+static const char *skip_int(const char *s)
 {
     if (*s == '+' || *s == '-')
         s++;
     if (!isdigit((unsigned char)*s))
-        return 0;
+        return NULL;
     while (isdigit((unsigned char)*s))
         s++;
-    return *s == '\0';
+    return s;
+}
+
+int rc_is_int_word(const char *s)
+{
+    s = skip_int(s);
+    return s && *s == '\0';
 }
 
 int rc_is_real_word(const char *s)
@@ -398,25 +405,20 @@ int rc_is_real_word(const char *s)
     }
     if (!digits)
         return 0;
-    if (*s == 'e' || *s == 'E') {
-        s++;
-        if (*s == '+' || *s == '-')
-            s++;
-        if (!isdigit((unsigned char)*s))
-            return 0;
-        while (isdigit((unsigned char)*s))
-            s++;
-    }
+    if ((*s == 'e' || *s == 'E') && !(s = skip_int(s + 1)))
+        return 0;
     return *s == '\0';
 }
 
-double rc_normalize(double v[3])
+/* v of squared length q to unit length; near 1 Radiance takes the length
+** as `shortcut` (0.5 + 0.5 q, as the caller rounds it) to save the root. */
+static double to_unit(double v[3], double q, double shortcut)
 {
-    double q = rc_dot(v, v), len, sc;
+    double len, sc;
     if (q == 0.0)
         return 0.0;
     if (q >= 1.0 - RC_FTINY && q <= 1.0 + RC_FTINY) {
-        len = 0.5 + 0.5 * q;
+        len = shortcut;
         sc = 2.0 - len;
     } else {
         len = sqrt(q);
@@ -428,10 +430,35 @@ double rc_normalize(double v[3])
     return len;
 }
 
+double rc_normalize(double v[3])
+{
+    double q = rc_dot(v, v);
+    return to_unit(v, q, 0.5 + 0.5 * q);
+}
+
+double rc_fdot(const double a[3], const double b[3])
+{
+    return fma(a[2], b[2], fma(a[0], b[0], a[1] * b[1]));
+}
+
+double rc_fnormalize(double v[3])
+{
+    double q = rc_fdot(v, v);
+    return to_unit(v, q, fma(0.5, q, 0.5));
+}
+
 double rc_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+double rc_cpu_now(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0)
+        return 0.0;
     return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 

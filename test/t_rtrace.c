@@ -12,6 +12,7 @@
 ** oconv's, test/data/ref/models.tsv; test/t_refdata.c checks the text).
 */
 #include "test/tst.h"
+#include "test/tst_counts.h"
 #include "trace/trace.h"
 
 #include <math.h>
@@ -29,22 +30,28 @@ typedef struct Row {
     double kind[6];             /* primary shadow ambient specular trans other */
 } Row;
 
-static int read_rows(const char *path, Row *rows, int max)
+/* A line of rtrace-counts.tsv: 1 when it is a row. */
+static int parse_row(const char *line, void *row)
 {
-    char *text = tst_slurp(path, NULL), *save = NULL, *line;
-    int n = 0;
-    if (!text)
+    Row *r = row;
+    return sscanf(line, "%15[^\t]\t%31[^\t]\t%255[^\t]\t%31[^\t]\t%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf",
+                  r->name, r->scene, r->opts, r->input, &r->calls, &r->cells, &r->fullcells,
+                  &r->tests, &r->kind[0], &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4],
+                  &r->kind[5]) == 14;
+}
+
+/* The rows of ref/rtrace-counts.tsv (0 if unreadable), or -1 with the
+** test skipped when it or the octree oct is not there. */
+static int fixture_rows(Tst *t, const char *oct, Row *rows)
+{
+    char tsv[2048];
+    if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture(oct)) {
+        tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
         return -1;
-    for (line = strtok_r(text, "\n", &save); line && n < max; line = strtok_r(NULL, "\n", &save)) {
-        Row *r = &rows[n];
-        if (sscanf(line, "%15[^\t]\t%31[^\t]\t%255[^\t]\t%31[^\t]\t%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf",
-                   r->name, r->scene, r->opts, r->input, &r->calls, &r->cells, &r->fullcells,
-                   &r->tests, &r->kind[0], &r->kind[1], &r->kind[2], &r->kind[3], &r->kind[4],
-                   &r->kind[5]) == 14)
-            n++;
     }
-    free(text);
-    return n;
+    snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
+    int n = tst_table_rows(tsv, rows, sizeof *rows, MAXROWS, parse_row);
+    return n < 0 ? 0 : n;
 }
 
 static int parse_opts(Tst *t, const Row *r, TrcROpts *o, TrcRTOpts *rt)
@@ -142,16 +149,6 @@ static int trace_row(Tst *t, const Row *r, TrcRPResult *res)
     return rc;
 }
 
-static void totals(const TrcCounts *c, double *rays, double *cells, double *tests)
-{
-    *rays = *cells = *tests = 0;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        *rays += (double)c->k[k].rays;
-        *cells += (double)c->k[k].cells;
-        *tests += (double)c->k[k].tests;
-    }
-}
-
 /* Rows that miss today, with why (docs/rtrace.md has the figures): none
 ** since ambient samples take the length through glass (office hbl). */
 static const char *known_miss(const Row *r)
@@ -163,46 +160,35 @@ static const char *known_miss(const Row *r)
 TEST(rtrace_fixture_counts)
 {
     static Row rows[MAXROWS];
-    char tsv[2048];
-    int n, ran = 0, all = getenv("RTRACE_ALL") != NULL;
+    int n = fixture_rows(t, "octrees/office.oct", rows), ran = 0;
+    int all = getenv("RTRACE_ALL") != NULL;
     const char *only = getenv("RTRACE_SCENE");     /* one scene's rows, by hand */
-    if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture("octrees/office.oct")) {
-        tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
+    if (n < 0)
         return;
-    }
-    snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
-    n = read_rows(tsv, rows, MAXROWS);
     CHECK(n >= 27);
     for (int i = 0; i < n; i++) {
         const Row *r = &rows[i];
         TrcRPResult res;
-        double rays, cells, tests;
+        TrcKindCount tot;
+        double d[3];
         if ((r->calls > BUDGET && !all) || (only && strcmp(r->scene, only)))
             continue;
         if (trace_row(t, r, &res) < 0)
             continue;
         ran++;
-        totals(&res.cnt, &rays, &cells, &tests);
-        double dr = 0, dc = 0, dt = 0;
-        int ok = rays == 0;                 /* rtrace traced nothing: nor may we */
-        if (r->calls > 0 && rays > 0) {
-            dr = rays / r->calls - 1;
-            dc = (cells / rays) / (r->cells / r->calls) - 1;
-            dt = (tests / rays) / (r->tests / r->calls) - 1;
-            ok = fabs(dr) <= 0.10 && fabs(dc) <= 0.05 && fabs(dt) <= 0.05;
-        } else if (r->calls > 0) {
-            dr = -1;
-            ok = 0;
-        }
+        trc_counts_total(&res.cnt, &tot);
+        int ok = tst_counts_match((double[3]){ (double)tot.rays, (double)tot.cells,
+                                               (double)tot.tests },
+                                  (double[3]){ r->calls, r->cells, r->tests }, d);
         const char *why = known_miss(r);
         tst_note(t, "%-8s %-3s %9.0f rays (ours %9.0f): %+6.1f %%, cells/ray %+6.1f %%, "
-                 "tests/ray %+6.1f %%%s%s%s", r->scene, r->name, r->calls, rays, 100 * dr,
-                 100 * dc, 100 * dt,
+                 "tests/ray %+6.1f %%%s%s%s", r->scene, r->name, r->calls, (double)tot.rays,
+                 100 * d[0], 100 * d[1], 100 * d[2],
                  ok ? "" : why ? " (known: " : " MISS", ok ? "" : why ? why : "",
                  ok || !why ? "" : ")");
         if (!ok && !why)
             FAILF("%s %s (%s): rays %+.1f %%, cells/ray %+.1f %%, tests/ray %+.1f %%",
-                  r->scene, r->name, r->opts, 100 * dr, 100 * dc, 100 * dt);
+                  r->scene, r->name, r->opts, 100 * d[0], 100 * d[1], 100 * d[2]);
     }
     CHECK(ran >= (only ? 1 : 14));
 }
@@ -228,14 +214,9 @@ static const char *write_rays(const char *name, const char *text)
 {
     static char path[4][1024];
     static int k;
-    FILE *fp;
     char *p = path[k++ & 3];
     snprintf(p, 1024, "%s/%s", tst_tmpdir(), name);
-    if (!(fp = fopen(p, "w")))
-        return NULL;
-    fputs(text, fp);
-    fclose(fp);
-    return p;
+    return tst_write_file(p, text) == 0 ? p : NULL;
 }
 
 /* The interface the checks rely on, and rtrace's input rules: a zero
@@ -350,14 +331,9 @@ static const char *estimate_known_miss(const Row *r)
 TEST(rtrace_estimate_counts)
 {
     static Row rows[MAXROWS];
-    char tsv[2048];
-    int n, ran = 0;
-    if (!tst_fixture("ref/rtrace-counts.tsv") || !tst_fixture("octrees/cmds.oct")) {
-        tst_skip(t, "ref/rtrace-counts.tsv or the fixture octrees not found");
+    int n = fixture_rows(t, "octrees/cmds.oct", rows), ran = 0;
+    if (n < 0)
         return;
-    }
-    snprintf(tsv, sizeof tsv, "%s", tst_fixture("ref/rtrace-counts.tsv"));
-    n = read_rows(tsv, rows, MAXROWS);
     for (int i = 0; i < n; i++) {
         const Row *r = &rows[i];
         char key[64], oct[64], pts[96], cmd[8192], fo[2048], *out = NULL, *p;

@@ -22,6 +22,7 @@ static const char usage_text[] =
 "one rtrace process.  rtrace's options and defaults:\n"
 "  direct -dt .03 -dc .75 -dj 0 -ds .2 -dr 2 -dp 512 -dv+\n"
 "  ambient -ab 0 -aa .1 -ar 256 -ad 1024 -as 512 -av 0 0 0 -aw 0 -af file\n"
+"          -ai mod -ae mod -aI file -aE file (only / never these modifiers)\n"
 "  rays   -lr -10 -lw 1e-4 -st .15 -ss 1 -i- -I- -u+ -bv+ -ld- -me/-ma/-mg/-ms\n"
 "  input  -fa -ff -fd   -x N -y N (stop after N x N rays)\n"
 "  -I  irradiance at each point (no walk for the input ray: one direct and\n"
@@ -42,18 +43,11 @@ typedef struct Cli {
 static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
 {
     const char *a = argv[*i];
-    if (!strcmp(a, "--json")) {
-        c->json = 1;
-    } else if (!strcmp(a, "--rtrace")) {
+    int k = trc_common_option(argc, argv, i, &c->json, &c->o.seed, err);
+    if (k != 0)
+        return k;
+    if (!strcmp(a, "--rtrace")) {
         /* the mode: already chosen */
-    } else if (!strcmp(a, "-q")) {
-        rc_set_warnings(0);
-    } else if (!strcmp(a, "-s")) {
-        int v;
-        if (rc_int_option("-s", *i + 1 < argc ? argv[*i + 1] : NULL, 0, 2147483647, &v, err) < 0)
-            return -1;
-        c->o.seed = (uint64_t)v;
-        ++*i;
     } else if (!strcmp(a, "--points")) {
         if (*i + 1 >= argc)
             return rc_fail(err, NULL, 0, "--points needs a file name");
@@ -67,30 +61,8 @@ static int own_option(Cli *c, int argc, char **argv, int *i, RcErr *err)
 int trc_rtrace_args(TrcROpts *o, TrcRTOpts *rt, const char **scene, int argc, char **argv,
                     TrcOwnOptFn own, void *ctx, RcErr *err)
 {
-    trc_ropts_default(o, TRC_RTRACE);
-    trc_rtopts_default(rt);
-    *scene = NULL;
-    for (int i = 1; i < argc; i++) {
-        int k;
-        if (argv[i][0] != '-' || !argv[i][1]) {
-            if (*scene)
-                return rc_fail(err, NULL, 0, "more than one scene ('%s', '%s')", *scene, argv[i]);
-            *scene = argv[i];
-            continue;
-        }
-        if ((k = own(ctx, argc, argv, &i, err)) < 0)
-            return -1;
-        if (k > 0)
-            continue;
-        if ((k = trc_rtrace_option(o, rt, argc - i, argv + i, err)) < 0)
-            return -1;
-        if (k == 0)
-            return rc_fail(err, NULL, 0, "unknown option %s (try -h)", argv[i]);
-        i += k - 1;
-    }
-    if (!*scene)
-        return rc_fail(err, NULL, 0, "no scene given (try -h)");
-    if (trc_rtopts_finish(rt, o, err) < 0)
+    if (trc_render_words(o, rt, scene, argc, argv, own, ctx, err) < 0 ||
+        trc_rtopts_finish(rt, o, err) < 0)
         return -1;
     return trc_ropts_finish(o, err);
 }
@@ -106,45 +78,24 @@ static int parse(Cli *c, int argc, char **argv, RcErr *err)
     return trc_rtrace_args(&c->o, &c->rt, &c->scene, argc, argv, own_cb, c, err);
 }
 
-static double per(int64_t a, int64_t n) { return n ? (double)a / (double)n : 0.0; }
-
 static void report_json(FILE *fp, const Cli *c, const TrcRPResult *r)
 {
-    TrcKindCount all, st;
-    trc_counts_total(&r->cnt, &all);
-    trc_counts_total(&r->startup, &st);
     fprintf(fp, "{\"scene\": ");
     rc_json_fquote(fp, c->scene);
-    fprintf(fp, ", \"renderer\": \"rtrace\", \"mode\": \"%s\", \"seed\": %llu, \"sources\": %d,\n"
-            " \"rays\": %lld, \"cells\": %lld, \"fullcells\": %lld, \"tests\": %lld, "
-            "\"cells_per_ray\": %.6f, \"tests_per_ray\": %.6f,\n"
-            " \"startup_rays\": %lld, \"input_rays\": %lld, \"ambient_records\": %lld, "
-            "\"ambient_lookups\": %lld, \"seconds\": %.6f, \"cpu_seconds\": %.6f,\n ",
+    fprintf(fp, ", \"renderer\": \"rtrace\", \"mode\": \"%s\", \"seed\": %llu, \"sources\": %d",
             c->rt.castonly ? "cast" : c->o.irrad_point ? "irradiance" : "radiance",
-            (unsigned long long)c->o.seed, r->nsources,
-            (long long)all.rays, (long long)all.cells, (long long)all.fullcells,
-            (long long)all.tests, per(all.cells, all.rays), per(all.tests, all.rays),
-            (long long)st.rays, (long long)r->samples, (long long)r->amb_records,
-            (long long)r->amb_lookups, r->wall, r->cpu);
-    trc_counts_json_by_kind(fp, &r->cnt);
+            (unsigned long long)c->o.seed, r->nsources);
+    trc_result_json(fp, r, "input_rays");
     fprintf(fp, "}\n");
 }
 
 static void report_text(FILE *fp, const Cli *c, const TrcRPResult *r)
 {
-    TrcKindCount all, st;
-    trc_counts_total(&r->cnt, &all);
-    trc_counts_total(&r->startup, &st);
     fprintf(fp, "raycost trace: %s as rtrace traces %lld input ray%s (%s), %d light source%s\n",
             c->scene, (long long)r->samples, r->samples == 1 ? "" : "s",
             c->rt.castonly ? "cast only" : c->o.irrad_point ? "irradiance, -I" : "radiance",
             r->nsources, r->nsources == 1 ? "" : "s");
-    trc_counts_text_table(fp, &r->cnt);
-    fprintf(fp, "  %lld start-up rays (shadow caches, virtual-source pretest)\n",
-            (long long)st.rays);
-    fprintf(fp, "  ambient cache: %lld records made, %lld lookups\n",
-            (long long)r->amb_records, (long long)r->amb_lookups);
-    fprintf(fp, "  %.3f s wall, %.3f s cpu\n", r->wall, r->cpu);
+    trc_result_text(fp, r, NULL);
 }
 
 /* rtrace's ray count limit: -x X -y Y rays, or Y when X <= 1 (0: none). */
@@ -207,15 +158,9 @@ int trc_rtrace_main(int argc, char **argv)
 {
     Cli c;
     RcErr err = { 0 };
-    char buf[2048];
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--help") || (!strcmp(argv[i], "-h") && i + 1 == argc)) {
-            fputs(usage_text, stdout);
-            return 0;
-        }
-    if (parse(&c, argc, argv, &err) < 0 || run(&c, &err) < 0) {
-        fprintf(stderr, "raycost trace: %s\n", rc_err_text(&err, buf, sizeof buf));
-        return 1;
-    }
+    if (trc_usage_shown(argc, argv, usage_text))
+        return 0;
+    if (parse(&c, argc, argv, &err) < 0 || run(&c, &err) < 0)
+        return trc_command_failed("raycost trace", &err);
     return 0;
 }

@@ -14,14 +14,6 @@
 #include "trace/pixsamp.h"
 
 #include <string.h>
-#include <time.h>
-
-static double now(clockid_t c)
-{
-    struct timespec t;
-    clock_gettime(c, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 /* The pretest's shadow rays (virtual sources, at start-up). */
 static int pretest_ray(void *ctx, int src, const double org[3], const double dir[3],
@@ -76,8 +68,7 @@ static void pixel(void *ctx, int x, int y, float col[3], float *z)
         f->cost[(size_t)(f->yres - 1 - y) * f->xres + x] += (float)rp->pixcost_acc;
 }
 
-static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
-                 RcErr *err)
+void rp_scene_init(TrcRP *rp, const TrcScene *ts, const TrcROpts *o)
 {
     const OctTree *t;
     memset(rp, 0, sizeof *rp);
@@ -89,6 +80,12 @@ static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, const TrcAmb 
     memcpy(rp->cube_org, t->org, sizeof rp->cube_org);
     rp->cube_size = t->size;
     trc_rng_seed(&rp->rng, o->seed, 0);
+}
+
+static int setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, const TrcAmb *model,
+                 RcErr *err)
+{
+    rp_scene_init(rp, ts, o);
     rp->price = model != NULL;
     rp->src = trc_rsrc_make(ts, o, err);      /* the pretest's rays need the list */
     if (!rp->src || (!rp->price && trc_rsrc_start(rp->src, o, &rp->cnt, pretest_ray, rp, err) < 0))
@@ -115,7 +112,7 @@ static int frame(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *co
                  TrcRPResult *res, const TrcAmb *model, TrcAmb **keep, RcErr *err)
 {
     TrcRP *rp = rc_alloc(sizeof *rp);
-    double w0 = now(CLOCK_MONOTONIC), c0 = now(CLOCK_PROCESS_CPUTIME_ID);
+    double w0 = rc_now(), c0 = rc_cpu_now();
     int rc = -1;
     memset(res, 0, sizeof *res);
     memset(img, 0, sizeof *img);
@@ -164,8 +161,8 @@ static int frame(const TrcScene *ts, const TrcROpts *o, TrcImage *img, float *co
 done:
     teardown(rp);
     rc_free(rp);
-    res->wall = now(CLOCK_MONOTONIC) - w0;
-    res->cpu = now(CLOCK_PROCESS_CPUTIME_ID) - c0;
+    res->wall = rc_now() - w0;
+    res->cpu = rc_cpu_now() - c0;
     if (rc < 0)
         trc_image_free(img);
     return rc;

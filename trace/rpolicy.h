@@ -116,6 +116,9 @@ void rp_direct_free(TrcRP *rp);
 /* rpamb.c: ambient from one side of r's hit (Radiance's multambient);
 ** back != 0 for the far side (diffuse transmission), n then pointing there. */
 void rp_ambient(TrcRP *rp, RpRay *r, const double coef[3], const double n[3], int back);
+/* ambnotify.c: is modifier mod of octree oct in rpict's -ai/-ae list
+** (listed by name, and known to the list)?  0 for RAD_VOID. */
+int  rp_amb_listed(const TrcRP *rp, const TrcOct *oct, int32_t mod);
 
 /* rpdraw.c: rpict's small-source touch-up (§3.7) for an xres x yres
 ** picture.  rp_draw_new lists the sources narrower than -ps pixels (NULL
@@ -133,6 +136,10 @@ void    rp_draw_free(RpDraw *d);
 ** shared by rpict's frame and rtrace's ray list (rtframe.c). */
 int  rp_setup(TrcRP *rp, const TrcScene *ts, const TrcROpts *o, RcErr *err);
 void rp_teardown(TrcRP *rp);
+/* The first part of rp_setup: rp cleared, then the scene, its octree's
+** cube, the options and the seeded random numbers; nothing traced or
+** allocated (all rtrace's cast-only mode needs). */
+void rp_scene_init(TrcRP *rp, const TrcScene *ts, const TrcROpts *o);
 
 static inline double rp_smax(const double c[3])
 { return c[0] > c[1] ? (c[0] > c[2] ? c[0] : c[2]) : (c[1] > c[2] ? c[1] : c[2]); }
