@@ -192,6 +192,9 @@ extern const char *const cal_rpict_kind[4];
 void cal_rpict_kind_rays(const CalRpictPred *p, double rays[4]);
 /* Walks c, times f, into p's rays by kind, cells and tests. */
 void cal_pred_add(CalRpictPred *p, const TrcCounts *c, double f);
+/* What every prediction (rpict's, rtrace's) ends with: the totals, the
+** start-up and the scene from the real pass r, and the time taken since t0. */
+void cal_pred_finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, double t0);
 /* 1 loaded, 0 none in the file (or no file), -1 damaged. */
 int  cal_rpict_load(const char *path, CalRpictFit *f, RcErr *err);
 /* Writes f's keys, keeping the file's other keys. */

@@ -358,6 +358,8 @@ static void json_run(const RcalRenderer *R, const RcalRun *r)
     static const char *const kind[TRC_NOTESTS] = { "instance", "polygon", "sphere", "cone",
                                                     "ring" };
     for (int o = 0; o < TRC_NOTESTS; o++)
+        /* x's order (cal_rpict_terms): instances entered at 12, the other
+        ** kinds from 15 on */
         printf("%s\"%s\": %.6g", o ? ", " : "", kind[o], r->x[o ? 14 + o : 12]);
     printf("}}");
 }

@@ -61,20 +61,6 @@ static int price(const TrcScene *ts, const TrcROpts *full, double scale, const T
     return trc_rpict_price(ts, &o, model, res, err);
 }
 
-/* What every prediction ends with: the totals, the start-up and the
-** scene from the real pass r, and the time it all took since t0. */
-static void finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, double t0)
-{
-    p->total = p->startup = 0;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        p->total += p->rays[k];
-        p->startup += (double)r->startup.k[k].rays;
-    }
-    p->nsources = r->nsources;
-    p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
-    p->estimate_seconds = rc_now() - t0;
-}
-
 /* Without a cache (-ab 0 or -aa 0) every sample costs alike at any size,
 ** and at -ps 1 the samples are known without a ray: one pass of about
 ** 1 % of the pixels is the whole prediction. */
@@ -100,7 +86,7 @@ static int fixed_samples(const TrcScene *ts, const TrcROpts *o, double pp, CalRp
     p->lookups = (double)r2.amb_lookups * f;
     p->pass_pixels[0] = (double)o2.xres * o2.yres;
     p->pass_pixels[1] = pixels;
-    finish(p, ts, &r2, t0);
+    cal_pred_finish(p, ts, &r2, t0);
     return 0;
 }
 
@@ -177,7 +163,7 @@ static int predict_counts(const TrcScene *ts, const TrcROpts *o, CalRpictPred *p
         p->pass_pixels[0] = (double)o2.xres * o2.yres;
         p->pass_pixels[1] = pixels;
     }
-    finish(p, ts, &r2, t0);
+    cal_pred_finish(p, ts, &r2, t0);
     double passrays = 0;
     for (int k = 0; k < TRC_NKINDS; k++)
         passrays += (double)(r2.cnt.k[k].rays - r2.startup.k[k].rays);

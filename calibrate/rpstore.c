@@ -55,6 +55,18 @@ void cal_pred_add(CalRpictPred *p, const TrcCounts *c, double f)
     }
 }
 
+void cal_pred_finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, double t0)
+{
+    p->total = p->startup = 0;
+    for (int k = 0; k < TRC_NKINDS; k++) {
+        p->total += p->rays[k];
+        p->startup += (double)r->startup.k[k].rays;
+    }
+    p->nsources = r->nsources;
+    p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
+    p->estimate_seconds = rc_now() - t0;
+}
+
 int cal_renderer_load(const char *path, const char *name, CalRpictFit *f, RcErr *err)
 {
     RcBuf b = { 0 };

@@ -246,18 +246,6 @@ double cal_scene_words(const RadScene *sc)
     return w;
 }
 
-static void finish(CalRpictPred *p, const TrcScene *ts, const TrcRPResult *r, long n, double t0)
-{
-    p->samples = (double)n;
-    for (int k = 0; k < TRC_NKINDS; k++) {
-        p->total += p->rays[k];
-        p->startup += (double)r->startup.k[k].rays;
-    }
-    p->nsources = r->nsources;
-    p->scene_words = cal_scene_words(trc_oct_scene(trc_scene_root(ts)));
-    p->estimate_seconds = rc_now() - t0;
-}
-
 int cal_rtrace_trace(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
                      const double *rays, long n, CalRpictPred *p, RcErr *err)
 {
@@ -272,7 +260,8 @@ int cal_rtrace_trace(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *rt,
     p->lookups = (double)r[3].amb_lookups;
     potentials(p, &r[3], 1.0, 1.0);
     p->exact = 1;
-    finish(p, ts, &r[3], n, t0);
+    p->samples = (double)n;
+    cal_pred_finish(p, ts, &r[3], t0);
     return 0;
 }
 
@@ -305,6 +294,7 @@ int cal_rtrace_predict(const TrcScene *ts, const TrcROpts *o, const TrcRTOpts *r
     potentials(p, &r[3], scale, cache);
     p->pass_pixels[0] = (double)r[1].samples;
     p->pass_pixels[1] = (double)r[3].samples;
-    finish(p, ts, &r[3], n, t0);
+    p->samples = (double)n;
+    cal_pred_finish(p, ts, &r[3], t0);
     return 0;
 }

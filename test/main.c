@@ -136,6 +136,14 @@ const char *tst_tmpdir(void)
     return tmpdir;
 }
 
+unsigned tst_xorshift(uint64_t *state, unsigned n)
+{
+    *state ^= *state << 13;
+    *state ^= *state >> 7;
+    *state ^= *state << 17;
+    return (unsigned)(*state % n);
+}
+
 char *tst_slurp(const char *path, size_t *len)
 {
     FILE *fp = fopen(path, "rb");

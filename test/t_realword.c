@@ -19,10 +19,7 @@ static uint64_t rng = 0x9e3779b97f4a7c15u;
 
 static unsigned rnd(unsigned n)
 {
-    rng ^= rng << 13;
-    rng ^= rng >> 7;
-    rng ^= rng << 17;
-    return (unsigned)(rng % n);
+    return tst_xorshift(&rng, n);
 }
 
 static void digits(char **p, int n)

@@ -41,7 +41,8 @@ static double cpu_of(Tst *t, const char *scenes, const char *cal, const char *vi
     return cpu_opts(t, scenes, cal, view, "-x 48 -y 48 -ab 0", oct);
 }
 
-/* A calibration file whose only non-zero constant is `key` = 1. */
+/* A calibration file whose only non-zero constant is `key` = 1; "old": one
+** written before c_pixel and c_record_ray, with c_diffuse = 1. */
 static int only(const char *path, const char *key)
 {
     FILE *fp = fopen(path, "w");
@@ -50,10 +51,9 @@ static int only(const char *path, const char *key)
     fprintf(fp, "{\n  \"alpha\": 1e-07,\n  \"beta\": 1e-07,\n  \"rpict_c0\": 0,\n");
     static const char *const keys[] = { "c_primary", "c_shadow", "c_diffuse", "c_other", "c_cell",
                                         "c_test", "c_record", "c_pixel", "c_record_ray" };
-    for (int k = 0; k < 9; k++)
-        if (!strcmp(keys[k], key) || strcmp(key, "old") || k < 7)
-            fprintf(fp, "  \"rpict_%s\": %d,\n", keys[k],
-                    !strcmp(keys[k], key) || (!strcmp(key, "old") && k == 2));
+    int old = !strcmp(key, "old");      /* before c_pixel, c_record_ray; c_diffuse 1 */
+    for (int k = 0; k < (old ? 7 : 9); k++)
+        fprintf(fp, "  \"rpict_%s\": %d,\n", keys[k], old ? k == 2 : !strcmp(keys[k], key));
     fprintf(fp, "  \"rpict_runs\": 1\n}\n");
     return fclose(fp);
 }

@@ -27,10 +27,7 @@ static uint64_t seed = 88172645463325252u;
 
 static unsigned rnd(unsigned n)
 {
-    seed ^= seed << 13;
-    seed ^= seed >> 7;
-    seed ^= seed << 17;
-    return (unsigned)(seed % n);
+    return tst_xorshift(&seed, n);
 }
 
 /* A random ascending set of 1-4 members below 16 (2,516 such sets). */

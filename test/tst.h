@@ -6,6 +6,7 @@
 #ifndef TST_H
 #define TST_H
 
+#include <stdint.h>
 #include <stdio.h>
 #include <stddef.h>
 
@@ -52,6 +53,10 @@ int tst_run(const char *cmd, char **out, size_t *outlen, char **err);
 char *tst_slurp(const char *path, size_t *len);
 /* text as the whole of the file at path; 0, or -1 if it cannot be written. */
 int tst_write_file(const char *path, const char *text);
+
+/* A xorshift step of *state (non-zero): a number in [0, n), the same
+** sequence on every machine. */
+unsigned tst_xorshift(uint64_t *state, unsigned n);
 
 /* Scratch directory for this run (created once, removed at exit). */
 const char *tst_tmpdir(void);
